@@ -1,0 +1,37 @@
+# Project-wide target helpers. Warnings are errors on the project's own targets only;
+# third-party headers come in as SYSTEM includes and never fail the build.
+
+function(ulc_project_options target)
+  target_compile_options(${target} PRIVATE
+    -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wold-style-cast
+    -Wcast-align -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+    -Wimplicit-fallthrough -Werror)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+endfunction()
+
+# A gtest executable whose tests ctest discovers one by one.
+# Usage: ulc_add_test(NAME test_name SOURCES a.cpp b.cpp LIBS ulc::dbw [LABELS x])
+function(ulc_add_test)
+  cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  ulc_project_options(${T_NAME})
+  target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
+  target_compile_definitions(${T_NAME} PRIVATE
+    ULC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    ULC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${T_NAME}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${T_LABELS}"
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# LCM callbacks trip UBSan's vptr check (LCM 1.3.1 calls handlers through void*);
+# disable that single check on targets that use LCM, nothing else.
+function(ulc_lcm_target target)
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+    target_compile_options(${target} PRIVATE -fno-sanitize=vptr)
+    target_link_options(${target} PRIVATE -fno-sanitize=vptr)
+  endif()
+  target_link_libraries(${target} PRIVATE PkgConfig::LCM)
+endfunction()

@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The test command: installs what is missing, builds, and runs every test with ctest.
+# Usage: scripts/test.sh [preset]   (preset: dev (default), release or asan; see CMakePresets.json)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-dev}"
+bash scripts/setup.sh
+export PATH="$PWD/.venv/bin:$PATH"   # cantools for the cross-check tests
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"
+ctest --preset "$preset"

@@ -1,0 +1,6 @@
+add_subdirectory(params)
+add_subdirectory(dbw)
+add_subdirectory(core)
+add_subdirectory(sim)
+add_subdirectory(can_io)
+add_subdirectory(apps)

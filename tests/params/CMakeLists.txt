@@ -1,0 +1,1 @@
+ulc_add_test(NAME test_params SOURCES test_load_vehicle.cpp LIBS ulc::params LABELS params)

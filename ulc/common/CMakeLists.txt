@@ -1,0 +1,4 @@
+add_library(ulc_common INTERFACE)
+add_library(ulc::common ALIAS ulc_common)
+target_include_directories(ulc_common INTERFACE $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_compile_features(ulc_common INTERFACE cxx_std_17)
