@@ -68,6 +68,7 @@ namespace ulc::dbw {
 
 enum class DecodeError : std::uint8_t {
   kNone = 0,
+  kUnknownId,        ///< no message of this protocol has the id (decode_frame in signals.hpp)
   kErrorFrame,       ///< the controller reported an error frame
   kExtendedFrame,    ///< 29-bit identifier; this protocol uses 11-bit identifiers only
   kRemoteFrame,      ///< remote transmission request, no data
