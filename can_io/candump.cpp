@@ -1,0 +1,502 @@
+#include "can_io/candump.hpp"
+
+#include <array>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <istream>
+#include <ostream>
+#include <stdexcept>
+
+#include "can_io/frame_check.hpp"
+
+namespace ulc::can_io {
+namespace {
+
+constexpr std::int64_t kNsPerSec = 1'000'000'000;
+constexpr std::int64_t kNsPerUs = 1'000;
+// INT64_MAX ns is 9223372036.854775807 s; below this every 6-digit fraction fits.
+constexpr std::uint64_t kMaxSeconds = 9'223'372'035;
+constexpr std::size_t kMaxIfaceLen = 15;  // IFNAMSIZ - 1
+constexpr std::uint32_t kErrFlag = 0x20000000U;  // CAN_ERR_FLAG in the 8-digit id
+constexpr std::uint32_t kEffRtrFlags = 0xC0000000U;  // CAN_EFF_FLAG | CAN_RTR_FLAG
+
+// 0..15 for a hex digit, -1 otherwise.
+constexpr std::array<std::int8_t, 256> make_hex_table() {
+  std::array<std::int8_t, 256> t{};
+  for (auto& v : t) v = -1;
+  for (int c = '0'; c <= '9'; ++c) t[static_cast<std::size_t>(c)] = static_cast<std::int8_t>(c - '0');
+  for (int c = 'a'; c <= 'f'; ++c) t[static_cast<std::size_t>(c)] = static_cast<std::int8_t>(c - 'a' + 10);
+  for (int c = 'A'; c <= 'F'; ++c) t[static_cast<std::size_t>(c)] = static_cast<std::int8_t>(c - 'A' + 10);
+  return t;
+}
+constexpr std::array<std::int8_t, 256> kHex = make_hex_table();
+
+inline int hex_value(char c) noexcept { return kHex[static_cast<unsigned char>(c)]; }
+inline bool is_digit(char c) noexcept { return c >= '0' && c <= '9'; }
+inline bool is_blank(char c) noexcept {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
+
+// Parses the cansend-syntax frame in line[b, e) into f. Columns in `why` index `line`.
+bool parse_frame_token(std::string_view line, std::size_t b, std::size_t e, CanFrame& f,
+                       ParseError& why) noexcept {
+  auto fail = [&why](ParseFault fault, std::size_t index) {
+    why.fault = fault;
+    why.column = static_cast<std::uint32_t>(index + 1);
+    return false;
+  };
+  const std::size_t n = e - b;
+  std::size_t digits = 0;
+  if (n >= 4 && line[b + 3] == '#') {
+    digits = 3;
+  } else if (n >= 9 && line[b + 8] == '#') {
+    digits = 8;
+  } else {
+    return fail(ParseFault::bad_id, b);
+  }
+  std::uint32_t value = 0;
+  for (std::size_t k = 0; k < digits; ++k) {
+    const int h = hex_value(line[b + k]);
+    if (h < 0) return fail(ParseFault::bad_id, b + k);
+    value = (value << 4) | static_cast<std::uint32_t>(h);
+  }
+  f = CanFrame{};
+  if (digits == 3) {
+    if (value > kStandardIdMax) return fail(ParseFault::standard_id_over_7ff, b);
+    f.id = value;
+  } else if ((value & kEffRtrFlags) != 0) {
+    return fail(ParseFault::id_flag_bits, b);
+  } else if ((value & kErrFlag) != 0) {
+    f.error = true;
+    f.id = value & kExtendedIdMax;
+  } else {
+    f.extended = true;
+    f.id = value;
+  }
+
+  std::size_t j = b + digits + 1;
+  if (j == e) return true;  // "123#": no data
+  if (line[j] == '#') return fail(ParseFault::can_fd_unsupported, j);
+  if (line[j] == 'R' || line[j] == 'r') {
+    if (f.error) return fail(ParseFault::remote_error_frame, j);
+    f.remote = true;
+    ++j;
+    if (j == e) return true;
+    if (line[j] >= '0' && line[j] <= '8') {
+      f.len = static_cast<std::uint8_t>(line[j] - '0');
+      ++j;
+      if (j == e) return true;
+    }
+    return fail(line[j] == '_' ? ParseFault::raw_dlc_unsupported : ParseFault::bad_remote_length, j);
+  }
+
+  bool after_separator = false;
+  while (j < e) {
+    const char c = line[j];
+    if (c == '.') {
+      if (f.len == 0 || after_separator || j + 1 == e) return fail(ParseFault::misplaced_separator, j);
+      after_separator = true;
+      ++j;
+      continue;
+    }
+    if (c == '_') return fail(ParseFault::raw_dlc_unsupported, j);
+    const int hi = hex_value(c);
+    if (hi < 0) return fail(ParseFault::bad_data_digit, j);
+    if (f.len == kMaxDataLen) return fail(ParseFault::data_over_8_bytes, j);
+    if (j + 1 == e || line[j + 1] == '.' || line[j + 1] == '_') {
+      return fail(ParseFault::odd_data_digits, j);
+    }
+    const int lo = hex_value(line[j + 1]);
+    if (lo < 0) return fail(ParseFault::bad_data_digit, j + 1);
+    f.data[f.len++] = static_cast<std::uint8_t>((hi << 4) | lo);
+    after_separator = false;
+    j += 2;
+  }
+  return true;
+}
+
+char* put_fixed(char* p, std::uint64_t v, int width) noexcept {
+  for (int k = width - 1; k >= 0; --k) {
+    p[k] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  }
+  return p + width;
+}
+
+constexpr char kHexUpper[] = "0123456789ABCDEF";
+
+char* put_hex(char* p, std::uint32_t v, int digits) noexcept {
+  for (int k = digits - 1; k >= 0; --k) {
+    p[k] = kHexUpper[v & 0xF];
+    v >>= 4;
+  }
+  return p + digits;
+}
+
+bool valid_iface(std::string_view iface) noexcept {
+  if (iface.empty() || iface.size() > kMaxIfaceLen) return false;
+  for (const char c : iface) {
+    if (static_cast<unsigned char>(c) <= ' ' || c == '\x7f') return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+const char* describe(ParseFault fault) noexcept {
+  switch (fault) {
+    case ParseFault::none:
+      return "no fault";
+    case ParseFault::bad_timestamp:
+      return "timestamp must be (SECONDS.MICROSECONDS) followed by a blank";
+    case ParseFault::timestamp_fraction_digits:
+      return "timestamp fraction must have exactly 6 digits (microseconds)";
+    case ParseFault::timestamp_out_of_range:
+      return "timestamp seconds out of range (0..9223372035)";
+    case ParseFault::missing_interface:
+      return "missing interface name after the timestamp";
+    case ParseFault::interface_too_long:
+      return "interface name longer than 15 characters (IFNAMSIZ - 1)";
+    case ParseFault::missing_frame:
+      return "missing frame after the interface name";
+    case ParseFault::bad_id:
+      return "CAN id must be 3 (standard) or 8 (extended) hex digits followed by '#'";
+    case ParseFault::standard_id_over_7ff:
+      return "3-digit (standard) CAN id over 7FF";
+    case ParseFault::id_flag_bits:
+      return "8-digit CAN id has bit 30 or 31 set (allowed: up to 1FFFFFFF, or 2xxxxxxx for an error frame)";
+    case ParseFault::can_fd_unsupported:
+      return "CAN FD frame ('##') not supported: classic CAN only";
+    case ParseFault::bad_remote_length:
+      return "remote frame 'R' may be followed only by one length digit 0..8";
+    case ParseFault::remote_error_frame:
+      return "error frame (id 2xxxxxxx) cannot be a remote frame";
+    case ParseFault::bad_data_digit:
+      return "data must be hex digits 0-9, a-f, A-F";
+    case ParseFault::odd_data_digits:
+      return "data byte with one hex digit (bytes are two hex digits)";
+    case ParseFault::data_over_8_bytes:
+      return "more than 8 data bytes (classic CAN)";
+    case ParseFault::misplaced_separator:
+      return "'.' separator allowed only between two data bytes";
+    case ParseFault::raw_dlc_unsupported:
+      return "raw DLC suffix '_' not supported";
+    case ParseFault::trailing_text:
+      return "unexpected text after the frame (only a direction flag R or T may follow)";
+    case ParseFault::line_too_long:
+      return "line longer than 4096 characters";
+  }
+  return "unknown parse fault";
+}
+
+const char* describe(FormatFault fault) noexcept {
+  switch (fault) {
+    case FormatFault::none:
+      return "no fault";
+    case FormatFault::invalid_frame:
+      return "frame is not a valid classic CAN frame";
+    case FormatFault::negative_time:
+      return "negative timestamp (candump times are unsigned)";
+    case FormatFault::bad_interface:
+      return "interface name must be 1..15 printable characters without blanks";
+  }
+  return "unknown format fault";
+}
+
+LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseError& why) noexcept {
+  auto fail = [&why](ParseFault fault, std::size_t index) {
+    why.fault = fault;
+    why.column = static_cast<std::uint32_t>(index + 1);
+    return LineKind::malformed;
+  };
+  std::size_t n = line.size();
+  while (n > 0 && is_blank(line[n - 1])) --n;
+  std::size_t i = 0;
+  while (i < n && is_blank(line[i])) ++i;
+  if (i == n || line[i] != '(') return LineKind::ignored;
+  ++i;
+
+  // (SECONDS.MICROSECONDS)
+  const std::size_t sec_begin = i;
+  std::uint64_t sec = 0;
+  while (i < n && is_digit(line[i])) {
+    if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
+    sec = sec * 10 + static_cast<std::uint64_t>(line[i] - '0');
+    ++i;
+  }
+  if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
+  if (i == sec_begin || i == n || line[i] != '.') return fail(ParseFault::bad_timestamp, i);
+  ++i;
+  const std::size_t frac_begin = i;
+  std::uint64_t usec = 0;
+  while (i < n && is_digit(line[i])) {
+    if (i - frac_begin < 6) usec = usec * 10 + static_cast<std::uint64_t>(line[i] - '0');
+    ++i;
+  }
+  if (i == n || line[i] != ')') return fail(ParseFault::bad_timestamp, i);
+  if (i - frac_begin != 6) return fail(ParseFault::timestamp_fraction_digits, frac_begin);
+  ++i;
+  if (i == n) return fail(ParseFault::missing_interface, i);
+  if (!is_blank(line[i])) return fail(ParseFault::bad_timestamp, i);
+  while (i < n && is_blank(line[i])) ++i;
+
+  // Interface name.
+  const std::size_t if_begin = i;
+  while (i < n && !is_blank(line[i])) ++i;
+  if (i - if_begin > kMaxIfaceLen) return fail(ParseFault::interface_too_long, if_begin);
+  const std::string_view iface = line.substr(if_begin, i - if_begin);
+  while (i < n && is_blank(line[i])) ++i;
+  if (i == n) return fail(ParseFault::missing_frame, i);
+
+  // Frame.
+  const std::size_t fr_begin = i;
+  while (i < n && !is_blank(line[i])) ++i;
+  CanFrame frame;
+  if (!parse_frame_token(line, fr_begin, i, frame, why)) return LineKind::malformed;
+  while (i < n && is_blank(line[i])) ++i;
+
+  // Optional direction flag, then nothing.
+  Direction dir = Direction::unspecified;
+  if (i < n) {
+    const bool lone = (i + 1 == n) || is_blank(line[i + 1]);
+    if (lone && line[i] == 'R') {
+      dir = Direction::rx;
+    } else if (lone && line[i] == 'T') {
+      dir = Direction::tx;
+    } else {
+      return fail(ParseFault::trailing_text, i);
+    }
+    ++i;
+    while (i < n && is_blank(line[i])) ++i;
+    if (i < n) return fail(ParseFault::trailing_text, i);
+  }
+
+  out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
+  out.frame.frame = frame;
+  out.iface = iface;
+  out.direction = dir;
+  why = ParseError{};
+  return LineKind::frame;
+}
+
+std::size_t format_candump_line(const TimedFrame& tf, std::string_view iface, Direction dir,
+                                char (&buf)[kCandumpLineMax], FormatFault& why) noexcept {
+  if (tf.t_ns < 0) {
+    why = FormatFault::negative_time;
+    return 0;
+  }
+  if (!valid_iface(iface)) {
+    why = FormatFault::bad_interface;
+    return 0;
+  }
+  const CanFrame& f = tf.frame;
+  if (check_frame(f) != FrameFault::none) {
+    why = FormatFault::invalid_frame;
+    return 0;
+  }
+  char* p = buf;
+  *p++ = '(';
+  p = put_fixed(p, static_cast<std::uint64_t>(tf.t_ns / kNsPerSec), 10);
+  *p++ = '.';
+  p = put_fixed(p, static_cast<std::uint64_t>((tf.t_ns % kNsPerSec) / kNsPerUs), 6);
+  *p++ = ')';
+  *p++ = ' ';
+  std::memcpy(p, iface.data(), iface.size());
+  p += iface.size();
+  *p++ = ' ';
+  if (f.error) {
+    p = put_hex(p, f.id | kErrFlag, 8);
+  } else if (f.extended) {
+    p = put_hex(p, f.id, 8);
+  } else {
+    p = put_hex(p, f.id, 3);
+  }
+  *p++ = '#';
+  if (f.remote) {
+    *p++ = 'R';
+    if (f.len > 0) *p++ = static_cast<char>('0' + f.len);
+  } else {
+    for (std::uint8_t k = 0; k < f.len; ++k) {
+      *p++ = kHexUpper[f.data[k] >> 4];
+      *p++ = kHexUpper[f.data[k] & 0xF];
+    }
+  }
+  if (dir != Direction::unspecified) {
+    *p++ = ' ';
+    *p++ = dir == Direction::tx ? 'T' : 'R';
+  }
+  *p++ = '\n';
+  why = FormatFault::none;
+  return static_cast<std::size_t>(p - buf);
+}
+
+// ---------------------------------------------------------------------------------------------
+// CandumpReader
+
+CandumpReader::CandumpReader(std::istream& in) : in_(&in), buf_(kChunkBytes) {}
+
+CandumpReader::CandumpReader(std::unique_ptr<std::istream> owned)
+    : owned_(std::move(owned)), in_(owned_.get()), buf_(kChunkBytes) {}
+
+CandumpReader::CandumpReader(CandumpReader&&) noexcept = default;
+CandumpReader& CandumpReader::operator=(CandumpReader&&) noexcept = default;
+CandumpReader::~CandumpReader() = default;
+
+CandumpReader CandumpReader::open(const std::string& path) {
+  errno = 0;
+  auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
+  if (!file->is_open()) {
+    const int err = errno;
+    throw std::runtime_error("cannot open candump log '" + path +
+                             "' for reading: " + (err != 0 ? std::strerror(err) : "unknown error"));
+  }
+  return CandumpReader(std::unique_ptr<std::istream>(std::move(file)));
+}
+
+bool CandumpReader::fill() noexcept {
+  if (begin_ > 0) {
+    std::memmove(buf_.data(), buf_.data() + begin_, end_ - begin_);
+    end_ -= begin_;
+    begin_ = 0;
+  }
+  std::streamsize got = 0;
+  try {
+    in_->read(buf_.data() + end_, static_cast<std::streamsize>(buf_.size() - end_));
+    got = in_->gcount();
+    if (in_->bad()) read_error_ = true;
+  } catch (...) {  // only if the caller enabled stream exceptions
+    read_error_ = true;
+  }
+  end_ += static_cast<std::size_t>(got);
+  if (got == 0 || read_error_) eof_ = true;
+  return got > 0;
+}
+
+bool CandumpReader::next_line(std::string_view& line, bool& too_long) noexcept {
+  for (;;) {
+    const char* base = buf_.data();
+    const void* nl = std::memchr(base + begin_, '\n', end_ - begin_);
+    if (nl != nullptr) {
+      const auto pos = static_cast<std::size_t>(static_cast<const char*>(nl) - base);
+      line = std::string_view(base + begin_, pos - begin_);
+      begin_ = pos + 1;
+      ++line_no_;
+      too_long = line.size() > kMaxLineLength;
+      return true;
+    }
+    if (end_ - begin_ > kMaxLineLength) {
+      // Report the overlong line now, then drop everything up to its end.
+      ++line_no_;
+      too_long = true;
+      for (;;) {
+        begin_ = end_ = 0;
+        if (eof_ || !fill()) return true;
+        const void* end_nl = std::memchr(buf_.data(), '\n', end_);
+        if (end_nl != nullptr) {
+          begin_ = static_cast<std::size_t>(static_cast<const char*>(end_nl) - buf_.data()) + 1;
+          return true;
+        }
+      }
+    }
+    if (eof_) {
+      // A tail without '\n' is the last line of a complete input, but after a read error it
+      // may be a line cut short: never parse it.
+      if (begin_ == end_ || read_error_) return false;
+      line = std::string_view(base + begin_, end_ - begin_);  // last line, no '\n'
+      begin_ = end_;
+      ++line_no_;
+      too_long = false;
+      return true;
+    }
+    fill();
+  }
+}
+
+CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
+  std::string_view line;
+  bool too_long = false;
+  while (next_line(line, too_long)) {
+    LineKind kind = LineKind::malformed;
+    if (too_long) {
+      error_ = ParseError{ParseFault::line_too_long, static_cast<std::uint32_t>(kMaxLineLength + 1)};
+    } else {
+      kind = parse_candump_line(line, out, error_);
+    }
+    switch (kind) {
+      case LineKind::frame:
+        ++frames_;
+        return Status::frame;
+      case LineKind::ignored:
+        ++ignored_;
+        continue;
+      case LineKind::malformed:
+        ++malformed_;
+        read_failed_reported_ = false;
+        error_line_ = line_no_;
+        return Status::malformed;
+    }
+  }
+  if (!read_error_) return Status::end;
+  read_failed_reported_ = true;
+  return Status::read_failed;
+}
+
+std::string CandumpReader::error_message() const {
+  if (read_failed_reported_) return "read error after line " + std::to_string(line_no_);
+  return "line " + std::to_string(error_line_) + ", column " + std::to_string(error_.column) +
+         ": " + describe(error_.fault);
+}
+
+// ---------------------------------------------------------------------------------------------
+// CandumpWriter
+
+CandumpWriter::CandumpWriter(std::ostream& out) noexcept : out_(&out) {}
+
+CandumpWriter::CandumpWriter(std::unique_ptr<std::ostream> owned) noexcept
+    : owned_(std::move(owned)), out_(owned_.get()) {}
+
+CandumpWriter::CandumpWriter(CandumpWriter&&) noexcept = default;
+CandumpWriter& CandumpWriter::operator=(CandumpWriter&&) noexcept = default;
+CandumpWriter::~CandumpWriter() = default;
+
+CandumpWriter CandumpWriter::open(const std::string& path) {
+  errno = 0;
+  auto file = std::make_unique<std::ofstream>(path, std::ios::binary | std::ios::trunc);
+  if (!file->is_open()) {
+    const int err = errno;
+    throw std::runtime_error("cannot open candump log '" + path +
+                             "' for writing: " + (err != 0 ? std::strerror(err) : "unknown error"));
+  }
+  return CandumpWriter(std::unique_ptr<std::ostream>(std::move(file)));
+}
+
+FormatFault CandumpWriter::write(const TimedFrame& f, std::string_view iface, Direction dir) noexcept {
+  char buf[kCandumpLineMax];
+  FormatFault why = FormatFault::none;
+  const std::size_t n = format_candump_line(f, iface, dir, buf, why);
+  if (n == 0) {
+    ++refused_;
+    return why;
+  }
+  try {
+    out_->write(buf, static_cast<std::streamsize>(n));
+  } catch (...) {  // only if the caller enabled stream exceptions; good() reports it
+    return FormatFault::none;
+  }
+  if (!out_->fail()) ++written_;
+  return FormatFault::none;
+}
+
+bool CandumpWriter::flush() noexcept {
+  try {
+    out_->flush();
+  } catch (...) {
+    return false;
+  }
+  return !out_->fail();
+}
+
+bool CandumpWriter::good() const noexcept { return !out_->fail(); }
+
+}  // namespace ulc::can_io

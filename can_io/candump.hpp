@@ -1,0 +1,216 @@
+#pragma once
+// candump log files (can-utils `candump -L` / `candump -l`, replayed by `canplayer`):
+//
+//   (1699999999.123456) can0 065#0011223344556677
+//   (1699999999.123500) can0 12345678#R
+//   (1699999999.123600) can0 065#00.11.22 T
+//
+// One line per frame: "(SECONDS.MICROSECONDS)", the interface name, the frame in cansend
+// syntax, and an optional direction flag (R received, T transmitted by this host) that
+// `candump -x` appends. Lines not beginning with '(' are not frames: canplayer skips them
+// (candump itself writes "DROPCOUNT: ..." lines), and so do we, counting them.
+//
+// Accepted frame syntax (classic CAN only; see docs/can_io.md for the full grammar):
+//   III#DD..        standard id, exactly 3 hex digits, <= 7FF; 0..8 data bytes as hex pairs,
+//                   upper or lower case, optionally separated by single '.' between bytes
+//   XXXXXXXX#DD..   extended id, exactly 8 hex digits, <= 1FFFFFFF
+//   2XXXXXXX#DD..   an error frame: the 8-digit value has CAN_ERR_FLAG (0x20000000) set;
+//                   CanFrame::error = true, CanFrame::id = the 29-bit error class
+//   III#R, III#R5   remote frame, optional length digit 0..8 ('r' is accepted too)
+//   III#            no data (len 0)
+// Rejected, never half-parsed: CAN FD ("##"), raw DLC suffixes ("_9"), ids of other widths,
+// 3-digit ids over 7FF, 8-digit values with bit 30/31 set, odd hex digits, more than 8 bytes,
+// timestamps without exactly 6 fraction digits, interface names over 15 characters (IFNAMSIZ-1),
+// and any text after the frame other than the direction flag.
+//
+// Real-time and speed: parse_candump_line and format_candump_line are pure, noexcept and
+// allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction.
+
+#include <cstddef>
+#include <cstdint>
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "ulc/common/can_frame.hpp"
+
+namespace ulc::can_io {
+
+/// The direction flag `candump -x` appends: T = sent by the logging host, R = received.
+enum class Direction : std::uint8_t { unspecified, rx, tx };
+
+/// What one log line says.
+struct CandumpRecord {
+  TimedFrame frame;        ///< t_ns = the log timestamp (seconds since the epoch, usually) in ns
+  std::string_view iface;  ///< interface name; points into the parsed text
+  Direction direction = Direction::unspecified;
+};
+
+/// Why a line was rejected.
+enum class ParseFault : std::uint8_t {
+  none,
+  bad_timestamp,              ///< not "(DIGITS.DIGITS)"
+  timestamp_fraction_digits,  ///< fraction is not exactly 6 digits (microseconds)
+  timestamp_out_of_range,     ///< seconds beyond what int64 nanoseconds can hold
+  missing_interface,          ///< nothing after the timestamp
+  interface_too_long,         ///< more than 15 characters (IFNAMSIZ - 1)
+  missing_frame,              ///< nothing after the interface name
+  bad_id,                     ///< id is not 3 or 8 hex digits followed by '#'
+  standard_id_over_7ff,       ///< 3-digit id > 0x7FF
+  id_flag_bits,               ///< 8-digit value with bit 30 or 31 set
+  can_fd_unsupported,         ///< "##": a CAN FD frame
+  bad_remote_length,          ///< after 'R' something other than one digit 0..8
+  remote_error_frame,         ///< error-flagged id with 'R'
+  bad_data_digit,             ///< a data character that is not a hex digit
+  odd_data_digits,            ///< the last data byte has one hex digit only
+  data_over_8_bytes,          ///< more than 8 data bytes
+  misplaced_separator,        ///< '.' not between two bytes
+  raw_dlc_unsupported,        ///< "_X" DLC suffix (len8_dlc) is not representable in CanFrame
+  trailing_text,              ///< text after the frame other than a lone R or T flag
+  line_too_long,              ///< (reader only) a line longer than CandumpReader::kMaxLineLength
+};
+
+/// A sentence naming what was expected. Static storage; never null.
+const char* describe(ParseFault fault) noexcept;
+
+/// Where and why a line was rejected.
+struct ParseError {
+  ParseFault fault = ParseFault::none;
+  std::uint32_t column = 0;  ///< 1-based column of the offending character
+};
+
+enum class LineKind : std::uint8_t {
+  frame,      ///< `out` holds the frame
+  ignored,    ///< blank, or not beginning with '(' (after leading whitespace): not a frame line
+  malformed,  ///< `why` says what is wrong; `out` is left unspecified, do not use it
+};
+
+/// Parses one line (without or with its trailing '\n' / "\r\n"). Leading and trailing blanks
+/// are accepted. Pure, noexcept, no allocation; `out.iface` points into `line`.
+LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseError& why) noexcept;
+
+/// Longest line format_candump_line writes, including the '\n'.
+inline constexpr std::size_t kCandumpLineMax = 72;
+
+/// Why a frame could not be written.
+enum class FormatFault : std::uint8_t {
+  none,
+  invalid_frame,     ///< check_frame() fails (see frame_check.hpp)
+  negative_time,     ///< t_ns < 0: candump has no sign
+  bad_interface,     ///< empty, over 15 characters, or containing blanks or control characters
+};
+
+const char* describe(FormatFault fault) noexcept;
+
+/// Writes "(SSSSSSSSSS.UUUUUU) IFACE FRAME[ R|T]\n" into buf as `candump -L` does (seconds
+/// zero-padded to 10 digits, microseconds truncated from t_ns, hex upper case, remote length
+/// written as R<n> when n > 0). Returns the length written, or 0 and sets `why`.
+std::size_t format_candump_line(const TimedFrame& f, std::string_view iface, Direction dir,
+                                char (&buf)[kCandumpLineMax], FormatFault& why) noexcept;
+
+/// Reads a candump log frame by frame. The stream is read in chunks; `next` allocates nothing.
+///
+///   CandumpReader r = CandumpReader::open("drive.log");
+///   CandumpRecord rec;
+///   for (;;) {
+///     auto s = r.next(rec);
+///     if (s == CandumpReader::Status::end) break;
+///     if (s == CandumpReader::Status::malformed) { report(r.error_message()); continue; }
+///     if (s == CandumpReader::Status::read_failed) { report(r.error_message()); break; }
+///     use(rec);  // rec.iface is valid until the next call to next()
+///   }
+///
+/// After a malformed line the caller may go on: the next call reads the following line.
+class CandumpReader {
+ public:
+  static constexpr std::size_t kMaxLineLength = 4096;  ///< longer lines are rejected
+  static constexpr std::size_t kChunkBytes = 64 * 1024;
+
+  enum class Status : std::uint8_t { frame, malformed, end, read_failed };
+
+  /// Reads from `in`, which must outlive the reader.
+  explicit CandumpReader(std::istream& in);
+  /// Opens a file. Throws std::runtime_error naming the path and the OS reason if it cannot.
+  static CandumpReader open(const std::string& path);
+
+  CandumpReader(CandumpReader&&) noexcept;
+  CandumpReader& operator=(CandumpReader&&) noexcept;
+  CandumpReader(const CandumpReader&) = delete;
+  CandumpReader& operator=(const CandumpReader&) = delete;
+  ~CandumpReader();
+
+  /// The next frame. On `malformed`, error()/error_message() describe the line; on `end`
+  /// the input is exhausted; on `read_failed` the stream reported an I/O error.
+  Status next(CandumpRecord& out) noexcept;
+
+  /// The last malformed line: its 1-based number and what was wrong.
+  std::uint64_t error_line() const noexcept { return error_line_; }
+  const ParseError& error() const noexcept { return error_; }
+  /// "line 12, column 21: <describe(fault)>"; for read_failed, "read error after line N".
+  std::string error_message() const;
+
+  std::uint64_t lines_read() const noexcept { return line_no_; }
+  std::uint64_t frames_read() const noexcept { return frames_; }
+  std::uint64_t lines_ignored() const noexcept { return ignored_; }
+  std::uint64_t lines_malformed() const noexcept { return malformed_; }
+
+ private:
+  CandumpReader(std::unique_ptr<std::istream> owned);
+  bool next_line(std::string_view& line, bool& too_long) noexcept;
+  bool fill() noexcept;
+
+  std::unique_ptr<std::istream> owned_;
+  std::istream* in_;
+  std::vector<char> buf_;
+  std::size_t begin_ = 0;  ///< unconsumed bytes are buf_[begin_, end_)
+  std::size_t end_ = 0;
+  bool eof_ = false;
+  bool read_error_ = false;
+  bool read_failed_reported_ = false;  ///< the last non-frame status was read_failed
+  std::uint64_t line_no_ = 0;
+  std::uint64_t frames_ = 0;
+  std::uint64_t ignored_ = 0;
+  std::uint64_t malformed_ = 0;
+  std::uint64_t error_line_ = 0;
+  ParseError error_{};
+};
+
+/// Writes a candump log that canplayer replays. Never throws on write; a refused frame is
+/// counted and nothing is written for it; stream failures show in good().
+class CandumpWriter {
+ public:
+  /// Writes to `out`, which must outlive the writer.
+  explicit CandumpWriter(std::ostream& out) noexcept;
+  /// Creates or truncates a file. Throws std::runtime_error naming the path and the OS reason.
+  static CandumpWriter open(const std::string& path);
+
+  CandumpWriter(CandumpWriter&&) noexcept;
+  CandumpWriter& operator=(CandumpWriter&&) noexcept;
+  CandumpWriter(const CandumpWriter&) = delete;
+  CandumpWriter& operator=(const CandumpWriter&) = delete;
+  ~CandumpWriter();
+
+  /// Appends one line. Returns why the frame was refused (nothing written, frames_refused()
+  /// counts it), or none; a failing stream is reported by good(), not here.
+  FormatFault write(const TimedFrame& f, std::string_view iface,
+                    Direction dir = Direction::unspecified) noexcept;
+  /// Flushes the stream; false if the stream has failed.
+  bool flush() noexcept;
+  /// False once any write or flush to the stream has failed.
+  bool good() const noexcept;
+
+  std::uint64_t lines_written() const noexcept { return written_; }
+  std::uint64_t frames_refused() const noexcept { return refused_; }
+
+ private:
+  explicit CandumpWriter(std::unique_ptr<std::ostream> owned) noexcept;
+
+  std::unique_ptr<std::ostream> owned_;
+  std::ostream* out_;
+  std::uint64_t written_ = 0;
+  std::uint64_t refused_ = 0;
+};
+
+}  // namespace ulc::can_io
