@@ -1,4 +1,9 @@
 ulc_add_test(NAME test_can_io
-  SOURCES test_frame_check.cpp test_candump.cpp
+  SOURCES
+    test_frame_check.cpp
+    test_candump.cpp
+    test_can_error.cpp
+    test_id_filter.cpp
+    test_virtual_bus.cpp
   LIBS ulc::can_io
   LABELS can_io)
