@@ -8,7 +8,8 @@ add_library(ulc_can_io
   can_error.cpp
   id_filter.cpp
   transport.cpp
-  virtual_bus.cpp)
+  virtual_bus.cpp
+  socketcan.cpp)
 add_library(ulc::can_io ALIAS ulc_can_io)
 ulc_project_options(ulc_can_io)
 target_link_libraries(ulc_can_io PUBLIC ulc::common Threads::Threads)
