@@ -9,7 +9,8 @@ add_library(ulc_can_io
   id_filter.cpp
   transport.cpp
   virtual_bus.cpp
-  socketcan.cpp)
+  socketcan.cpp
+  replay.cpp)
 add_library(ulc::can_io ALIAS ulc_can_io)
 ulc_project_options(ulc_can_io)
 target_link_libraries(ulc_can_io PUBLIC ulc::common Threads::Threads)

@@ -6,5 +6,6 @@ ulc_add_test(NAME test_can_io
     test_id_filter.cpp
     test_virtual_bus.cpp
     test_socketcan.cpp
+    test_replay.cpp
   LIBS ulc::can_io
   LABELS can_io)
