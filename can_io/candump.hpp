@@ -157,7 +157,7 @@ class CandumpReader {
   std::uint64_t lines_malformed() const noexcept { return malformed_; }
 
  private:
-  CandumpReader(std::unique_ptr<std::istream> owned);
+  explicit CandumpReader(std::unique_ptr<std::istream> owned);
   bool next_line(std::string_view& line, bool& too_long) noexcept;
   bool fill() noexcept;
 
