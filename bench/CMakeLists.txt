@@ -1,1 +1,2 @@
-# Filled in by its issue.
+# Google Benchmark programs, one directory per part. Not part of the test run.
+add_subdirectory(can_io)
