@@ -5,6 +5,7 @@
 add_library(ulc_dbw STATIC
   codec.cpp
   license.cpp
+  signals.cpp
 )
 add_library(ulc::dbw ALIAS ulc_dbw)
 ulc_project_options(ulc_dbw)
