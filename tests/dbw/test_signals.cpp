@@ -69,6 +69,22 @@ TEST(Signals, ModeDependentFieldsKeepOneName) {
   EXPECT_EQ(curv.at("CURV"), 1.0);
 }
 
+TEST(Signals, UnitsFollowTheModeAndOneBitSignalsAreFlags) {
+  EXPECT_STREQ(find(decode_signals(frame_of(0x064, 8, 0)), "SCMD")->unit, "deg");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x064, 8, at(23, 1))), "SCMD")->unit, "N-m");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x065, 8, at(31, 1))), "CMD")->unit, "N-m");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x076, 8, 0)), "YAW_CMD")->unit, "rad/s");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x076, 8, at(32, 1))), "YAW_CMD")->unit, "1/m");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x060, 8, at(20, 6))), "PCMD")->unit, "m/s^2");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x061, 8, at(48, 1))), "PI")->unit, "N-m");
+  EXPECT_STREQ(find(decode_signals(frame_of(0x07E, 8, 0x83)), "VIN00")->unit, "char");
+  const FrameSignals r = decode_signals(frame_of(0x065, 8, at(56, 1)));
+  EXPECT_TRUE(find(r, "EN")->flag);
+  EXPECT_EQ(find(r, "EN")->value, 1.0);
+  EXPECT_FALSE(find(r, "ANGLE")->flag);
+  EXPECT_EQ(find(decode_signals(frame_of(0x070, 8, 0xFFFF)), "FL")->value, -1.0);
+}
+
 TEST(Signals, PcmdIsAbsentWhenCmdTypeIsNone) {
   EXPECT_EQ(find(decode_signals(frame_of(0x060, 8, 0x1234)), "PCMD"), nullptr);
   EXPECT_EQ(find(decode_signals(frame_of(0x062, 8, 0x1234)), "PCMD"), nullptr);

@@ -27,6 +27,9 @@ namespace ulc::dbw {
 struct Signal {
   const char* name = nullptr;
   double value = 0.0;
+  const char* unit = "";       ///< "deg", "N-m", "km/h", ...; "char" for VIN/date characters;
+                               ///< "" for fractions, counts, enums and flags
+  bool flag = false;           ///< a one-bit signal (value 0 or 1)
   const char* note = nullptr;  ///< spec meaning of a special raw value: "invalid", "no limit"
 };
 
