@@ -1,1 +1,2 @@
-# Filled in by its issue.
+# Each program's build files go to <name>.dir so the program itself is build/<preset>/apps/<name>.
+add_subdirectory(ulc_decode ulc_decode.dir)

@@ -15,5 +15,22 @@ add_test(NAME dbw.dbc_cross_check
   COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/dbc_cross_check.py
           --dump $<TARGET_FILE:dbw_dump>
           --dbc ${PROJECT_SOURCE_DIR}/ulc/dbw/pacifica_dbw.dbc
-          --frames 10000)
+          --frames 10000
+          --ulc-decode $<TARGET_FILE:ulc_decode>
+          --log ${PROJECT_SOURCE_DIR}/tests/data/sample_drive.log)
 set_tests_properties(dbw.dbc_cross_check PROPERTIES LABELS "dbw;python" TIMEOUT 600)
+
+# The generator of tests/data/sample_drive.log (the demo's input); a test checks that the
+# committed log is exactly what it writes.
+add_executable(make_sample_drive make_sample_drive.cpp)
+ulc_project_options(make_sample_drive)
+target_link_libraries(make_sample_drive PRIVATE ulc::dbw ulc::can_io)
+
+# ulc_decode as a user runs it: golden text and JSON output, stdin, malformed lines, unknown
+# ids, exit codes, and the sample log being exactly the generator's output.
+add_test(NAME dbw.ulc_decode_cli
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/ulc_decode_cli_test.py
+          --ulc-decode $<TARGET_FILE:ulc_decode>
+          --make-sample $<TARGET_FILE:make_sample_drive>
+          --source-dir ${PROJECT_SOURCE_DIR})
+set_tests_properties(dbw.ulc_decode_cli PROPERTIES LABELS "dbw;python" TIMEOUT 120)

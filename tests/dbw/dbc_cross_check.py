@@ -15,7 +15,8 @@ and requires:
     multiplexer value (cantools fails too) or enum value (not in the DBC's value table), or
     reserved bits set in 0x076;
   * at least --frames frames per message were compared value by value;
-  * the DBC's DLCs, names and cycle times match the C++ descriptors.
+  * the DBC's DLCs, names and cycle times match the C++ descriptors;
+  * with --ulc-decode and --log: `ulc_decode --json LOG` prints the same values cantools decodes.
 
 Fails (exit 1), never skips, when cantools is missing. python3 is taken from PATH; if that
 interpreter lacks cantools, the repository's .venv (or $ULC_VENV) is tried before failing.
@@ -113,6 +114,8 @@ def main():
     ap.add_argument("--dbc", required=True)
     ap.add_argument("--frames", type=int, default=10000, help="legal frames per message (and as many random)")
     ap.add_argument("--seed", type=int, default=20181105)
+    ap.add_argument("--ulc-decode", help="also compare `ulc_decode --json LOG` with cantools")
+    ap.add_argument("--log", help="candump log for --ulc-decode")
     args = ap.parse_args()
 
     db = cantools.database.load_file(args.dbc)
@@ -216,10 +219,47 @@ def main():
         else:
             fail("%s: unparsable dbw_dump line %r" % (where, line))
 
+    if args.ulc_decode:
+        check_ulc_decode(db, args.ulc_decode, args.log, fail)
+
     for m in db.messages:
         if compared[m.frame_id] < args.frames:
             fail("0x%03X %s: only %d frames compared (need %d)" % (m.frame_id, m.name, compared[m.frame_id], args.frames))
     return report(failures, compared, rejected)
+
+
+def check_ulc_decode(db, exe, log, fail):
+    """ulc_decode's JSON numbers equal cantools' decode of the same log lines."""
+    import json
+    lines = [l for l in open(log) if l.startswith("(")]
+    out = subprocess.run([exe, "--json", "--no-summary", log], capture_output=True, text=True).stdout.splitlines()
+    if len(out) != len(lines):
+        fail("ulc_decode printed %d lines for %d frames of %s" % (len(out), len(lines), log))
+        return
+    checked = 0
+    for line, js in zip(lines, out):
+        o = json.loads(js)
+        frame = line.split()[2]
+        fid, data = frame.split("#")
+        try:
+            m = db.get_message_by_frame_id(int(fid, 16))
+        except KeyError:
+            if "error" not in o:
+                fail("ulc_decode decodes %s, which the DBC lacks" % frame)
+            continue
+        payload = int.from_bytes(bytes.fromhex(data), "little")
+        ref = m.decode(bytes.fromhex(data), decode_choices=False)
+        mapped = {}
+        for sig in active_signals(m, payload):
+            value = float(ref[sig.name])
+            if sig.name == "SVEL" and raw_of(sig, payload) == 0:
+                value = 500.0
+            mapped[SPEC_NAME.get(sig.name, sig.name)] = value
+        got = o.get("signals", {})
+        if set(got) != set(mapped) or any(not math.isclose(got[k], mapped[k], rel_tol=1e-12, abs_tol=1e-12) for k in got):
+            fail("ulc_decode %s: %s != cantools %s" % (frame, got, mapped))
+        checked += 1
+    print("ulc_decode --json: %d frames of %s equal cantools" % (checked, os.path.basename(log)))
 
 
 def report(failures, compared, rejected=None):

@@ -21,6 +21,58 @@ const char* brake_pcmd_unit(BrakeCmdType t) {
   }
 }
 
+const char* label(BrakeCmdType t) {
+  switch (t) {
+    case BrakeCmdType::kNone: return "NONE";
+    case BrakeCmdType::kPedal: return "PEDAL";
+    case BrakeCmdType::kPercent: return "PERCENT";
+    case BrakeCmdType::kTorque: return "TORQUE";
+    case BrakeCmdType::kTorqueRq: return "TORQUE_RQ";
+    case BrakeCmdType::kDecel: return "DECEL";
+  }
+  return nullptr;
+}
+const char* label(ThrottleCmdType t) {
+  switch (t) {
+    case ThrottleCmdType::kNone: return "NONE";
+    case ThrottleCmdType::kPedal: return "PEDAL";
+    case ThrottleCmdType::kPercent: return "PERCENT";
+  }
+  return nullptr;
+}
+const char* label(SteerCmdType t) { return t == SteerCmdType::kAngle ? "ANGLE" : "TORQUE"; }
+const char* label(Gear g) {
+  switch (g) {
+    case Gear::kNone: return "NONE";
+    case Gear::kPark: return "PARK";
+    case Gear::kReverse: return "REVERSE";
+    case Gear::kNeutral: return "NEUTRAL";
+    case Gear::kDrive: return "DRIVE";
+    case Gear::kLow: return "LOW";
+  }
+  return nullptr;
+}
+const char* label(GearReject r) {
+  switch (r) {
+    case GearReject::kNone: return "NONE";
+    case GearReject::kShiftInProgress: return "SHIFT_IN_PROGRESS";
+    case GearReject::kOverride: return "OVERRIDE";
+    case GearReject::kVehicle: return "VEHICLE";
+    case GearReject::kUnsupported: return "UNSUPPORTED";
+    case GearReject::kFault: return "FAULT";
+  }
+  return nullptr;
+}
+const char* label(TurnSignal t) {
+  switch (t) {
+    case TurnSignal::kNone: return "NONE";
+    case TurnSignal::kLeft: return "LEFT";
+    case TurnSignal::kRight: return "RIGHT";
+    case TurnSignal::kNotUsed: return "NOT_USED";
+  }
+  return nullptr;
+}
+
 class List {
  public:
   explicit List(FrameSignals& out) : out_(out) {}
@@ -35,7 +87,7 @@ class List {
   void add_int(const char* name, std::int64_t value) { add(name, static_cast<double>(value), ""); }
   template <class E>
   void add_enum(const char* name, E value) {
-    add_int(name, static_cast<std::uint8_t>(value));
+    push(Signal{name, static_cast<double>(static_cast<std::uint8_t>(value)), "", false, nullptr, label(value)});
   }
 
  private:

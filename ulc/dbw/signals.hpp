@@ -31,6 +31,7 @@ struct Signal {
                                ///< "" for fractions, counts, enums and flags
   bool flag = false;           ///< a one-bit signal (value 0 or 1)
   const char* note = nullptr;  ///< spec meaning of a special raw value: "invalid", "no limit"
+  const char* label = nullptr; ///< an enum value's name ("DRIVE", "PEDAL", "LEFT", ...)
 };
 
 /// The most signals any message has (0x069: TRNSTAT and 14 buttons).

@@ -1,0 +1,11 @@
+# ulc_decode: candump log -> decoded lines (text or JSON). The work is in a library so the
+# tests and the benchmark drive exactly what the program runs.
+add_library(ulc_decode_lib STATIC decode_log.cpp)
+ulc_project_options(ulc_decode_lib)
+target_link_libraries(ulc_decode_lib PUBLIC ulc::dbw ulc::can_io)
+
+add_executable(ulc_decode main.cpp)
+ulc_project_options(ulc_decode)
+target_link_libraries(ulc_decode PRIVATE ulc_decode_lib CLI11::CLI11)
+# The program is build/<preset>/apps/ulc_decode, as scripts/demo.sh runs it.
+set_target_properties(ulc_decode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)

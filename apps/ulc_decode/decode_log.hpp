@@ -1,0 +1,70 @@
+#pragma once
+// The work of ulc_decode, as a library so tests and benchmarks can drive it: read a candump
+// log, decode every frame with ulc::dbw, print one line per frame, count everything.
+//
+// Output per frame (stdout):
+//   text:  "<t> <iface> <id> <Message>  NAME=value[unit] ... [FLAG FLAG]"
+//          or "<t> <iface> <id> <Message|?>  ! <reason>" for a frame that does not decode
+//   json:  {"t": <seconds>, "iface": "<name>", "id": <integer>, "name": "<message name>",
+//           "signals": {"NAME": <number>, ...}}
+//          or {"t": ..., "iface": ..., "id": ..., "name": "<message name>" | null,
+//              "error": "<reason>"} for a frame that does not decode
+// A malformed log line is not a frame: it is reported on the error stream with its line
+// number and counted. The summary (per-message frame counts, rejection reasons, reserved-bit
+// frames, the license VIN/date/MAC if seen) goes to the error stream at the end.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <map>
+
+#include "can_io/candump.hpp"
+#include "ulc/dbw/descriptors.hpp"
+#include "ulc/dbw/license.hpp"
+#include "ulc/dbw/signals.hpp"
+
+namespace ulc::apps {
+
+enum class OutputFormat : std::uint8_t {
+  kText,  ///< one human-readable line per frame
+  kJson,  ///< one JSON object per line
+  kNone,  ///< no per-frame output (summary only)
+};
+
+/// Number of DecodeError values, for per-reason counters.
+inline constexpr std::size_t kDecodeErrorCount = static_cast<std::size_t>(dbw::DecodeError::kReservedBitsSet) + 1;
+
+struct DecodeLogSummary {
+  std::uint64_t lines = 0;            ///< lines read
+  std::uint64_t frames = 0;           ///< frame lines
+  std::uint64_t decoded = 0;          ///< frames decoded into signals
+  std::uint64_t ignored_lines = 0;    ///< blank or comment lines (not starting with '(')
+  std::uint64_t malformed_lines = 0;  ///< lines that are not valid candump frames
+  bool read_failed = false;           ///< the input reported an I/O error
+
+  std::array<std::uint64_t, dbw::kDescriptors.size()> frames_per_message{};       ///< by descriptor
+  std::array<std::uint64_t, dbw::kDescriptors.size()> undecodable_per_message{};  ///< by descriptor
+  std::map<std::uint64_t, std::uint64_t> unknown_ids;  ///< key: id | extended << 32 | error << 33
+  std::array<std::uint64_t, kDecodeErrorCount> rejected_by_reason{};
+  std::uint64_t reserved_bits_frames = 0;  ///< decoded frames that had reserved bits set
+
+  dbw::LicenseAssembler license;  ///< VIN, build date and MAC from the 0x07E pages seen
+};
+
+/// Reads `reader` to the end, printing each frame to `out` in `format` and each malformed line
+/// to `err`. Returns the counts; does not print the summary.
+DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err);
+
+/// Writes the summary of a run to `err`.
+void print_summary(const DecodeLogSummary& summary, std::FILE* err);
+
+/// Formats one decoded (or rejected) frame as ulc_decode prints it, without the trailing
+/// newline. Returns the length written into buf (at most kMaxLine - 1; NUL-terminated).
+inline constexpr std::size_t kMaxLine = 2048;
+std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
+                        char (&buf)[kMaxLine]);
+std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
+                        char (&buf)[kMaxLine]);
+
+}  // namespace ulc::apps

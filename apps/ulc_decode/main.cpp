@@ -1,0 +1,66 @@
+// ulc_decode: decodes a candump log of the Pacifica DBW / ULC bus, one line per frame.
+//
+//   ulc_decode drive.log            text, one line per frame
+//   candump -L can0 | ulc_decode    the same from stdin
+//   ulc_decode --json drive.log     one JSON object per line
+//
+// Exit status: 0 when every line was read; 1 when a line was malformed or reading failed;
+// 2 when the log cannot be opened. Frames that do not decode (unknown id, short, ...) are
+// data, not failures: they are printed with their reason and counted in the summary.
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include "apps/ulc_decode/decode_log.hpp"
+#include "can_io/candump.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "Decodes a candump log (the `candump -L` form, e.g. \"(1699999999.123456) can0 065#0011223344556677\")\n"
+      "of the Chrysler Pacifica drive-by-wire and ULC messages, one line per frame on stdout.\n"
+      "Frames that do not decode are printed with the reason; malformed log lines are reported\n"
+      "on stderr with their line number; a summary of frames per message goes to stderr at the end.\n"
+      "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened."};
+  app.name("ulc_decode");
+  std::string path = "-";
+  bool json = false;
+  bool summary_only = false;
+  bool no_summary = false;
+  app.add_option("log", path, "candump -L log file; \"-\" (the default) reads stdin");
+  auto* json_opt = app.add_flag("--json", json,
+                                "one JSON object per frame: {\"t\", \"iface\", \"id\", \"name\", \"signals\"}; "
+                                "a frame that does not decode has \"error\" instead of \"signals\"");
+  auto* only_opt = app.add_flag("--summary-only", summary_only, "print no frames, only the summary");
+  auto* none_opt = app.add_flag("--no-summary", no_summary, "do not print the summary on stderr");
+  only_opt->excludes(json_opt);
+  only_opt->excludes(none_opt);
+  CLI11_PARSE(app, argc, argv);
+
+  std::ios::sync_with_stdio(false);
+  static char out_buffer[1 << 16];
+  std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
+
+  const ulc::apps::OutputFormat format = summary_only ? ulc::apps::OutputFormat::kNone
+                                         : json       ? ulc::apps::OutputFormat::kJson
+                                                      : ulc::apps::OutputFormat::kText;
+  ulc::apps::DecodeLogSummary summary;
+  if (path == "-") {
+    ulc::can_io::CandumpReader reader(std::cin);
+    summary = ulc::apps::decode_log(reader, format, stdout, stderr);
+  } else {
+    try {
+      ulc::can_io::CandumpReader reader = ulc::can_io::CandumpReader::open(path);
+      summary = ulc::apps::decode_log(reader, format, stdout, stderr);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ulc_decode: %s\n", e.what());
+      return 2;
+    }
+  }
+  std::fflush(stdout);
+  if (!no_summary) ulc::apps::print_summary(summary, stderr);
+  return summary.malformed_lines != 0 || summary.read_failed ? 1 : 0;
+}
