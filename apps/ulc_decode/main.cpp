@@ -5,7 +5,7 @@
 //   ulc_decode --json drive.log     one JSON object per line
 //
 // Exit status: 0 when every line was read; 1 when a line was malformed or reading failed;
-// 2 when the log cannot be opened. Frames that do not decode (unknown id, short, ...) are
+// 2 when the log cannot be opened; CLI11's codes (above 100) for a bad command line. Frames that do not decode (unknown id, short, ...) are
 // data, not failures: they are printed with their reason and counted in the summary.
 
 #include <CLI/CLI.hpp>
@@ -24,7 +24,8 @@ int main(int argc, char** argv) {
       "of the Chrysler Pacifica drive-by-wire and ULC messages, one line per frame on stdout.\n"
       "Frames that do not decode are printed with the reason; malformed log lines are reported\n"
       "on stderr with their line number; a summary of frames per message goes to stderr at the end.\n"
-      "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened."};
+      "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened,\n"
+      "above 100 bad command line."};
   app.name("ulc_decode");
   std::string path = "-";
   bool json = false;

@@ -222,9 +222,9 @@ struct WheelPositionReport {
 // ---------------------------------------------------------------------------------------------
 // 0x074 Brake info and 0x075 throttle info (spec 4.7, 4.8).
 struct BrakeInfoReport {
-  double brktrqr_nm = 0.0;  ///< brake torque request, 3 N-m/LSB
+  double brktrqr_nm = 0.0;  ///< brake torque request, 3 N-m/LSB; 0 when invalid
   bool brktrqr_valid = true;  ///< false when the wire says 0xFFF (invalid)
-  double brktrqa_nm = 0.0;  ///< brake torque actual, 3 N-m/LSB
+  double brktrqa_nm = 0.0;  ///< brake torque actual, 3 N-m/LSB; 0 when invalid
   bool brktrqa_valid = true;  ///< false when the wire says 0xFFF (invalid)
   double bpedpc_pct = 0.0;  ///< brake pedal, 0.4 %/LSB
   double brkprsr_bar = 0.0;  ///< brake pressure, 0.1 bar/LSB

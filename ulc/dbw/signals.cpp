@@ -305,6 +305,7 @@ void list(List& l, const CanFrame&, const License& m) {
     default: return;
   }
   const fields::LicensePage* page = fields::license_page_layout(m.mux);
+  if (page == nullptr) return;  // decode() accepts only MUX values that have a layout
   for (unsigned i = 0; i < page->count; ++i) l.add(names[first + i], static_cast<double>(m.bytes[i]), unit);
 }
 
