@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "ulc/params/sim.hpp"
 #include "ulc/params/vehicle.hpp"
 #include "ulc/params/yaml_fields.hpp"
 
@@ -13,5 +14,10 @@ namespace ulc::params {
 /// ParamError naming it, its value and its allowed range.
 VehicleParams load_vehicle(const YAML::Node& root, const std::string& file);
 VehicleParams load_vehicle_file(const std::string& path);
+
+/// Reads the `sim:` section of a vehicle file: the simulator's truth (ulc/sim). Same rules as
+/// load_vehicle: every field required and range-checked, unknown fields rejected.
+SimParams load_sim(const YAML::Node& root, const std::string& file);
+SimParams load_sim_file(const std::string& path);
 
 }  // namespace ulc::params

@@ -1,0 +1,66 @@
+#pragma once
+// Lateral plant and planar pose of the virtual Pacifica: a bicycle model that is kinematic at
+// low speed and dynamic (linear tyres) at speed.
+//
+// u: longitudinal speed (m/s, from the longitudinal model), delta: road-wheel angle (rad) =
+// steering-wheel angle / steering ratio, a and b: centre of mass to front and rear axle,
+// L = a + b, state x = [v_y, r] (lateral velocity at the centre of mass, yaw rate).
+//   kinematic   r_k = u tan(delta) / L,  v_y,k = b r_k           (no tyre slip)
+//   dynamic     dx/dt = A(u) x + B delta, linear tyres F_y = C alpha:
+//               A = [ -(C_f + C_r)/(m u)          -u - (a C_f - b C_r)/(m u)   ]
+//                   [ -(a C_f - b C_r)/(I_z u)    -(a^2 C_f + b^2 C_r)/(I_z u) ]
+//               B = [ C_f / m,  a C_f / I_z ]^T
+//               integrated by backward Euler, x+ = (I - dt A)^-1 (x + dt B delta), which is
+//               stable for every speed and step and has the exact steady state
+//               r_ss = u delta / (L + K_us u^2),  K_us = m (b / C_f - a / C_r) / L.
+//   blend       w = clamp((u - u_k) / (u_d - u_k), 0, 1); x = (1 - w) x_k + w x_dyn.
+//               While w = 0 the dynamic state is held at the kinematic one, so it starts
+//               consistent when the blend begins. Reversing (u < 0) is kinematic.
+//   pose        dX/dt = u cos(psi) - v_y sin(psi), dY/dt = u sin(psi) + v_y cos(psi),
+//               dpsi/dt = r (midpoint heading over the step)
+//   outputs     lateral acceleration a_y = u r + dv_y/dt.
+
+#include <Eigen/Dense>
+
+#include "ulc/params/sim.hpp"
+#include "ulc/params/vehicle.hpp"
+
+namespace ulc::sim {
+
+class LateralModel {
+ public:
+  LateralModel(const params::VehicleParams& vehicle, const params::SimParams::Lateral& p,
+               double mass_kg, double dt_s);
+
+  /// One step at longitudinal speed u_mps with road-wheel angle delta_rad.
+  void step(double u_mps, double delta_rad);
+
+  void reset(double x_m, double y_m, double yaw_rad);
+
+  /// K_us of the true plant, rad/(m/s^2) of road-wheel angle.
+  double understeer_gradient() const;
+
+  double x_m() const { return pose_(0); }
+  double y_m() const { return pose_(1); }
+  double yaw_rad() const { return pose_(2); }
+  double lateral_velocity_mps() const { return state_(0); }
+  double yaw_rate_radps() const { return state_(1); }
+  double lateral_accel_mps2() const { return lat_accel_mps2_; }
+  double blend_weight() const { return weight_; }
+
+ private:
+  double a_m_;
+  double b_m_;
+  double wheelbase_m_;
+  double mass_kg_;
+  params::SimParams::Lateral p_;
+  double dt_s_;
+
+  Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();     ///< [X, Y, psi]
+  Eigen::Vector2d state_ = Eigen::Vector2d::Zero();    ///< blended [v_y, r]
+  Eigen::Vector2d dynamic_ = Eigen::Vector2d::Zero();  ///< dynamic model's own [v_y, r]
+  double lat_accel_mps2_ = 0.0;
+  double weight_ = 0.0;
+};
+
+}  // namespace ulc::sim

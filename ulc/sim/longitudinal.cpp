@@ -1,0 +1,98 @@
+#include "ulc/sim/longitudinal.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ulc::sim {
+namespace {
+
+double lag_alpha(double tau_s, double dt_s) { return tau_s > 0.0 ? 1.0 - std::exp(-dt_s / tau_s) : 1.0; }
+
+double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+}  // namespace
+
+int gear_direction(dbw::Gear gear) {
+  switch (gear) {
+    case dbw::Gear::kDrive:
+    case dbw::Gear::kLow:
+      return 1;
+    case dbw::Gear::kReverse:
+      return -1;
+    case dbw::Gear::kNone:
+    case dbw::Gear::kPark:
+    case dbw::Gear::kNeutral:
+      return 0;
+  }
+  return 0;
+}
+
+LongitudinalModel::LongitudinalModel(const params::VehicleParams& vehicle,
+                                     const params::SimParams::Longitudinal& p, double dt_s)
+    : vehicle_(vehicle),
+      p_(p),
+      dt_s_(dt_s),
+      power_alpha_(lag_alpha(p.powertrain_lag_s, dt_s)),
+      brake_alpha_(lag_alpha(p.brake_lag_s, dt_s)),
+      grade_(p.road_grade) {}
+
+void LongitudinalModel::reset(double speed_mps) {
+  v_ = speed_mps;
+  a_ = 0.0;
+  stopped_ = speed_mps == 0.0;
+  axle_nm_ = axle_dem_nm_ = 0.0;
+  brake_nm_ = brake_dem_nm_ = 0.0;
+}
+
+double LongitudinalModel::drive_torque_demand(double throttle, double speed_mps,
+                                              dbw::Gear gear) const {
+  if (gear_direction(gear) == 0) {
+    return 0.0;
+  }
+  const double v = std::abs(speed_mps);
+  const double q = std::clamp(throttle, 0.0, 1.0);
+  const double power_limited = v > 0.0 ? vehicle_.max_drive_power_w * vehicle_.wheel_radius_m / v
+                                       : vehicle_.max_drive_torque_nm;
+  const double available = std::min(vehicle_.max_drive_torque_nm, power_limited);
+  const double creep = p_.creep_torque_nm * std::max(0.0, 1.0 - v / p_.creep_fade_speed_mps);
+  return std::max(q * available, creep);
+}
+
+void LongitudinalModel::step(const LongitudinalInput& in) {
+  const double m = p_.mass_kg;
+  const double r = vehicle_.wheel_radius_m;
+  const double theta = std::atan(grade_);
+
+  axle_dem_nm_ = drive_torque_demand(in.throttle, v_, in.gear);
+  axle_nm_ += power_alpha_ * (axle_dem_nm_ - axle_nm_);
+  brake_dem_nm_ = std::clamp(in.brake_torque_nm, 0.0, vehicle_.max_brake_torque_nm);
+  brake_nm_ += brake_alpha_ * (brake_dem_nm_ - brake_nm_);
+
+  const double f_ext = gear_direction(in.gear) * axle_nm_ / r - m * kGravity * std::sin(theta);
+  const double f_res = brake_nm_ / r + p_.rolling_resistance * m * kGravity * std::cos(theta);
+  const bool park = in.gear == dbw::Gear::kPark;
+
+  const double v_old = v_;
+  if (stopped_ || park) {
+    if (park || std::abs(f_ext) <= f_res) {
+      v_ = 0.0;
+      stopped_ = true;
+    } else {
+      v_ = (f_ext - sign(f_ext) * f_res) / m * dt_s_;
+      stopped_ = false;
+    }
+  } else {
+    const double f_drag = 0.5 * p_.air_density_kgpm3 * p_.drag_area_m2 * v_ * std::abs(v_);
+    const double v_new = v_ + (f_ext - sign(v_) * f_res - f_drag) / m * dt_s_;
+    if (sign(v_new) != sign(v_)) {
+      v_ = 0.0;  // friction brought the car to rest within this step
+      stopped_ = true;
+    } else {
+      v_ = v_new;
+    }
+  }
+  a_ = (v_ - v_old) / dt_s_;
+  distance_m_ += 0.5 * (std::abs(v_) + std::abs(v_old)) * dt_s_;
+}
+
+}  // namespace ulc::sim
