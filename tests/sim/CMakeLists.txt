@@ -1,1 +1,3 @@
-# Filled in by its issue.
+ulc_add_test(NAME test_sim
+  SOURCES test_load_sim.cpp test_plant.cpp
+  LIBS ulc::sim LABELS sim)
