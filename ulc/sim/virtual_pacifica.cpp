@@ -413,6 +413,7 @@ void VirtualPacifica::update_truth(const DriverInputs& d) {
   t.steering_wheel_rate_degps = steering_.rate_degps();
   t.road_wheel_angle_rad = steering_.angle_deg() * kPi / 180.0 / vehicle_.steering_ratio;
   t.driver_torque_nm = d.steering_torque_nm;
+  t.wheel_speed_radps = wheel_radps_;
   t.gear = gear_.gear();
   t.shifting = gear_.shifting();
   t.accelerator = accelerator_;

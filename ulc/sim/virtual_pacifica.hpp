@@ -85,6 +85,7 @@ struct Truth {
   double steering_wheel_rate_degps = 0.0;
   double road_wheel_angle_rad = 0.0;
   double driver_torque_nm = 0.0;
+  std::array<double, 4> wheel_speed_radps{};  ///< FL, FR, RL, RR, signed
   // Powertrain and brakes.
   dbw::Gear gear = dbw::Gear::kPark;
   bool shifting = false;
