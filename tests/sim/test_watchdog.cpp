@@ -168,6 +168,40 @@ TEST(Watchdog, SteeringKeepsRespondingOnABrakeCausedFault) {
   EXPECT_NEAR(b.car.truth().steering_wheel_angle_deg, 45.0, 1e-3);
 }
 
+TEST(Watchdog, SteeringKeepsRespondingOnAThrottleCausedFault) {
+  Bench b(quiet_sim_params());
+  b.car.reset(InitialState{0, 0, 0, 0.0, 0.0, dbw::Gear::kDrive});
+  b.steering = {angle_cmd(0.0), true, 0};
+  b.throttle = {throttle_percent_cmd(0.0), true, 1};
+  b.run_until(500 * kMs);
+  b.throttle.count_step = 7;  // jumps by 7
+  b.run_until(600 * kMs);
+  ASSERT_TRUE(b.car.truth().watchdog_fault);
+  EXPECT_EQ(b.car.truth().watchdog_source, WatchdogSource::kThrottleCounter);
+  EXPECT_EQ(b.rec.last<dbw::ThrottleReport>(id::kThrottleReport).wdcsrc, 8);  // THROTTLE_COUNTER
+  EXPECT_FALSE(b.car.truth().throttle.enabled);
+  b.steering.msg.scmd = -30.0;
+  b.run_until(1600 * kMs);
+  EXPECT_TRUE(b.car.truth().steering.enabled);
+  EXPECT_NEAR(b.car.truth().steering_wheel_angle_deg, -30.0, 1e-3);
+}
+
+TEST(Watchdog, GearCommandsRejectedWithFault) {
+  Bench b = counting_steering_in_drive();
+  b.brake = {brake_torque_cmd(1500.0), true, 0};
+  b.run_until(500 * kMs);
+  b.steering.count_step = 0;
+  b.run_until(1000 * kMs);
+  ASSERT_TRUE(b.car.truth().watchdog_fault);
+  dbw::GearCmd c;
+  c.gcmd = dbw::Gear::kNeutral;
+  b.send(c);
+  b.run_until(1100 * kMs);
+  EXPECT_EQ(b.rec.last<dbw::GearReport>(id::kGearReport).reject, dbw::GearReject::kFault);
+  EXPECT_FALSE(b.rec.last<dbw::GearReport>(id::kGearReport).ready);
+  EXPECT_EQ(b.car.truth().gear, dbw::Gear::kDrive);
+}
+
 TEST(Watchdog, SteeringCausedFaultStopsSteering) {
   Bench b = counting_steering_in_drive();
   b.run_until(500 * kMs);

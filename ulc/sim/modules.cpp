@@ -38,7 +38,7 @@ GateEvents CommandGate::update(std::int64_t t_ns, bool driver_active, bool block
   const bool was_enabled = enabled_;
   enabled_ = fresh_ && en_ && !override_ && !blocked;
   // A fresh command with EN=0 is the sender's own choice; anything else is unintended.
-  const bool commanded_off = fresh_ && !en_ && !ev.timed_out;
+  const bool commanded_off = fresh_ && !en_;
   ev.unintended = was_enabled && !enabled_ && !commanded_off;
   return ev;
 }
@@ -118,7 +118,9 @@ void GearModule::start_shift(std::int64_t t_ns, dbw::Gear target) {
 void GearModule::command(std::int64_t t_ns, const dbw::GearCmd& cmd, const ShiftConditions& c,
                          bool blocked) {
   if (blocked) {
-    reject_ = dbw::GearReject::kFault;
+    if (cmd.gcmd != dbw::Gear::kNone) {
+      reject_ = dbw::GearReject::kFault;  // everything ignored, CLEAR too
+    }
     return;
   }
   if (cmd.clear) {

@@ -195,8 +195,7 @@ void VirtualPacifica::on_throttle(const dbw::ThrottleCmd& cmd, std::int64_t t_ns
 }
 
 void VirtualPacifica::on_gear(const dbw::GearCmd& cmd, std::int64_t t_ns) {
-  const bool blocked = watchdog_.faulted() || faults_.active(Module::kGear, ModuleFault::kFltBus, t_ns);
-  gear_.command(t_ns, cmd, shift_conditions(), blocked);
+  gear_.command(t_ns, cmd, shift_conditions(), watchdog_.faulted() || gear_fltbus_);
 }
 
 void VirtualPacifica::on_turn_signal(const dbw::TurnSignalCmd& cmd, std::int64_t t_ns) {
@@ -228,7 +227,8 @@ void VirtualPacifica::step(FrameSink& out) {
     watchdog_.clear();  // spec 7: the OK button clears a watchdog counter event
   }
 
-  // 2. Frames due.
+  // 2. Frames due, seen by modules with the faults they have now.
+  sample_faults(t);
   std::size_t taken = 0;
   while (taken < inbox_n_ && inbox_[taken].t_ns <= t) {
     dispatch(inbox_[taken].frame, t);
@@ -252,13 +252,17 @@ bool VirtualPacifica::vehicle_active() const {
   return gear_.gear() != dbw::Gear::kPark || !lon_.stopped();
 }
 
-bool VirtualPacifica::module_fault(Axis axis, std::int64_t t_ns) const {
-  const Module m = axis == Axis::kSteering ? Module::kSteering
-                   : axis == Axis::kBrake  ? Module::kBrake
-                                           : Module::kThrottle;
-  return faults_.active(m, ModuleFault::kFlt1, t_ns) || faults_.active(m, ModuleFault::kFlt2, t_ns) ||
-         faults_.active(m, ModuleFault::kFltPwr, t_ns) ||
-         (axis == Axis::kSteering && faults_.active(m, ModuleFault::kFltCal, t_ns));
+void VirtualPacifica::sample_faults(std::int64_t t_ns) {
+  const Module modules[3] = {Module::kSteering, Module::kBrake, Module::kThrottle};
+  for (std::size_t i = 0; i < 3; ++i) {
+    FaultFlags& f = module_faults_[i];
+    f.flt1 = faults_.active(modules[i], ModuleFault::kFlt1, t_ns);
+    f.flt2 = faults_.active(modules[i], ModuleFault::kFlt2, t_ns);
+    f.fltpwr = faults_.active(modules[i], ModuleFault::kFltPwr, t_ns);
+    f.fltcal = faults_.active(modules[i], ModuleFault::kFltCal, t_ns);
+  }
+  gear_fltbus_ = faults_.active(Module::kGear, ModuleFault::kFltBus, t_ns);
+  misc_fltbus_ = faults_.active(Module::kMisc, ModuleFault::kFltBus, t_ns);
 }
 
 bool VirtualPacifica::any_override() const {
@@ -286,7 +290,7 @@ void VirtualPacifica::update_modules(std::int64_t t, const DriverInputs& d) {
     if (armed && t - last_report_tx_ns_[i] > kReportTimeoutNs) {
       raise(axis, WatchdogCondition::kReport, t);
     }
-    const bool blocked = module_fault(axis, t) || watchdog_.blocks(axis);
+    const bool blocked = module_faults_[i].any() || watchdog_.blocks(axis);
     const GateEvents ev = gates_[i].update(t, driver_active[i], blocked);
     if (ev.timed_out) {
       counters_wdc_[i].restart();
@@ -421,21 +425,22 @@ void VirtualPacifica::update_truth(const DriverInputs& d) {
   t.axle_torque_demand_nm = lon_.axle_torque_demand_nm();
   t.brake_torque_nm = lon_.brake_torque_nm();
   t.brake_torque_demand_nm = lon_.brake_torque_demand_nm();
-  const auto module_truth = [&](Axis axis, Module m) {
+  const auto module_truth = [&](Axis axis) {
     const CommandGate& g = gates_[index(axis)];
+    const FaultFlags& f = module_faults_[index(axis)];
     ModuleTruth mt;
     mt.enabled = g.enabled();
     mt.override_latched = g.override_latched();
     mt.timed_out = g.timed_out();
-    mt.flt1 = faults_.active(m, ModuleFault::kFlt1, now_ns_);
-    mt.flt2 = faults_.active(m, ModuleFault::kFlt2, now_ns_);
-    mt.fltpwr = faults_.active(m, ModuleFault::kFltPwr, now_ns_);
-    mt.fltcal = m == Module::kSteering && faults_.active(m, ModuleFault::kFltCal, now_ns_);
+    mt.flt1 = f.flt1;
+    mt.flt2 = f.flt2;
+    mt.fltpwr = f.fltpwr;
+    mt.fltcal = f.fltcal;
     return mt;
   };
-  t.steering = module_truth(Axis::kSteering, Module::kSteering);
-  t.brake = module_truth(Axis::kBrake, Module::kBrake);
-  t.throttle = module_truth(Axis::kThrottle, Module::kThrottle);
+  t.steering = module_truth(Axis::kSteering);
+  t.brake = module_truth(Axis::kBrake);
+  t.throttle = module_truth(Axis::kThrottle);
   t.gear_override = gear_.override_latched();
   t.gear_reject = gear_.reject();
   t.watchdog_fault = watchdog_.faulted();
@@ -521,13 +526,14 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
   const DriverInputs& d = driver_now_;
   const double t_max = vehicle_.max_brake_torque_nm;
   const auto enc = [&](const auto& msg) { return dbw::encode(msg, frame).ok(); };
-  const auto flags = [&](Axis axis, Module m, auto& r) {
+  const auto flags = [&](Axis axis, auto& r) {
     const CommandGate& g = gates_[index(axis)];
+    const FaultFlags& f = module_faults_[index(axis)];
     r.override = g.override_latched();
     r.fltwdc = watchdog_.faulted();
-    r.flt1 = faults_.active(m, ModuleFault::kFlt1, now_ns_);
-    r.flt2 = faults_.active(m, ModuleFault::kFlt2, now_ns_);
-    r.fltpwr = faults_.active(m, ModuleFault::kFltPwr, now_ns_);
+    r.flt1 = f.flt1;
+    r.flt2 = f.flt2;
+    r.fltpwr = f.fltpwr;
     r.tmout = g.timed_out();
   };
 
@@ -540,8 +546,8 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
       r.speed_kph = std::max(0.0, std::abs(lon_.speed_mps()) + rng_.normal(n.vehicle_speed_mps)) * 3.6;
       r.torque_nm = d.steering_torque_nm + rng_.normal(n.steering_torque_nm);
       r.en = gates_[index(Axis::kSteering)].enabled();
-      flags(Axis::kSteering, Module::kSteering, r);
-      r.fltcal = faults_.active(Module::kSteering, ModuleFault::kFltCal, now_ns_);
+      flags(Axis::kSteering, r);
+      r.fltcal = module_faults_[index(Axis::kSteering)].fltcal;
       return enc(r);
     }
     case dbw::id::kBrakeReport: {
@@ -554,7 +560,7 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
       r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
       r.enabled = gates_[index(Axis::kBrake)].enabled();
       r.driver = d.brake_pedal > sim_.modules.brake_override_pedal;
-      flags(Axis::kBrake, Module::kBrake, r);
+      flags(Axis::kBrake, r);
       return enc(r);
     }
     case dbw::id::kThrottleReport: {
@@ -565,12 +571,12 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
       r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
       r.enabled = gates_[index(Axis::kThrottle)].enabled();
       r.driver = d.throttle_pedal > sim_.modules.throttle_override_pedal;
-      flags(Axis::kThrottle, Module::kThrottle, r);
+      flags(Axis::kThrottle, r);
       return enc(r);
     }
     case dbw::id::kGearReport: {
       dbw::GearReport r;
-      const bool fltbus = faults_.active(Module::kGear, ModuleFault::kFltBus, now_ns_);
+      const bool fltbus = gear_fltbus_;
       r.state = gear_.gear();
       r.override = gear_.override_latched();
       r.cmd = gear_.last_command();
@@ -583,7 +589,7 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
       dbw::MiscReport r;
       r.trnstat = turn_;
       r.ldok = d.ok_pressed;
-      r.fltbus = faults_.active(Module::kMisc, ModuleFault::kFltBus, now_ns_);
+      r.fltbus = misc_fltbus_;
       return enc(r);
     }
     case dbw::id::kWheelSpeedReport: {

@@ -162,6 +162,14 @@ class VirtualPacifica {
     dbw::SteeringCmd cmd;  ///< last accepted command
     bool have = false;
   };
+  /// The module faults as the modules saw them at the start of the last step.
+  struct FaultFlags {
+    bool flt1 = false;
+    bool flt2 = false;
+    bool fltpwr = false;
+    bool fltcal = false;
+    bool any() const { return flt1 || flt2 || fltpwr || fltcal; }
+  };
   struct Report {
     std::uint32_t id;
     std::int64_t period_ms;
@@ -184,7 +192,7 @@ class VirtualPacifica {
   bool build(std::uint32_t id, CanFrame& frame);
   bool raise(Axis axis, WatchdogCondition condition, std::int64_t t_ns);
   bool vehicle_active() const;
-  bool module_fault(Axis axis, std::int64_t t_ns) const;
+  void sample_faults(std::int64_t t_ns);
   bool any_override() const;
   ShiftConditions shift_conditions() const;
   double brake_command_torque_nm() const;
@@ -203,6 +211,9 @@ class VirtualPacifica {
   std::array<CommandGate, 3> gates_{};
   std::array<CounterCheck, 3> counters_wdc_{};
   std::array<std::int64_t, 3> last_report_tx_ns_{};  ///< 0x065, 0x061, 0x063 by Axis
+  std::array<FaultFlags, 3> module_faults_{};         ///< by Axis
+  bool gear_fltbus_ = false;
+  bool misc_fltbus_ = false;
   Watchdog watchdog_;
   GearModule gear_;
   SteeringState steer_;
