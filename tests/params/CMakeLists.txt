@@ -1,1 +1,2 @@
-ulc_add_test(NAME test_params SOURCES test_load_vehicle.cpp LIBS ulc::params LABELS params)
+ulc_add_test(NAME test_params SOURCES test_load_vehicle.cpp test_load_controller.cpp
+  LIBS ulc::params LABELS params)

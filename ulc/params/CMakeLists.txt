@@ -1,7 +1,8 @@
 # ulc::params: YAML parameter files into plain structs (start-up only, never in a step).
 add_library(ulc_params
   yaml_fields.cpp
-  load_vehicle.cpp)
+  load_vehicle.cpp
+  load_controller.cpp)
 add_library(ulc::params ALIAS ulc_params)
 ulc_project_options(ulc_params)
 target_link_libraries(ulc_params PUBLIC yaml-cpp)

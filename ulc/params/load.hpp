@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 #include "ulc/params/yaml_fields.hpp"
 
@@ -13,5 +14,12 @@ namespace ulc::params {
 /// ParamError naming it, its value and its allowed range.
 VehicleParams load_vehicle(const YAML::Node& root, const std::string& file);
 VehicleParams load_vehicle_file(const std::string& path);
+
+/// Reads the `controller:` section of a controller file (e.g. params/controller.yaml): gains,
+/// thresholds, timeouts and the ULC config defaults. Every field is required and range-checked
+/// like load_vehicle(); the LIN_ACCEL table must have increasing speeds and accelerations within
+/// LIN_ACCEL's saturated range [0.3, 3.0] m/s^2.
+ControllerParams load_controller(const YAML::Node& root, const std::string& file);
+ControllerParams load_controller_file(const std::string& path);
 
 }  // namespace ulc::params

@@ -1,0 +1,130 @@
+#include <gtest/gtest.h>
+
+#include "ulc/params/load.hpp"
+
+namespace ulc::params {
+namespace {
+
+const std::string kControllerFile = std::string(ULC_SOURCE_DIR) + "/params/controller.yaml";
+
+YAML::Node shipped() { return load_yaml_file(kControllerFile); }
+
+std::string error_of(const YAML::Node& root) {
+  try {
+    load_controller(root, "test.yaml");
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(LoadController, ShippedFileLoadsWithTheSpecDefaults) {
+  const ControllerParams p = load_controller_file(kControllerFile);
+  EXPECT_DOUBLE_EQ(p.timeouts.command_s, 0.1);
+  EXPECT_DOUBLE_EQ(p.timeouts.config_s, 1.0);
+  EXPECT_DOUBLE_EQ(p.defaults.lin_decel_mps2, 1.5);
+  EXPECT_DOUBLE_EQ(p.defaults.lat_accel_mps2, 4.0);
+  EXPECT_DOUBLE_EQ(p.defaults.ang_accel_radps2, 1.0);
+  ASSERT_EQ(p.defaults.lin_accel.size, 5u);
+  EXPECT_DOUBLE_EQ(p.defaults.lin_accel.speed_mps[2], 10.0);
+  EXPECT_DOUBLE_EQ(p.defaults.lin_accel.accel_mps2[2], 1.2);
+  EXPECT_TRUE(p.speed_control.wheel_speed_signed);
+  EXPECT_EQ(p.supervisor.release_cycles, 5);
+}
+
+TEST(LoadController, ShippedFileMatchesTheStructDefaults) {
+  // The struct defaults document the shipped values; keep the two in step.
+  const ControllerParams f = load_controller_file(kControllerFile);
+  const ControllerParams d;
+  EXPECT_DOUBLE_EQ(f.speed_reference.jerk_mps3, d.speed_reference.jerk_mps3);
+  EXPECT_DOUBLE_EQ(f.speed_control.kp_per_s, d.speed_control.kp_per_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.ki_per_s2, d.speed_control.ki_per_s2);
+  EXPECT_DOUBLE_EQ(f.standstill.hold_brake_torque_nm, d.standstill.hold_brake_torque_nm);
+  EXPECT_DOUBLE_EQ(f.steering.yaw_feedback_ki_per_s, d.steering.yaw_feedback_ki_per_s);
+  EXPECT_DOUBLE_EQ(f.steering.lead_time_s, d.steering.lead_time_s);
+  EXPECT_DOUBLE_EQ(f.tracking.loose_error_mps, d.tracking.loose_error_mps);
+  ASSERT_EQ(f.defaults.lin_accel.size, d.defaults.lin_accel.size);
+  for (std::size_t i = 0; i < d.defaults.lin_accel.size; ++i) {
+    EXPECT_DOUBLE_EQ(f.defaults.lin_accel.speed_mps[i], d.defaults.lin_accel.speed_mps[i]);
+    EXPECT_DOUBLE_EQ(f.defaults.lin_accel.accel_mps2[i], d.defaults.lin_accel.accel_mps2[i]);
+  }
+}
+
+TEST(LoadController, OutOfRangeFieldNamesFieldValueAndRange) {
+  YAML::Node root = shipped();
+  root["controller"]["timeouts"]["command_s"] = 5.0;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.timeouts.command_s = 5 is outside [0.02, 1] s");
+}
+
+TEST(LoadController, MissingFieldIsNamed) {
+  YAML::Node root = shipped();
+  root["controller"]["speed_control"].remove("kp_per_s");
+  EXPECT_EQ(error_of(root), "test.yaml: controller.speed_control.kp_per_s is missing");
+}
+
+TEST(LoadController, MissingSectionIsNamed) {
+  YAML::Node root = shipped();
+  root["controller"].remove("steering");
+  EXPECT_EQ(error_of(root), "test.yaml: missing section controller.steering");
+}
+
+TEST(LoadController, MisspeltFieldIsRejected) {
+  YAML::Node root = shipped();
+  root["controller"]["tracking"]["tight_hold"] = 0.5;
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.tracking.tight_hold is not a known field (misspelt?)");
+}
+
+TEST(LoadController, UnknownSectionIsRejected) {
+  YAML::Node root = shipped();
+  root["controller"]["gains"]["kp"] = 1.0;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.gains is not a known field (misspelt?)");
+}
+
+TEST(LoadController, NonBooleanFlagIsRejected) {
+  YAML::Node root = shipped();
+  root["controller"]["speed_control"]["wheel_speed_signed"] = "maybe";
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.speed_control.wheel_speed_signed = 'maybe' is not true or false");
+}
+
+TEST(LoadController, LinAccelTableSpeedsMustIncrease) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"][2][0] = 4.0;
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.defaults.lin_accel_table[2] speed = 4 must be greater than "
+            "the previous 5 m/s");
+}
+
+TEST(LoadController, LinAccelTableAccelMustBeCommandable) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"][0][1] = 3.5;
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.defaults.lin_accel_table[0] accel = 3.5 is outside [0.3, 3] "
+            "m/s^2");
+}
+
+TEST(LoadController, LinAccelTableEntriesArePairs) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"][1] = YAML::Load("[5.0]");
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.defaults.lin_accel_table[1] must be a pair [speed_mps, "
+            "accel_mps2] of finite numbers");
+}
+
+TEST(LoadController, LinAccelTableMustNotBeEmpty) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"] = YAML::Load("[]");
+  EXPECT_EQ(error_of(root),
+            "test.yaml: controller.defaults.lin_accel_table must be a list of 1 to 16 "
+            "[speed_mps, accel_mps2] pairs");
+}
+
+TEST(LoadController, MaxDtBelowPeriodIsRejected) {
+  YAML::Node root = shipped();
+  root["controller"]["timing"]["max_dt_s"] = 0.01;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.timing.max_dt_s = 0.01 is outside [0.02, 1] s");
+}
+
+}  // namespace
+}  // namespace ulc::params

@@ -1,0 +1,67 @@
+#pragma once
+// The Universal Lat/Lon Controller: ULC command 0x076 and config 0x077 in, steering angle,
+// brake torque, throttle and gear commands out, within every configured limit.
+// docs/controller.md states each part's law in full; this is the summary.
+
+#include <cstdint>
+
+#include "ulc/core/io.hpp"
+#include "ulc/core/lat_lon_controller.hpp"
+#include "ulc/params/controller.hpp"
+#include "ulc/params/vehicle.hpp"
+
+namespace ulc::core {
+
+/// The ULC. Every 20 ms: supervise, shape the references, control speed and steering.
+///
+/// Intake: v_cmd = clamp(LIN_VEL, -7, 45) m/s; each 0x077 field clamped to its saturated range,
+/// 0 (or a config older than 1 s) replaced by its default (LIN_ACCEL: a table of |SPEED_REF|).
+///
+/// Speed reference (jerk-limited ramp), with e = v_target - v_ref, J the jerk limit and
+/// A = LIN_ACCEL when |v_ref| grows, LIN_DECEL when it shrinks:
+///   a_des = sign(e) * min(A, sqrt(2 J |e|)),  a_ref += clamp(a_des - a_ref, -J dt, J dt),
+///   |a_ref| <= A,  v_ref += (a_ref_prev + a_ref) / 2 * dt  (snapped to v_target on crossing).
+/// From rest toward a far target: v_ref(t) = J t^2 / 2 for t <= A/J, A t - A^2 / (2 J) after.
+///
+/// Tracking mode: loose while any cause holds (pedals inactive or just engaged, launching,
+/// a pedal saturated against the error for saturation_s, |v_ref - v| > loose_error_mps) and for
+/// tight_hold_s after; tight otherwise. In loose mode v_ref is re-anchored to the measured v
+/// before each ramp step, so the reference never runs away from the car.
+///
+/// Speed control (feedforward + PI with anti-windup through an inverse longitudinal model):
+///   a_cmd = a_ref + kp (v_ref - v) + ki * integral(v_ref - v),
+///   F = m (a_cmd + g sin(theta_est)) + sgn(v) (0.5 rho CdA v^2 + Crr m g),
+///   drive torque F r as throttle fraction of T_max(v) = min(T_drive_max, P_max r / |v|),
+///   brake torque -F r, with a +-coast_band_n hysteresis band between the pedals;
+///   at standstill the brake holds hold_brake_torque_nm; a launch releases it over
+///   launch_release_s minus the drive torque already applied.
+///
+/// Steering: kappa = YAW_CMD / max(|v|, v_min) (yaw-rate mode) or YAW_CMD (curvature mode);
+///   |kappa| <= LAT_ACCEL / v^2;  |d kappa / dt| <= ANG_ACCEL / max(|v|, v_min);
+///   steering-wheel angle = ratio * (atan(L kappa) + K v^2 kappa), capped at the physical stop
+///   and rate-limited to SVEL = MAX_RATE = ratio (L + K v^2) ANG_ACCEL / max(|v|, v_min).
+///
+/// Supervisor: TMOUT after 100 ms without a command releases both axes; a driver override on
+/// any module latches OVERRIDE and releases every axis until CLEAR in a fresh command; a fresh
+/// enabled foreign command preempts its axis (PRE_ST / PRE_PD) until it has been silent or
+/// disabled for 100 ms; stale reports and module faults disable the axis that needs them.
+///
+/// Real-time: step() allocates nothing, throws nothing, reads no clock and does no I/O.
+class Controller final : public LatLonController {
+ public:
+  /// Validates both parameter sets; throws params::ParamError naming a bad field.
+  Controller(const params::VehicleParams& vehicle, const params::ControllerParams& params);
+
+  Outputs step(const Inputs& in, std::int64_t now_ns) noexcept override;
+  void reset() noexcept override;
+  const char* name() const noexcept override { return "ulc"; }
+
+  const params::VehicleParams& vehicle() const noexcept { return vehicle_; }
+  const params::ControllerParams& params() const noexcept { return params_; }
+
+ private:
+  params::VehicleParams vehicle_;
+  params::ControllerParams params_;
+};
+
+}  // namespace ulc::core
