@@ -31,7 +31,7 @@ controller:
     ang_accel_radps2: 1.0       # spec default
 
   speed_reference:
-    jerk_mps3: 2.0
+    jerk_mps3: 3.0
 
   tracking:
     loose_error_mps: 1.0
@@ -39,14 +39,15 @@ controller:
     saturation_s: 0.2
 
   speed_control:
-    kp_per_s: 1.0
-    ki_per_s2: 0.3
+    kp_per_s: 2.0
+    feedforward_lead_s: 0.25
+    ki_per_s2: 0.6
     integral_limit_mps2: 1.0
     air_density_kgpm3: 1.225
     coast_band_n: 200.0
     roll_speed_mps: 0.1
     accel_filter_s: 0.1
-    grade_filter_s: 2.0
+    grade_filter_s: 1.0
     grade_min_speed_mps: 1.0
     max_grade: 0.3
     wheel_speed_signed: true
@@ -63,11 +64,11 @@ controller:
 
   steering:
     yaw_min_speed_mps: 1.0
-    yaw_feedback_ki_per_s: 0.0
+    yaw_feedback_ki_per_s: 2.0
     yaw_feedback_limit_1pm: 0.01
     yaw_feedback_min_speed_mps: 3.0
-    lead_time_s: 0.0
+    yaw_feedback_model_lag_s: 0.18
+    lead_time_s: 0.1
 
   supervisor:
-    release_cycles: 5
     clear_grace_s: 0.2

@@ -15,4 +15,6 @@ vehicle:
   rolling_resistance: 0.012
   max_drive_torque_nm: 5000.0       # axle torque, first gear
   max_drive_power_w: 214000.0       # 3.6 L V6, 287 hp
+  creep_torque_nm: 350.0            # idle creep of the automatic, axle torque at standstill
+  creep_fade_speed_mps: 2.5         # creep gone by this speed
   max_brake_torque_nm: 12000.0

@@ -1,4 +1,15 @@
-# ulc::core: the controller (issue 3). Interface only in this commit; the library follows.
-add_library(ulc_core INTERFACE)
+# ulc::core: the controller (issue 3). Pure: no I/O, no clocks, no allocation in step().
+add_library(ulc_core
+  command_intake.cpp
+  controller.cpp
+  gear_manager.cpp
+  grade_estimator.cpp
+  speed_controller.cpp
+  speed_estimator.cpp
+  speed_reference.cpp
+  steering_controller.cpp
+  supervisor.cpp
+  tracking_mode.cpp)
 add_library(ulc::core ALIAS ulc_core)
-target_link_libraries(ulc_core INTERFACE ulc::dbw ulc::params)
+ulc_project_options(ulc_core)
+target_link_libraries(ulc_core PUBLIC ulc::dbw ulc::params)

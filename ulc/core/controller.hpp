@@ -5,8 +5,16 @@
 
 #include <cstdint>
 
+#include "ulc/core/gear_manager.hpp"
+#include "ulc/core/grade_estimator.hpp"
 #include "ulc/core/io.hpp"
 #include "ulc/core/lat_lon_controller.hpp"
+#include "ulc/core/speed_controller.hpp"
+#include "ulc/core/speed_estimator.hpp"
+#include "ulc/core/speed_reference.hpp"
+#include "ulc/core/steering_controller.hpp"
+#include "ulc/core/supervisor.hpp"
+#include "ulc/core/tracking_mode.hpp"
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 
@@ -60,8 +68,61 @@ class Controller final : public LatLonController {
   const params::ControllerParams& params() const noexcept { return params_; }
 
  private:
+  /// A command frame stream (0x064, 0x060 or 0x062): when to send and its watchdog COUNT.
+  /// The stream starts with the axis' first active step and then never pauses on its own:
+  /// EN=1 while active, EN=0 otherwise (an intended release, and a live COUNT, so the modules'
+  /// watchdog sees neither a command timeout nor an unintended disable, spec 7.1). It is
+  /// silent while another sender uses the id (their frames and ours would fight over the
+  /// actuator and the counter). Before it starts it sends only to carry a CLEAR.
+  class CommandChannel {
+   public:
+    struct Decision {
+      bool send = false;
+      bool enable = false;
+    };
+    Decision decide(bool active, bool foreign, bool clear) noexcept;
+    /// COUNT for the next frame sent: 0, 1, 2, ... 255, 0, ...
+    std::uint8_t next_count() noexcept { return count_++; }
+
+   private:
+    bool started_ = false;
+    std::uint8_t count_ = 0;
+  };
+
   params::VehicleParams vehicle_;
   params::ControllerParams params_;
+
+  Supervisor supervisor_;
+  SpeedEstimator estimator_;
+  GradeEstimator grade_;
+  GearManager gear_;
+  TrackingModeSelector tracking_;
+  SpeedReference reference_;
+  SpeedController speed_;
+  SteeringController steering_;
+  CommandChannel steering_channel_;
+  CommandChannel brake_channel_;
+  CommandChannel throttle_channel_;
+
+  struct State {
+    bool have_time = false;
+    std::int64_t last_ns = 0;
+    bool steering_active = false;
+    bool pedals_active = false;
+    bool command_fresh = false;
+    bool config_fresh = false;
+    bool pre_st = false;
+    bool pre_pd = false;
+    TrackingMode mode = TrackingMode::kLoose;
+    AxisReason steering_reason = AxisReason::kCommandTimeout;
+    AxisReason pedals_reason = AxisReason::kCommandTimeout;
+    AxisReason shift_reason = AxisReason::kCommandTimeout;
+    bool saturated_against_error = false;
+    bool held = false;
+    double last_brake_actual_nm = 0.0;
+    Counters counters;
+  };
+  State s_;
 };
 
 }  // namespace ulc::core

@@ -109,15 +109,14 @@ constexpr const char* to_string(AxisReason r) noexcept {
 /// Speed tracking mode, reported in MODE (0 loose, 1 tight).
 enum class TrackingMode : std::uint8_t { kLoose = 0, kTight = 1 };
 
-/// Why tracking is loose (kNone while tight).
+/// Why tracking is loose (kNone while tight): the cause that holds now, or the last one that
+/// held, since loose tracking lasts tight_hold_s after its cause ends.
 enum class LooseReason : std::uint8_t {
   kNone = 0,
   kPedalsInactive,  ///< the pedals axis is not active: SPEED_REF follows the measured speed
-  kEngaging,        ///< the pedals axis (re)engaged less than tight_hold_s ago
-  kLaunching,       ///< leaving the standstill hold: the brake is still releasing
+  kEngaging,        ///< the pedals axis (re)engaged (after TMOUT, an override, a preemption...)
   kSaturated,       ///< throttle or brake saturated against the speed error for saturation_s
   kSpeedError,      ///< |SPEED_REF - SPEED_MEAS| exceeded loose_error_mps
-  kSettling,        ///< a cause above ended less than tight_hold_s ago
 };
 
 constexpr const char* to_string(TrackingMode m) noexcept {
@@ -129,10 +128,8 @@ constexpr const char* to_string(LooseReason r) noexcept {
     case LooseReason::kNone: return "none";
     case LooseReason::kPedalsInactive: return "pedals inactive";
     case LooseReason::kEngaging: return "engaging";
-    case LooseReason::kLaunching: return "launching";
     case LooseReason::kSaturated: return "actuator saturated";
     case LooseReason::kSpeedError: return "speed error beyond threshold";
-    case LooseReason::kSettling: return "settling";
   }
   return "unknown";
 }

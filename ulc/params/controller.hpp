@@ -47,7 +47,7 @@ struct ConfigDefaults {
 };
 
 struct SpeedReferenceParams {
-  double jerk_mps3 = 2.0;  ///< |d ACCEL_REF / dt| limit
+  double jerk_mps3 = 3.0;  ///< |d ACCEL_REF / dt| limit
 };
 
 struct TrackingParams {
@@ -57,14 +57,15 @@ struct TrackingParams {
 };
 
 struct SpeedControlParams {
-  double kp_per_s = 1.0;            ///< accel feedback per m/s of speed error
-  double ki_per_s2 = 0.3;           ///< integral gain
+  double kp_per_s = 2.0;            ///< accel feedback per m/s of speed error
+  double feedforward_lead_s = 0.25; ///< a_ff = a_ref + lead * d(a_ref)/dt (powertrain lag)
+  double ki_per_s2 = 0.6;           ///< integral gain
   double integral_limit_mps2 = 1.0; ///< |integrator| bound
   double air_density_kgpm3 = 1.225; ///< rho in the drag 0.5 * rho * CdA * v^2
   double coast_band_n = 200.0;      ///< pedal switches when the wanted force crosses +-band
   double roll_speed_mps = 0.1;      ///< rolling resistance fades in over |v| < this
   double accel_filter_s = 0.1;      ///< time constant of the filtered derivative ACCEL_MEAS
-  double grade_filter_s = 2.0;      ///< time constant of the grade estimate
+  double grade_filter_s = 1.0;      ///< time constant of the grade estimate
   double grade_min_speed_mps = 1.0; ///< grade estimate frozen below this |speed|
   double max_grade = 0.3;           ///< |sin(grade)| bound of the estimate
   bool wheel_speed_signed = true;   ///< false: wheel speeds taken as |w|, sign from the gear
@@ -84,14 +85,14 @@ struct ShiftParams {
 
 struct SteeringParams {
   double yaw_min_speed_mps = 1.0;         ///< yaw rate -> curvature uses max(|v|, this)
-  double yaw_feedback_ki_per_s = 0.0;     ///< integral yaw-rate feedback (0 = off)
+  double yaw_feedback_ki_per_s = 2.0;     ///< integral yaw-rate feedback (0 = off)
   double yaw_feedback_limit_1pm = 0.01;   ///< |feedback curvature| bound
   double yaw_feedback_min_speed_mps = 3.0; ///< feedback held below this |speed|
-  double lead_time_s = 0.0;               ///< curvature lead against the steering lag
+  double yaw_feedback_model_lag_s = 0.18;  ///< steering + yaw lag the feedback expects
+  double lead_time_s = 0.1;               ///< curvature lead against the steering lag
 };
 
 struct SupervisorParams {
-  int release_cycles = 5;     ///< EN=0 frames sent after an axis stops (not when preempted)
   double clear_grace_s = 0.2; ///< module OVERRIDE bits ignored this long after a CLEAR
 };
 

@@ -99,6 +99,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
 
   Section sc = c.section("speed_control");
   p.speed_control.kp_per_s = sc.number("kp_per_s", 0.0, 20.0, "1/s");
+  p.speed_control.feedforward_lead_s = sc.number("feedforward_lead_s", 0.0, 2.0, "s");
   p.speed_control.ki_per_s2 = sc.number("ki_per_s2", 0.0, 20.0, "1/s^2");
   p.speed_control.integral_limit_mps2 = sc.number("integral_limit_mps2", 0.0, 5.0, "m/s^2");
   p.speed_control.air_density_kgpm3 = sc.number("air_density_kgpm3", 0.5, 1.5, "kg/m^3");
@@ -129,11 +130,11 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.steering.yaw_feedback_limit_1pm = st.number("yaw_feedback_limit_1pm", 0.0, 0.2, "1/m");
   p.steering.yaw_feedback_min_speed_mps =
       st.number("yaw_feedback_min_speed_mps", 0.1, 45.0, "m/s");
+  p.steering.yaw_feedback_model_lag_s = st.number("yaw_feedback_model_lag_s", 0.0, 2.0, "s");
   p.steering.lead_time_s = st.number("lead_time_s", 0.0, 1.0, "s");
   st.reject_unknown();
 
   Section sv = c.section("supervisor");
-  p.supervisor.release_cycles = static_cast<int>(sv.integer("release_cycles", 0, 100));
   p.supervisor.clear_grace_s = sv.number("clear_grace_s", 0.0, 2.0, "s");
   sv.reject_unknown();
 

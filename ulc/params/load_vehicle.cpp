@@ -19,6 +19,8 @@ VehicleParams load_vehicle(const YAML::Node& root, const std::string& file) {
   p.rolling_resistance = s.number("rolling_resistance", 0.0, 0.1, "");
   p.max_drive_torque_nm = s.number("max_drive_torque_nm", 1.0, 50000.0, "N-m");
   p.max_drive_power_w = s.number("max_drive_power_w", 1.0, 2.0e6, "W");
+  p.creep_torque_nm = s.number("creep_torque_nm", 0.0, 5000.0, "N-m");
+  p.creep_fade_speed_mps = s.number("creep_fade_speed_mps", 0.1, 20.0, "m/s");
   p.max_brake_torque_nm = s.number("max_brake_torque_nm", 1.0, 12282.0, "N-m");
   s.reject_unknown();
   return p;

@@ -19,6 +19,8 @@ struct VehicleParams {
   double rolling_resistance = 0.012;          ///< rolling resistance coefficient, dimensionless
   double max_drive_torque_nm = 5000.0;        ///< axle torque at full throttle, low speed
   double max_drive_power_w = 214000.0;        ///< wheel power at full throttle
+  double creep_torque_nm = 350.0;             ///< idle creep axle torque at standstill (D, R)
+  double creep_fade_speed_mps = 2.5;          ///< creep fades linearly to 0 at this speed
   double max_brake_torque_nm = 12000.0;       ///< total brake torque at full brake
 };
 

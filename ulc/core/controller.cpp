@@ -1,0 +1,463 @@
+#include "ulc/core/controller.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "ulc/core/bicycle_model.hpp"
+#include "ulc/core/command_intake.hpp"
+#include "ulc/core/limits.hpp"
+#include "ulc/params/yaml_fields.hpp"
+
+namespace ulc::core {
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Construction-time validation: everything step() divides by or relies on.
+
+void require(bool ok, const std::string& field, double value, const std::string& rule) {
+  if (ok) return;
+  std::ostringstream s;
+  s << field << " = " << value << " " << rule;
+  throw params::ParamError(s.str());
+}
+
+void require_positive(const std::string& field, double value) {
+  require(std::isfinite(value) && value > 0.0, field, value, "must be a finite number > 0");
+}
+
+void require_non_negative(const std::string& field, double value) {
+  require(std::isfinite(value) && value >= 0.0, field, value, "must be a finite number >= 0");
+}
+
+void validate(const params::VehicleParams& v, const params::ControllerParams& p) {
+  require_positive("vehicle.wheelbase_m", v.wheelbase_m);
+  require_positive("vehicle.track_width_m", v.track_width_m);
+  require_positive("vehicle.steering_ratio", v.steering_ratio);
+  require_non_negative("vehicle.understeer_gradient_rad_per_mps2", v.understeer_gradient_rad_per_mps2);
+  require_positive("vehicle.max_steering_wheel_angle_deg", v.max_steering_wheel_angle_deg);
+  require_positive("vehicle.max_steering_wheel_rate_degps", v.max_steering_wheel_rate_degps);
+  require_positive("vehicle.wheel_radius_m", v.wheel_radius_m);
+  require_positive("vehicle.mass_kg", v.mass_kg);
+  require_non_negative("vehicle.drag_area_m2", v.drag_area_m2);
+  require_non_negative("vehicle.rolling_resistance", v.rolling_resistance);
+  require_positive("vehicle.max_drive_torque_nm", v.max_drive_torque_nm);
+  require_positive("vehicle.max_drive_power_w", v.max_drive_power_w);
+  require_positive("vehicle.max_brake_torque_nm", v.max_brake_torque_nm);
+
+  require_positive("controller.timing.period_s", p.timing.period_s);
+  require(std::isfinite(p.timing.max_dt_s) && p.timing.max_dt_s >= p.timing.period_s,
+          "controller.timing.max_dt_s", p.timing.max_dt_s, "must be >= timing.period_s");
+  const params::TimeoutParams& t = p.timeouts;
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"command_s", t.command_s}, {"config_s", t.config_s},
+        {"foreign_command_s", t.foreign_command_s}, {"steering_report_s", t.steering_report_s},
+        {"wheel_speed_s", t.wheel_speed_s}, {"brake_info_s", t.brake_info_s},
+        {"throttle_info_s", t.throttle_info_s}, {"brake_report_s", t.brake_report_s},
+        {"throttle_report_s", t.throttle_report_s}, {"gear_report_s", t.gear_report_s},
+        {"module_timeout_grace_s", t.module_timeout_grace_s}}) {
+    require_positive(std::string("controller.timeouts.") + name, value);
+  }
+
+  const params::LinAccelTable& tab = p.defaults.lin_accel;
+  require(tab.size >= 1 && tab.size <= params::LinAccelTable::kMaxPoints,
+          "controller.defaults.lin_accel_table size", static_cast<double>(tab.size),
+          "must be 1 to 16 points");
+  for (std::size_t i = 0; i < tab.size; ++i) {
+    const std::string at = "controller.defaults.lin_accel_table[" + std::to_string(i) + "]";
+    require(std::isfinite(tab.speed_mps[i]) && (i == 0 || tab.speed_mps[i] > tab.speed_mps[i - 1]),
+            at + " speed", tab.speed_mps[i], "must increase along the table");
+    require(tab.accel_mps2[i] >= spec_range::kLinAccelMin_mps2 &&
+                tab.accel_mps2[i] <= spec_range::kLinAccelMax_mps2,
+            at + " accel", tab.accel_mps2[i], "is outside [0.3, 3] m/s^2");
+  }
+  require(config_field(p.defaults.lin_decel_mps2, 0.3, 6.0, 0.0).value == p.defaults.lin_decel_mps2,
+          "controller.defaults.lin_decel_mps2", p.defaults.lin_decel_mps2, "is outside [0.3, 6] m/s^2");
+  require(config_field(p.defaults.lat_accel_mps2, 1.0, 12.75, 0.0).value == p.defaults.lat_accel_mps2,
+          "controller.defaults.lat_accel_mps2", p.defaults.lat_accel_mps2,
+          "is outside [1, 12.75] m/s^2");
+  require(config_field(p.defaults.ang_accel_radps2, 0.5, 5.1, 0.0).value == p.defaults.ang_accel_radps2,
+          "controller.defaults.ang_accel_radps2", p.defaults.ang_accel_radps2,
+          "is outside [0.5, 5.1] rad/s^2");
+
+  require_positive("controller.speed_reference.jerk_mps3", p.speed_reference.jerk_mps3);
+  require_positive("controller.tracking.loose_error_mps", p.tracking.loose_error_mps);
+  require_non_negative("controller.tracking.tight_hold_s", p.tracking.tight_hold_s);
+  require_non_negative("controller.tracking.saturation_s", p.tracking.saturation_s);
+
+  const params::SpeedControlParams& sc = p.speed_control;
+  require_non_negative("controller.speed_control.kp_per_s", sc.kp_per_s);
+  require_non_negative("controller.speed_control.ki_per_s2", sc.ki_per_s2);
+  require_non_negative("controller.speed_control.integral_limit_mps2", sc.integral_limit_mps2);
+  require_positive("controller.speed_control.air_density_kgpm3", sc.air_density_kgpm3);
+  require_non_negative("controller.speed_control.coast_band_n", sc.coast_band_n);
+  require_positive("controller.speed_control.roll_speed_mps", sc.roll_speed_mps);
+  require_non_negative("controller.speed_control.accel_filter_s", sc.accel_filter_s);
+  require_positive("controller.speed_control.grade_filter_s", sc.grade_filter_s);
+  require_positive("controller.speed_control.grade_min_speed_mps", sc.grade_min_speed_mps);
+  require_non_negative("controller.speed_control.max_grade", sc.max_grade);
+
+  const params::StandstillParams& ss = p.standstill;
+  require_positive("controller.standstill.stop_speed_mps", ss.stop_speed_mps);
+  require_positive("controller.standstill.hold_apply_rate_nmps", ss.hold_apply_rate_nmps);
+  require_non_negative("controller.standstill.launch_release_s", ss.launch_release_s);
+  // The hold must keep the car on a 10 % grade, with a 20 % margin.
+  const double grade_hold_nm =
+      v.mass_kg * kGravity_mps2 * std::sin(std::atan(0.10)) * v.wheel_radius_m;
+  std::ostringstream rule;
+  rule << "is below " << 1.2 * grade_hold_nm << " N-m, 1.2 x the " << grade_hold_nm
+       << " N-m that holds " << v.mass_kg << " kg on a 10 % grade";
+  require(ss.hold_brake_torque_nm >= 1.2 * grade_hold_nm, "controller.standstill.hold_brake_torque_nm",
+          ss.hold_brake_torque_nm, rule.str());
+  require(ss.hold_brake_torque_nm <= v.max_brake_torque_nm,
+          "controller.standstill.hold_brake_torque_nm", ss.hold_brake_torque_nm,
+          "is above vehicle.max_brake_torque_nm");
+
+  require_non_negative("controller.shift.brake_settle_s", p.shift.brake_settle_s);
+  require_positive("controller.shift.shift_timeout_s", p.shift.shift_timeout_s);
+
+  const params::SteeringParams& st = p.steering;
+  require_positive("controller.steering.yaw_min_speed_mps", st.yaw_min_speed_mps);
+  require_non_negative("controller.steering.yaw_feedback_ki_per_s", st.yaw_feedback_ki_per_s);
+  require_non_negative("controller.steering.yaw_feedback_limit_1pm", st.yaw_feedback_limit_1pm);
+  require_positive("controller.steering.yaw_feedback_min_speed_mps", st.yaw_feedback_min_speed_mps);
+  require_non_negative("controller.steering.yaw_feedback_model_lag_s", st.yaw_feedback_model_lag_s);
+  require_non_negative("controller.steering.lead_time_s", st.lead_time_s);
+
+  require_non_negative("controller.supervisor.clear_grace_s", p.supervisor.clear_grace_s);
+}
+
+const params::VehicleParams& validated(const params::VehicleParams& v,
+                                       const params::ControllerParams& p) {
+  validate(v, p);
+  return v;
+}
+
+bool is_stale(AxisReason r) noexcept {
+  return r >= AxisReason::kStaleSteeringReport && r <= AxisReason::kStaleGearReport;
+}
+
+bool is_module_fault(AxisReason r) noexcept {
+  return r >= AxisReason::kSteeringFault && r <= AxisReason::kThrottleModuleTimeout;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+Controller::CommandChannel::Decision Controller::CommandChannel::decide(bool active, bool foreign,
+                                                                        bool clear) noexcept {
+  if (foreign) return {false, false};
+  if (active) {
+    started_ = true;
+    return {true, true};
+  }
+  return {started_ || clear, false};
+}
+
+Controller::Controller(const params::VehicleParams& vehicle, const params::ControllerParams& params)
+    : vehicle_(validated(vehicle, params)),
+      params_(params),
+      supervisor_(params_),
+      estimator_(vehicle_, params_.speed_control),
+      grade_(vehicle_, params_.speed_control),
+      gear_(params_.shift),
+      tracking_(params_.tracking),
+      speed_(vehicle_, params_),
+      steering_(vehicle_, params_.steering) {}
+
+void Controller::reset() noexcept {
+  supervisor_.reset();
+  estimator_.reset();
+  grade_.reset();
+  gear_.reset();
+  tracking_.reset();
+  reference_.reset(0.0, 0.0);
+  speed_.reset();
+  steering_.engage(0.0, 0.0);
+  steering_channel_ = CommandChannel{};
+  brake_channel_ = CommandChannel{};
+  throttle_channel_ = CommandChannel{};
+  s_ = State{};
+}
+
+Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
+  Outputs out;
+  Diagnostics& d = out.diag;
+  LimitFlags& lim = d.limits;
+  Counters& c = s_.counters;
+  ++c.steps;
+
+  // --- Time.
+  double dt = params_.timing.period_s;
+  if (!s_.have_time) {
+    d.time_step = TimeStep::kFirst;
+  } else if (now_ns == s_.last_ns) {
+    d.time_step = TimeStep::kRepeated;
+    dt = 0.0;
+  } else if (now_ns < s_.last_ns) {
+    d.time_step = TimeStep::kBackwards;
+    dt = 0.0;
+  } else {
+    dt = static_cast<double>(now_ns - s_.last_ns) * 1e-9;
+    d.time_step = TimeStep::kNominal;
+    if (dt > params_.timing.max_dt_s) {
+      d.time_step = TimeStep::kGap;
+      dt = params_.timing.period_s;
+    }
+  }
+  s_.have_time = true;
+  s_.last_ns = now_ns;
+  d.dt_s = dt;
+  const bool reanchor = d.time_step == TimeStep::kGap;
+  if (d.time_step != TimeStep::kNominal && d.time_step != TimeStep::kFirst) ++c.time_anomalies;
+
+  // --- Supervisor.
+  const SupervisorResult sup = supervisor_.update(in, now_ns, dt);
+  const dbw::UlcCmd& cmd = in.command.msg;
+  if (sup.invalid_input) ++c.invalid_inputs;
+  const dbw::Gear gear = sup.gear_report_fresh ? in.gear.msg.state : dbw::Gear::kNone;
+
+  // --- Measurements.
+  const SpeedMeasurement meas = estimator_.update(in.wheel_speed.msg, sup.wheel_speed_fresh,
+                                                  in.steering.msg, sup.steering_report_fresh,
+                                                  gear, dt);
+  const double v = meas.speed_mps;
+  if (sup.brake_info_fresh && in.brake_info.msg.brktrqa_valid) {
+    s_.last_brake_actual_nm = in.brake_info.msg.brktrqa_nm;
+  }
+  const bool steer_engaged = sup.steering.active && (!s_.steering_active || reanchor);
+  const bool pedals_engaged = sup.pedals.active && (!s_.pedals_active || reanchor);
+
+  // --- Intake.
+  const Limited lin_vel = sup.command_fresh && sup.command_valid ? saturate_lin_vel(cmd.lin_vel_mps)
+                                                                  : Limited{0.0, false};
+  lim.set(Limit::kLinVelSaturated, lin_vel.acted);
+  const EffectiveConfig cfg = intake_config(in.config.msg, sup.config_fresh, params_.defaults,
+                                            reference_.speed_mps(), lim);
+
+  // --- Gear and grade.
+  const GearOutput gm = gear_.update({sup.shift.active, sup.command_fresh && cmd.park,
+                                      lin_vel.value, gear, s_.held},
+                                     dt);
+  lim.set(Limit::kTargetGatedByGear, gm.gated);
+  if (gm.started) ++c.shifts_requested;
+  if (gm.completed) ++c.shifts_completed;
+  if (gm.timed_out) ++c.shifts_timed_out;
+  const double grade_before = grade_.grade_accel_mps2();
+  const GradeEstimator::Result grade = grade_.update(
+      v, meas.accel_mps2, in.throttle_info.msg.axltrq_nm, s_.last_brake_actual_nm, gm.direction,
+      meas.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh, dt);
+  lim.set(Limit::kGradeClamp, grade.clamped);
+
+  // --- Tracking mode and speed reference.
+  const TrackingMode mode = tracking_.update(
+      {sup.pedals.active, pedals_engaged, s_.saturated_against_error, reference_.speed_mps() - v},
+      dt);
+  if (mode == TrackingMode::kLoose && s_.mode == TrackingMode::kTight) ++c.loose_entries;
+  s_.mode = mode;
+  if (!sup.pedals.active || pedals_engaged) {
+    reference_.reset(v, 0.0);
+  } else if (mode == TrackingMode::kLoose) {
+    reference_.reset(v, reference_.accel_mps2());
+  }
+  if (sup.pedals.active) {
+    const SpeedRefActed ra = reference_.update(
+        gm.target_mps, {cfg.lin_accel_mps2, cfg.lin_decel_mps2, params_.speed_reference.jerk_mps3},
+        dt);
+    lim.set(Limit::kSpeedRefAccel, ra.accel);
+    lim.set(Limit::kSpeedRefDecel, ra.decel);
+    lim.set(Limit::kSpeedRefJerk, ra.jerk);
+  }
+
+  // --- Speed control.
+  SpeedControlInput sci;
+  sci.active = sup.pedals.active;
+  sci.engaged = pedals_engaged;
+  sci.target_mps = gm.target_mps;
+  sci.speed_ref_mps = reference_.speed_mps();
+  sci.accel_ref_mps2 = reference_.accel_mps2();
+  sci.speed_mps = v;
+  sci.grade_accel_mps2 = grade.grade_accel_mps2;
+  sci.grade_change_mps2 = grade.grade_accel_mps2 - grade_before;
+  sci.direction = gm.direction;
+  sci.drive_allowed = gm.drive_allowed;
+  sci.brake_actual_nm = s_.last_brake_actual_nm;
+  const SpeedControlOutput sc = speed_.update(sci, dt);
+  lim.set(Limit::kThrottleSaturated, sc.throttle_saturated);
+  lim.set(Limit::kBrakeSaturated, sc.brake_saturated);
+  lim.set(Limit::kAntiWindup, sc.anti_windup);
+  s_.saturated_against_error = sc.saturated_against_error;
+  s_.held = sc.state == LonState::kHolding && sc.hold_s >= params_.shift.brake_settle_s;
+
+  // --- Steering.
+  SteeringOutput so;
+  if (sup.steering.active) {
+    if (steer_engaged) steering_.engage(in.steering.msg.angle_deg, v);
+    SteeringInput si;
+    si.yaw_cmd = cmd.yaw_cmd;
+    si.curvature_mode = cmd.curv;
+    si.speed_mps = v;
+    si.direction = gm.direction;
+    si.yaw_rate_meas_radps = meas.yaw_rate_radps;
+    si.yaw_rate_valid = meas.from_wheels;
+    si.lat_accel_mps2 = cfg.lat_accel_mps2;
+    si.ang_accel_radps2 = cfg.ang_accel_radps2;
+    so = steering_.update(si, dt);
+    lim.set(Limit::kCurvatureLatAccel, so.lat_limited);
+    lim.set(Limit::kCurvatureAngAccel, so.ang_limited);
+    lim.set(Limit::kSteeringAngleCap, so.angle_capped);
+    lim.set(Limit::kSteeringRateCap, so.rate_capped);
+    lim.set(Limit::kYawFeedbackClamp, so.feedback_clamped);
+  } else {
+    const SteeringBounds b =
+        steering_.bounds(v, gm.direction, cfg.lat_accel_mps2, cfg.ang_accel_radps2);
+    so.curvature_max_1pm = b.curvature_max_1pm;
+    so.max_ang_deg = b.max_ang_deg;
+    so.max_rate_degps = b.max_rate_degps;
+  }
+
+  // --- Frames.
+  const bool clear = sup.clear_forward;
+  const CommandChannel::Decision sd = steering_channel_.decide(
+      sup.steering.active, sup.steering_preempted || sup.foreign_steering_present, clear);
+  const CommandChannel::Decision bd = brake_channel_.decide(
+      sup.pedals.active, sup.pedals_preempted || sup.foreign_brake_present, clear);
+  const CommandChannel::Decision td = throttle_channel_.decide(
+      sup.pedals.active, sup.pedals_preempted || sup.foreign_throttle_present, clear);
+
+  if (sd.send) {
+    dbw::SteeringCmd& m = out.steering;
+    m.cmd_type = dbw::SteerCmdType::kAngle;
+    m.en = sd.enable;
+    m.scmd = sd.enable ? so.swa_deg : 0.0;
+    m.svel_degps = so.max_rate_degps;
+    m.clear = clear;
+    m.count = steering_channel_.next_count();
+    out.send_steering = true;
+    ++c.steering_frames;
+  }
+  if (bd.send) {
+    dbw::BrakeCmd& m = out.brake;
+    m.cmd_type = dbw::BrakeCmdType::kTorque;
+    m.en = bd.enable;
+    m.pcmd = bd.enable ? sc.brake_torque_nm : 0.0;
+    m.clear = clear;
+    m.count = brake_channel_.next_count();
+    out.send_brake = true;
+    ++c.brake_frames;
+  }
+  if (td.send) {
+    dbw::ThrottleCmd& m = out.throttle;
+    m.cmd_type = dbw::ThrottleCmdType::kPercent;
+    m.en = td.enable;
+    m.pcmd = td.enable ? sc.throttle_fraction : 0.0;
+    m.clear = clear;
+    m.count = throttle_channel_.next_count();
+    out.send_throttle = true;
+    ++c.throttle_frames;
+  }
+  if (gm.send || clear) {
+    out.gear.gcmd = gm.send ? gm.command : dbw::Gear::kNone;
+    out.gear.clear = clear;
+    out.send_gear = true;
+    ++c.gear_frames;
+  }
+
+  // --- Report 0x078.
+  const bool pre_st = sup.steering.reason == AxisReason::kPreempted;
+  const bool pre_pd = sup.pedals.reason == AxisReason::kPreempted;
+  dbw::UlcReport& r = out.report;
+  r.speed_ref_mps = reference_.speed_mps();
+  r.tmout = !sup.command_fresh;
+  r.pedals = sup.pedals.active;
+  r.mode = mode == TrackingMode::kTight;
+  r.speed_meas_mps = v;
+  r.override = sup.override_latched;
+  r.steer = sup.steering.active;
+  r.curv = cmd.curv;
+  r.accel_ref_mps2 = reference_.accel_mps2();
+  r.accel_meas_mps2 = meas.accel_mps2;
+  r.max_ang_deg = so.max_ang_deg;
+  r.max_rate_degps = so.max_rate_degps;
+  r.pre_st = pre_st;
+  r.pre_pd = pre_pd;
+
+  // --- Counters (transitions).
+  if (s_.command_fresh && !sup.command_fresh) ++c.command_timeouts;
+  if (s_.config_fresh && !sup.config_fresh) ++c.config_timeouts;
+  if (sup.override_latched_now) ++c.overrides_latched;
+  if (sup.override_cleared_now) ++c.overrides_cleared;
+  if (clear) ++c.clears_forwarded;
+  if (pre_st && !s_.pre_st) ++c.steering_preemptions;
+  if (pre_pd && !s_.pre_pd) ++c.pedal_preemptions;
+  for (const auto& [now, before] : {std::pair<AxisReason, AxisReason>{sup.steering.reason, s_.steering_reason},
+                                    {sup.pedals.reason, s_.pedals_reason},
+                                    {sup.shift.reason, s_.shift_reason}}) {
+    if (now != before && is_stale(now)) ++c.stale_reports;
+    if (now != before && is_module_fault(now)) ++c.module_faults;
+  }
+  for (std::size_t i = 0; i < kLimitCount; ++i) {
+    if (lim.acted[i]) ++c.limits[i];
+  }
+  s_.command_fresh = sup.command_fresh;
+  s_.config_fresh = sup.config_fresh;
+  s_.pre_st = pre_st;
+  s_.pre_pd = pre_pd;
+  s_.steering_active = sup.steering.active;
+  s_.pedals_active = sup.pedals.active;
+  s_.steering_reason = sup.steering.reason;
+  s_.pedals_reason = sup.pedals.reason;
+  s_.shift_reason = sup.shift.reason;
+
+  // --- Diagnostics.
+  d.steering = sup.steering;
+  d.pedals = sup.pedals;
+  d.shift = sup.shift;
+  d.command_timed_out = !sup.command_fresh;
+  d.config_timed_out = !sup.config_fresh;
+  d.override_latched = sup.override_latched;
+  d.clear_forwarded = clear;
+  d.steering_preempted = sup.steering_preempted;
+  d.pedals_preempted = sup.pedals_preempted;
+  d.lin_accel_mps2 = cfg.lin_accel_mps2;
+  d.lin_decel_mps2 = cfg.lin_decel_mps2;
+  d.lat_accel_mps2 = cfg.lat_accel_mps2;
+  d.ang_accel_radps2 = cfg.ang_accel_radps2;
+  d.mode = mode;
+  d.loose_reason = tracking_.reason();
+  d.lon_state = sc.state;
+  d.braking = sc.braking;
+  d.coasting = sc.coasting;
+  d.lin_vel_mps = lin_vel.value;
+  d.speed_target_mps = gm.target_mps;
+  d.speed_ref_mps = reference_.speed_mps();
+  d.accel_ref_mps2 = reference_.accel_mps2();
+  d.speed_meas_mps = v;
+  d.accel_meas_mps2 = meas.accel_mps2;
+  d.speed_error_mps = sc.speed_error_mps;
+  d.accel_feedback_mps2 = sc.feedback_mps2;
+  d.integrator_mps2 = sc.integrator_mps2;
+  d.grade_accel_mps2 = grade.grade_accel_mps2;
+  d.wheel_force_n = sc.wheel_force_n;
+  d.drive_torque_nm = sc.drive_torque_nm;
+  d.drive_torque_max_nm = sc.drive_torque_max_nm;
+  d.throttle_fraction = sc.throttle_fraction;
+  d.brake_torque_nm = sc.brake_torque_nm;
+  d.yaw_rate_meas_radps = meas.yaw_rate_radps;
+  d.curvature_requested_1pm = so.curvature_requested_1pm;
+  d.curvature_max_1pm = so.curvature_max_1pm;
+  d.curvature_limited_1pm = so.curvature_limited_1pm;
+  d.curvature_ramped_1pm = so.curvature_ramped_1pm;
+  d.curvature_feedback_1pm = so.curvature_feedback_1pm;
+  d.curvature_cmd_1pm = so.curvature_cmd_1pm;
+  d.steering_wheel_angle_deg = so.swa_deg;
+  d.max_ang_deg = so.max_ang_deg;
+  d.max_rate_degps = so.max_rate_degps;
+  d.gear = gear;
+  d.gear_target = gm.pending;
+  d.counters = c;
+  return out;
+}
+
+}  // namespace ulc::core

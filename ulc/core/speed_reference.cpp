@@ -1,0 +1,56 @@
+#include "ulc/core/speed_reference.hpp"
+
+#include <cmath>
+
+#include "ulc/core/limits.hpp"
+
+namespace ulc::core {
+namespace {
+
+// Whether an acceleration `a` at speed `v` makes |v| grow (then LIN_ACCEL bounds it).
+bool grows(double v, double a) noexcept { return (a > 0.0 && v >= 0.0) || (a < 0.0 && v <= 0.0); }
+
+// Records which of the two magnitude limits acted.
+void mark(SpeedRefActed& acted, bool growing) noexcept {
+  (growing ? acted.accel : acted.decel) = true;
+}
+
+}  // namespace
+
+SpeedRefActed SpeedReference::update(double target_mps, const SpeedRefLimits& lim,
+                                     double dt) noexcept {
+  SpeedRefActed acted;
+  if (!(dt > 0.0)) return acted;
+  const double e = target_mps - speed_mps_;
+  if (e == 0.0 && accel_mps2_ == 0.0) return acted;
+
+  // The acceleration that still lets the ramp end at the target without overshoot.
+  const bool des_grows = grows(speed_mps_, e);
+  const double a_lim_des = des_grows ? lim.accel_mps2 : lim.decel_mps2;
+  const double a_stop = std::sqrt(2.0 * lim.jerk_mps3 * std::fabs(e));
+  double a_des = sign_of(e) * a_stop;
+  if (a_stop > a_lim_des) {
+    a_des = sign_of(e) * a_lim_des;
+    mark(acted, des_grows);
+  }
+
+  // Jerk limit, then the magnitude limit for where a_ref ends up.
+  const Limited stepped = step_toward(accel_mps2_, a_des, lim.jerk_mps3 * dt);
+  acted.jerk = stepped.acted;
+  const bool new_grows = grows(speed_mps_, stepped.value);
+  const Limited a_new = clamp_abs(stepped.value, new_grows ? lim.accel_mps2 : lim.decel_mps2);
+  if (a_new.acted) mark(acted, new_grows);
+
+  const double v_new = speed_mps_ + 0.5 * (accel_mps2_ + a_new.value) * dt;
+  const double e_new = target_mps - v_new;
+  if (e != 0.0 && (e_new == 0.0 || (e_new > 0.0) != (e > 0.0))) {
+    speed_mps_ = target_mps;  // reached (or passed) the target: settle on it
+    accel_mps2_ = 0.0;
+  } else {
+    speed_mps_ = v_new;
+    accel_mps2_ = a_new.value;
+  }
+  return acted;
+}
+
+}  // namespace ulc::core

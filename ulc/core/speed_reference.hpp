@@ -1,0 +1,53 @@
+#pragma once
+// SPEED_REF and ACCEL_REF: a jerk-limited ramp toward the target speed.
+//
+// With e = v_target - v_ref, J the jerk limit and A the magnitude limit for the direction the
+// reference is heading (LIN_ACCEL while |v_ref| grows, LIN_DECEL while it shrinks; at v_ref = 0
+// the direction of e decides):
+//
+//   a_des  = sign(e) * min(A, sqrt(2 J |e|))            (can still stop the ramp at v_target)
+//   a_ref  = a_ref + clamp(a_des - a_ref, -J dt, J dt)  (jerk limit)
+//   |a_ref| <= A                                         (accel limit has priority over jerk)
+//   v_ref  = v_ref + (a_ref_prev + a_ref) / 2 * dt       (trapezoidal: exact for the ramp)
+//   if v_ref passed v_target: v_ref = v_target, a_ref = 0
+//
+// From rest toward a target far enough away (|e| stays > A^2 / (2 J)):
+//   v_ref(t) = J t^2 / 2            for t <= A / J
+//   v_ref(t) = A t - A^2 / (2 J)    for t >= A / J
+// e.g. A = 1.0 m/s^2, J = 2.0 m/s^3: v_ref(1.0 s) = 1.0 - 0.25 = 0.75 m/s exactly.
+
+namespace ulc::core {
+
+struct SpeedRefLimits {
+  double accel_mps2 = 1.0;  ///< LIN_ACCEL: bound on |a_ref| while |v_ref| grows
+  double decel_mps2 = 1.5;  ///< LIN_DECEL: bound on |a_ref| while |v_ref| shrinks
+  double jerk_mps3 = 2.0;   ///< bound on |d a_ref / dt|
+};
+
+/// Which limits shaped this step.
+struct SpeedRefActed {
+  bool accel = false;  ///< LIN_ACCEL bounded a_des or a_ref
+  bool decel = false;  ///< LIN_DECEL bounded a_des or a_ref
+  bool jerk = false;   ///< the jerk limit bounded the change of a_ref
+};
+
+class SpeedReference {
+ public:
+  /// Puts the reference at speed v with slope a (used at engagement and in loose tracking).
+  void reset(double speed_mps, double accel_mps2) noexcept {
+    speed_mps_ = speed_mps;
+    accel_mps2_ = accel_mps2;
+  }
+
+  /// Moves the reference toward target_mps over dt (dt <= 0 changes nothing).
+  SpeedRefActed update(double target_mps, const SpeedRefLimits& lim, double dt) noexcept;
+
+  double speed_mps() const noexcept { return speed_mps_; }
+  double accel_mps2() const noexcept { return accel_mps2_; }
+
+ private:
+  double speed_mps_ = 0.0;
+  double accel_mps2_ = 0.0;
+};
+
+}  // namespace ulc::core

@@ -1,0 +1,184 @@
+#include "ulc/core/supervisor.hpp"
+
+#include <cmath>
+
+namespace ulc::core {
+namespace {
+
+bool fresh(double age_s, double limit_s) noexcept { return age_s >= 0.0 && age_s <= limit_s; }
+
+std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+
+// Extends a preemption window when the latest foreign frame is enabled and fresh.
+template <class Cmd>
+void track_foreign(const Stamped<Cmd>& f, double limit_s, std::int64_t now_ns, bool& seen,
+                   std::int64_t& until_ns) noexcept {
+  if (f.msg.en && fresh(f.age_s, limit_s)) {
+    const std::int64_t until = now_ns - seconds_to_ns(f.age_s) + seconds_to_ns(limit_s);
+    if (!seen || until > until_ns) until_ns = until;
+    seen = true;
+  }
+}
+
+bool steering_fault(const dbw::SteeringReport& r) noexcept {
+  return r.fltpwr || r.fltwdc || r.flt1 || r.flt2 || r.fltcal;
+}
+template <class PedalReport>
+bool pedal_fault(const PedalReport& r) noexcept {
+  return r.fltwdc || r.flt1 || r.flt2 || r.fltpwr;
+}
+bool gear_fault(const dbw::GearReport& r) noexcept {
+  return r.fltbus || r.reject == dbw::GearReject::kFault;
+}
+
+// The first reason that applies, in the order of the arguments' list.
+struct ReasonChain {
+  AxisReason reason = AxisReason::kActive;
+  void check(bool condition, AxisReason r) noexcept {
+    if (reason == AxisReason::kActive && condition) reason = r;
+  }
+  AxisStatus status() const noexcept { return {reason == AxisReason::kActive, reason}; }
+};
+
+}  // namespace
+
+Supervisor::Supervisor(const params::ControllerParams& p) noexcept
+    : t_(p.timeouts), clear_grace_s_(p.supervisor.clear_grace_s) {}
+
+void Supervisor::reset() noexcept { s_ = State{}; }
+
+SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, double dt) noexcept {
+  SupervisorResult r;
+
+  // --- Command and config freshness.
+  const dbw::UlcCmd& cmd = in.command.msg;
+  r.command_fresh = fresh(in.command.age_s, t_.command_s);
+  r.command_new = r.command_fresh && (!s_.have_command_count || in.command.count != s_.last_command_count);
+  if (r.command_fresh) {
+    s_.have_command_count = true;
+    s_.last_command_count = in.command.count;
+  }
+  r.command_valid = std::isfinite(cmd.lin_vel_mps) && std::isfinite(cmd.yaw_cmd);
+  r.config_fresh = fresh(in.config.age_s, t_.config_s);
+
+  // --- Vehicle reports: fresh and holding finite numbers where the core reads them.
+  const bool steer_rep_recent = fresh(in.steering.age_s, t_.steering_report_s);
+  const bool steer_rep_finite =
+      std::isfinite(in.steering.msg.angle_deg) && std::isfinite(in.steering.msg.speed_kph);
+  r.steering_report_fresh = steer_rep_recent && steer_rep_finite;
+  const bool wheels_recent = fresh(in.wheel_speed.age_s, t_.wheel_speed_s);
+  const bool wheels_finite =
+      std::isfinite(in.wheel_speed.msg.rl_radps) && std::isfinite(in.wheel_speed.msg.rr_radps);
+  r.wheel_speed_fresh = wheels_recent && wheels_finite;
+  const bool brake_info_recent = fresh(in.brake_info.age_s, t_.brake_info_s);
+  const bool brake_info_finite = std::isfinite(in.brake_info.msg.brktrqa_nm);
+  r.brake_info_fresh = brake_info_recent && brake_info_finite;
+  const bool throttle_info_recent = fresh(in.throttle_info.age_s, t_.throttle_info_s);
+  const bool throttle_info_finite = std::isfinite(in.throttle_info.msg.axltrq_nm);
+  r.throttle_info_fresh = throttle_info_recent && throttle_info_finite;
+  const bool brake_rep_fresh = fresh(in.brake.age_s, t_.brake_report_s);
+  const bool throttle_rep_fresh = fresh(in.throttle.age_s, t_.throttle_report_s);
+  r.gear_report_fresh = fresh(in.gear.age_s, t_.gear_report_s);
+  r.invalid_input = (r.command_fresh && !r.command_valid) ||
+                    (steer_rep_recent && !steer_rep_finite) || (wheels_recent && !wheels_finite) ||
+                    (brake_info_recent && !brake_info_finite) ||
+                    (throttle_info_recent && !throttle_info_finite);
+
+  // --- CLEAR, then the override latch (module bits ignored during the grace after a CLEAR).
+  if (r.command_new && r.command_valid && cmd.clear) {
+    r.clear_forward = true;
+    r.override_cleared_now = s_.override_latched;
+    s_.override_latched = false;
+    s_.grace_active = true;
+    s_.grace_until_ns = now_ns + seconds_to_ns(clear_grace_s_);
+  }
+  if (s_.grace_active && now_ns >= s_.grace_until_ns) s_.grace_active = false;
+  const bool module_override = (steer_rep_recent && in.steering.msg.override) ||
+                               (brake_rep_fresh && in.brake.msg.override) ||
+                               (throttle_rep_fresh && in.throttle.msg.override) ||
+                               (r.gear_report_fresh && in.gear.msg.override);
+  if (module_override && !s_.grace_active && !s_.override_latched) {
+    s_.override_latched = true;
+    r.override_latched_now = true;
+  }
+  r.override_latched = s_.override_latched;
+
+  // --- Preemption by other senders.
+  track_foreign(in.foreign.steering, t_.foreign_command_s, now_ns, s_.steering_preempt_seen,
+                s_.steering_preempt_until_ns);
+  track_foreign(in.foreign.brake, t_.foreign_command_s, now_ns, s_.pedals_preempt_seen,
+                s_.pedals_preempt_until_ns);
+  track_foreign(in.foreign.throttle, t_.foreign_command_s, now_ns, s_.pedals_preempt_seen,
+                s_.pedals_preempt_until_ns);
+  r.foreign_steering_present = fresh(in.foreign.steering.age_s, t_.foreign_command_s);
+  r.foreign_brake_present = fresh(in.foreign.brake.age_s, t_.foreign_command_s);
+  r.foreign_throttle_present = fresh(in.foreign.throttle.age_s, t_.foreign_command_s);
+  r.steering_preempted = s_.steering_preempt_seen && now_ns < s_.steering_preempt_until_ns;
+  r.pedals_preempted = s_.pedals_preempt_seen && now_ns < s_.pedals_preempt_until_ns;
+
+  // --- Module TMOUT latches: released by clearing the axis request, or by CLEAR.
+  const bool steer_requested = r.command_fresh && cmd.steer;
+  const bool pedals_requested = r.command_fresh && cmd.pedals;
+  if ((r.command_fresh && !cmd.steer) || r.clear_forward) s_.steering_module_timeout = false;
+  if ((r.command_fresh && !cmd.pedals) || r.clear_forward) {
+    s_.brake_module_timeout = false;
+    s_.throttle_module_timeout = false;
+  }
+  if (steer_rep_recent && in.steering.msg.tmout && s_.steering_active_s >= t_.module_timeout_grace_s) {
+    s_.steering_module_timeout = true;
+  }
+  if (s_.pedals_active_s >= t_.module_timeout_grace_s) {
+    if (brake_rep_fresh && in.brake.msg.tmout) s_.brake_module_timeout = true;
+    if (throttle_rep_fresh && in.throttle.msg.tmout) s_.throttle_module_timeout = true;
+  }
+
+  // --- Steering axis.
+  ReasonChain st;
+  st.check(!r.command_fresh, AxisReason::kCommandTimeout);
+  st.check(!r.command_valid, AxisReason::kInvalidCommand);
+  st.check(!steer_requested, AxisReason::kNotRequested);
+  st.check(s_.override_latched, AxisReason::kOverride);
+  st.check(r.steering_preempted, AxisReason::kPreempted);
+  st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
+  st.check(!steer_rep_finite, AxisReason::kInvalidVehicleReport);
+  st.check(steering_fault(in.steering.msg), AxisReason::kSteeringFault);
+  st.check(s_.steering_module_timeout, AxisReason::kSteeringModuleTimeout);
+  r.steering = st.status();
+
+  // --- Pedals axis.
+  ReasonChain p;
+  p.check(!r.command_fresh, AxisReason::kCommandTimeout);
+  p.check(!r.command_valid, AxisReason::kInvalidCommand);
+  p.check(!pedals_requested, AxisReason::kNotRequested);
+  p.check(s_.override_latched, AxisReason::kOverride);
+  p.check(r.pedals_preempted, AxisReason::kPreempted);
+  p.check(!wheels_recent, AxisReason::kStaleWheelSpeed);
+  p.check(!brake_info_recent, AxisReason::kStaleBrakeInfo);
+  p.check(!throttle_info_recent, AxisReason::kStaleThrottleInfo);
+  p.check(!brake_rep_fresh, AxisReason::kStaleBrakeReport);
+  p.check(!throttle_rep_fresh, AxisReason::kStaleThrottleReport);
+  p.check(!wheels_finite || !brake_info_finite || !throttle_info_finite,
+          AxisReason::kInvalidVehicleReport);
+  p.check(pedal_fault(in.brake.msg), AxisReason::kBrakeFault);
+  p.check(pedal_fault(in.throttle.msg), AxisReason::kThrottleFault);
+  p.check(s_.brake_module_timeout, AxisReason::kBrakeModuleTimeout);
+  p.check(s_.throttle_module_timeout, AxisReason::kThrottleModuleTimeout);
+  r.pedals = p.status();
+
+  // --- Shift axis: needs the pedals to hold the car while the gear changes.
+  ReasonChain g;
+  g.check(!r.command_fresh, AxisReason::kCommandTimeout);
+  g.check(!r.command_valid, AxisReason::kInvalidCommand);
+  g.check(!(r.command_fresh && cmd.shift), AxisReason::kNotRequested);
+  g.check(s_.override_latched, AxisReason::kOverride);
+  g.check(!r.pedals.active, AxisReason::kPedalsInactive);
+  g.check(!r.gear_report_fresh, AxisReason::kStaleGearReport);
+  g.check(gear_fault(in.gear.msg), AxisReason::kGearFault);
+  r.shift = g.status();
+
+  s_.steering_active_s = r.steering.active ? s_.steering_active_s + dt : 0.0;
+  s_.pedals_active_s = r.pedals.active ? s_.pedals_active_s + dt : 0.0;
+  return r;
+}
+
+}  // namespace ulc::core

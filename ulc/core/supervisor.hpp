@@ -1,0 +1,92 @@
+#pragma once
+// The supervisor: which axes may send enabled commands this step, and why not.
+//
+// Freshness: a message is fresh while 0 <= age <= its limit (params::TimeoutParams); a NaN or
+// infinite age is stale. Command older than 100 ms: TMOUT, every axis released. Config older
+// than 1 s: the defaults apply (command_intake).
+//
+// Override: OVERRIDE of a fresh 0x065, 0x061, 0x063 or 0x067 latches the ULC's OVERRIDE and
+// releases every axis. CLEAR in a new (COUNT changed since the last step) and fresh command
+// clears the latch and is forwarded to the modules (CLEAR bit in every frame sent that step);
+// for clear_grace_s after it the modules' OVERRIDE bits are ignored, so their own latches have
+// time to clear before they could re-latch ours.
+//
+// Preemption: a foreign 0x064 (0x060 or 0x062) with EN set and 0 <= age <= foreign_command_s
+// preempts steering (pedals) until foreign_command_s after that frame was received, i.e. until
+// the other sender has been silent or disabled for foreign_command_s. PRE_ST (PRE_PD) is set
+// when the axis would otherwise be active.
+//
+// Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering; FLTWDC, FLT1,
+// FLT2, FLTPWR of 0x061 or 0x063 disable the pedals; FLTBUS or REJECT = FAULT of 0x067 disable
+// shifting. A module's TMOUT bit is expected while the ULC is not sending to it; once the ULC
+// has sent enabled frames for module_timeout_grace_s, TMOUT means its frames are not arriving:
+// the axis is released and stays so until its request bit is cleared or CLEAR arrives.
+//
+// Reasons are checked in the order of core::AxisReason; the first that applies is reported.
+
+#include <cstdint>
+
+#include "ulc/core/io.hpp"
+#include "ulc/params/controller.hpp"
+
+namespace ulc::core {
+
+struct SupervisorResult {
+  bool command_fresh = false;
+  bool command_new = false;     ///< COUNT changed since the last step
+  bool command_valid = false;   ///< LIN_VEL and YAW_CMD finite
+  bool config_fresh = false;
+  bool override_latched = false;
+  bool clear_forward = false;   ///< CLEAR goes out this step
+  bool steering_preempted = false;  ///< a foreign 0x064 is active
+  bool pedals_preempted = false;    ///< a foreign 0x060 or 0x062 is active
+  bool foreign_steering_present = false;  ///< a foreign 0x064 (any EN) is fresh
+  bool foreign_brake_present = false;     ///< a foreign 0x060 (any EN) is fresh
+  bool foreign_throttle_present = false;  ///< a foreign 0x062 (any EN) is fresh
+  bool wheel_speed_fresh = false;   ///< 0x06A fresh and finite
+  bool steering_report_fresh = false;  ///< 0x065 fresh and finite
+  bool brake_info_fresh = false;
+  bool throttle_info_fresh = false;
+  bool gear_report_fresh = false;
+  bool invalid_input = false;   ///< some fresh input held a non-finite number
+  AxisStatus steering;
+  AxisStatus pedals;
+  AxisStatus shift;
+  // Events this step, for the counters.
+  bool override_latched_now = false;
+  bool override_cleared_now = false;
+};
+
+class Supervisor {
+ public:
+  explicit Supervisor(const params::ControllerParams& p) noexcept;
+
+  /// dt: this step's dt (0 on a repeated timestamp). The result's axes are final.
+  SupervisorResult update(const Inputs& in, std::int64_t now_ns, double dt) noexcept;
+
+  void reset() noexcept;
+
+ private:
+  params::TimeoutParams t_;
+  double clear_grace_s_;
+
+  struct State {
+    bool have_command_count = false;
+    std::uint32_t last_command_count = 0;
+    bool override_latched = false;
+    bool grace_active = false;
+    std::int64_t grace_until_ns = 0;
+    bool steering_preempt_seen = false;
+    std::int64_t steering_preempt_until_ns = 0;
+    bool pedals_preempt_seen = false;
+    std::int64_t pedals_preempt_until_ns = 0;
+    double steering_active_s = 0.0;  // time the steering axis has been continuously active
+    double pedals_active_s = 0.0;
+    bool steering_module_timeout = false;  // latched
+    bool brake_module_timeout = false;
+    bool throttle_module_timeout = false;
+  };
+  State s_;
+};
+
+}  // namespace ulc::core
