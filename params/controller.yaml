@@ -57,6 +57,7 @@ controller:
     hold_brake_torque_nm: 1600.0  # 2x the 799 N-m that holds 2242 kg on a 10 % grade
     hold_apply_rate_nmps: 4000.0
     launch_release_s: 0.6
+    rollback_speed_mps: 0.05
 
   shift:
     brake_settle_s: 0.2

@@ -101,6 +101,7 @@ void validate(const params::VehicleParams& v, const params::ControllerParams& p)
   require_positive("controller.standstill.stop_speed_mps", ss.stop_speed_mps);
   require_positive("controller.standstill.hold_apply_rate_nmps", ss.hold_apply_rate_nmps);
   require_non_negative("controller.standstill.launch_release_s", ss.launch_release_s);
+  require_positive("controller.standstill.rollback_speed_mps", ss.rollback_speed_mps);
   // The hold must keep the car on a 10 % grade, with a 20 % margin.
   const double grade_hold_nm =
       v.mass_kg * kGravity_mps2 * std::sin(std::atan(0.10)) * v.wheel_radius_m;
@@ -258,7 +259,7 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   s_.mode = mode;
   if (!sup.pedals.active || pedals_engaged) {
     reference_.reset(v, 0.0);
-  } else if (mode == TrackingMode::kLoose) {
+  } else if (mode == TrackingMode::kLoose && dt > 0.0) {
     reference_.reset(v, reference_.accel_mps2());
   }
   if (sup.pedals.active) {

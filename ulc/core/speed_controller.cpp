@@ -17,6 +17,7 @@ SpeedController::SpeedController(const params::VehicleParams& v,
       max_brake_torque_nm_(v.max_brake_torque_nm),
       creep_torque_nm_(v.creep_torque_nm),
       creep_fade_speed_mps_(v.creep_fade_speed_mps),
+      jerk_mps3_(p.speed_reference.jerk_mps3),
       sc_(p.speed_control),
       ss_(p.standstill) {}
 
@@ -40,6 +41,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     } else if (stopped) {
       s_.state = LonState::kLaunching;
       s_.launch_hold_nm = s_.brake_nm;
+      s_.launch_brake_nm = s_.brake_nm;
     } else {
       s_.state = LonState::kDriving;
     }
@@ -49,6 +51,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   } else if (s_.state == LonState::kHolding && in.target_mps != 0.0) {
     s_.state = LonState::kLaunching;
     s_.launch_hold_nm = s_.brake_nm;
+    s_.launch_brake_nm = s_.brake_nm;
   } else if (s_.state == LonState::kLaunching && stop_wanted) {
     s_.state = LonState::kHolding;
     s_.hold_s = 0.0;
@@ -65,7 +68,8 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   // Feedforward lead from the slope of a_ref (0 on the first step after a state change).
   double lead = 0.0;
   if (s_.have_accel_ref && dt > 0.0) {
-    lead = sc_.feedforward_lead_s * (in.accel_ref_mps2 - s_.accel_ref_mps2) / dt;
+    const double slope = clamp_abs((in.accel_ref_mps2 - s_.accel_ref_mps2) / dt, jerk_mps3_).value;
+    lead = sc_.feedforward_lead_s * slope;
   }
   if (dt > 0.0 || !s_.have_accel_ref) {
     s_.accel_ref_mps2 = in.accel_ref_mps2;
@@ -107,8 +111,8 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   out.braking = s_.braking;
   out.coasting = s_.braking ? x >= 0.0 : x <= 0.0;
 
-  double drive_nm = creep_nm;  // what the powertrain gives, throttle or not
   double brake_nm = 0.0;
+  double drive_nm = creep_nm;  // what the powertrain gives, throttle or not
   if (!s_.braking) {
     const double want = in.drive_allowed ? std::max(0.0, force_d * wheel_radius_m_) : 0.0;
     out.drive_torque_nm = want;
@@ -124,7 +128,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
 
   // Launch: the hold lets go as the drive torque builds.
   if (s_.state == LonState::kLaunching) {
-    const bool rolling_back = in.direction * v < -ss_.stop_speed_mps;
+    const bool rolling_back = in.direction * v < -ss_.rollback_speed_mps;
     if (rolling_back) {
       s_.launch_hold_nm = std::min(ss_.hold_brake_torque_nm,
                                    s_.launch_hold_nm + ss_.hold_apply_rate_nmps * dt);
@@ -134,8 +138,10 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
                                       : ss_.hold_brake_torque_nm / std::max(dt, 1e-3);
       s_.launch_hold_nm = std::max(0.0, s_.launch_hold_nm - release_rate * dt);
     }
-    brake_nm = std::min(max_brake_torque_nm_,
-                        std::max(brake_nm, s_.launch_hold_nm - drive_nm));
+    double hold_brake = std::max(0.0, s_.launch_hold_nm - drive_nm);
+    if (!rolling_back) hold_brake = std::min(hold_brake, s_.launch_brake_nm);
+    s_.launch_brake_nm = hold_brake;
+    brake_nm = std::min(max_brake_torque_nm_, std::max(brake_nm, hold_brake));
   }
 
   out.brake_torque_nm = brake_nm;

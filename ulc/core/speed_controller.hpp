@@ -3,7 +3,9 @@
 //
 // Feedforward plus PI feedback, through an inverse longitudinal model to the wheel force:
 //   e     = v_ref - v
-//   a_ff  = a_ref + t_lead (a_ref - a_ref_prev) / dt       (leads the powertrain's lag)
+//   a_ff  = a_ref + t_lead clamp((a_ref - a_ref_prev) / dt, +-J)   (leads the powertrain's
+//           lag; the slope is bounded by the jerk limit J, so a limit that cuts a_ref at once
+//           does not kick the pedals)
 //   a_cmd = a_ff + kp e + I,              I += ki e dt   (anti-windup below)
 //   F     = m (a_cmd + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
 // F is along +x (forward); along the gear's direction d (D: +1, R: -1) it is F_d = d F.
@@ -32,9 +34,11 @@
 //             once when the pedals engage at standstill)
 //   holding  -> launching when v_target != 0
 //   launching: the hold H decays to 0 over launch_release_s (and rises again at
-//              hold_apply_rate_nmps while the car rolls against d), brake = max(0, H - T_drive)
-//              plus any brake the controller itself asks for: the brake lets go as the drive
-//              torque builds
+//              hold_apply_rate_nmps while the car rolls against d faster than
+//              rollback_speed_mps);
+//              brake = max(0, H - T_drive), T_drive the drive torque asked for (at least the
+//              creep), never more than the step before unless the car rolls back, plus any
+//              brake the controller itself asks for: the brake lets go as the drive builds
 //   launching -> driving  when H = 0
 // The hold torque must keep the car on a 10 % grade: the constructor of core::Controller
 // rejects hold_brake_torque_nm < 1.2 m g sin(atan 0.1) r.
@@ -95,6 +99,7 @@ class SpeedController {
   double max_brake_torque_nm_;
   double creep_torque_nm_;
   double creep_fade_speed_mps_;
+  double jerk_mps3_;
   params::SpeedControlParams sc_;
   params::StandstillParams ss_;
 
@@ -104,6 +109,7 @@ class SpeedController {
     bool braking = false;
     double brake_nm = 0.0;        // brake torque sent last step
     double launch_hold_nm = 0.0;  // H while launching
+    double launch_brake_nm = 0.0; // the hold's share of the brake last step
     double hold_s = 0.0;
     bool have_accel_ref = false;
     double accel_ref_mps2 = 0.0;  // a_ref of the last step, for the lead

@@ -23,14 +23,24 @@ SpeedRefActed SpeedReference::update(double target_mps, const SpeedRefLimits& li
   if (!(dt > 0.0)) return acted;
   const double e = target_mps - speed_mps_;
   if (e == 0.0 && accel_mps2_ == 0.0) return acted;
+  const double jerk_step = lim.jerk_mps3 * dt;
+  if (std::fabs(accel_mps2_) <= jerk_step && std::fabs(e) <= jerk_step * dt) {
+    speed_mps_ = target_mps;  // within one jerk step of the target: settle on it
+    accel_mps2_ = 0.0;
+    return acted;
+  }
 
-  // The acceleration that still lets the ramp end at the target without overshoot.
-  const bool des_grows = grows(speed_mps_, e);
+  // The acceleration that still lets the ramp end at the target without overshoot, in the
+  // frame where the target lies ahead (s = +1).
+  const double s = e != 0.0 ? sign_of(e) : -sign_of(accel_mps2_);
+  const double j = lim.jerk_mps3;
+  const double disc = 0.25 * dt * dt + 2.0 * (s * e - 0.5 * s * accel_mps2_ * dt) / j;
+  const double a_stop = disc > 0.0 ? j * (std::sqrt(disc) - 0.5 * dt) : -j * dt;
+  const bool des_grows = grows(speed_mps_, s);
   const double a_lim_des = des_grows ? lim.accel_mps2 : lim.decel_mps2;
-  const double a_stop = std::sqrt(2.0 * lim.jerk_mps3 * std::fabs(e));
-  double a_des = sign_of(e) * a_stop;
+  double a_des = s * a_stop;
   if (a_stop > a_lim_des) {
-    a_des = sign_of(e) * a_lim_des;
+    a_des = s * a_lim_des;
     mark(acted, des_grows);
   }
 

@@ -5,11 +5,17 @@
 // reference is heading (LIN_ACCEL while |v_ref| grows, LIN_DECEL while it shrinks; at v_ref = 0
 // the direction of e decides):
 //
-//   a_des  = sign(e) * min(A, sqrt(2 J |e|))            (can still stop the ramp at v_target)
+//   a_des  = s * min(A, a_stop),  s = sign(e)            (can still stop the ramp at v_target)
+//   a_stop = J (-dt/2 + sqrt(dt^2/4 + 2 (|e| - s a_ref dt/2) / J))
+//            the largest next a_ref from which a ramp-down at J still ends on v_target:
+//            it solves (a_ref + a) dt / 2 + a^2 / (2 J) = |e| (this step, then the ramp-down);
+//            it is the discrete form of sqrt(2 J |e|), so the ramp arrives with |a_ref| <= J dt
 //   a_ref  = a_ref + clamp(a_des - a_ref, -J dt, J dt)  (jerk limit)
 //   |a_ref| <= A                                         (accel limit has priority over jerk)
 //   v_ref  = v_ref + (a_ref_prev + a_ref) / 2 * dt       (trapezoidal: exact for the ramp)
-//   if v_ref passed v_target: v_ref = v_target, a_ref = 0
+//   settle (v_ref = v_target, a_ref = 0) when v_ref passed v_target, or when |a_ref| <= J dt
+//   and |e| <= J dt^2: within one jerk step of the target (the discrete ramp-down approaches
+//   it geometrically, this ends it)
 //
 // From rest toward a target far enough away (|e| stays > A^2 / (2 J)):
 //   v_ref(t) = J t^2 / 2            for t <= A / J

@@ -7,6 +7,9 @@ namespace {
 
 bool fresh(double age_s, double limit_s) noexcept { return age_s >= 0.0 && age_s <= limit_s; }
 
+// Sums of 20 ms steps are not exact in binary: 10 steps are 0.2 s, not 0.19999999999999998.
+constexpr double kTimeEps_s = 1e-9;
+
 std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 // Extends a preemption window when the latest foreign frame is enabled and fresh.
@@ -124,10 +127,10 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     s_.brake_module_timeout = false;
     s_.throttle_module_timeout = false;
   }
-  if (steer_rep_recent && in.steering.msg.tmout && s_.steering_active_s >= t_.module_timeout_grace_s) {
+  if (steer_rep_recent && in.steering.msg.tmout && s_.steering_active_s + kTimeEps_s >= t_.module_timeout_grace_s) {
     s_.steering_module_timeout = true;
   }
-  if (s_.pedals_active_s >= t_.module_timeout_grace_s) {
+  if (s_.pedals_active_s + kTimeEps_s >= t_.module_timeout_grace_s) {
     if (brake_rep_fresh && in.brake.msg.tmout) s_.brake_module_timeout = true;
     if (throttle_rep_fresh && in.throttle.msg.tmout) s_.throttle_module_timeout = true;
   }

@@ -76,6 +76,7 @@ struct StandstillParams {
   double hold_brake_torque_nm = 1600.0;  ///< brake torque held at standstill
   double hold_apply_rate_nmps = 4000.0;  ///< how fast the brake rises to the hold torque
   double launch_release_s = 0.6;         ///< the hold decays to 0 over this long at a launch
+  double rollback_speed_mps = 0.05;      ///< rolling against the gear faster: the hold returns
 };
 
 struct ShiftParams {

@@ -117,6 +117,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.standstill.hold_brake_torque_nm = ss.number("hold_brake_torque_nm", 0.0, 12282.0, "N-m");
   p.standstill.hold_apply_rate_nmps = ss.number("hold_apply_rate_nmps", 100.0, 100000.0, "N-m/s");
   p.standstill.launch_release_s = ss.number("launch_release_s", 0.0, 5.0, "s");
+  p.standstill.rollback_speed_mps = ss.number("rollback_speed_mps", 0.01, 1.0, "m/s");
   ss.reject_unknown();
 
   Section sh = c.section("shift");

@@ -1,0 +1,500 @@
+// The controller's rules through its public step(): supervisor, frames, report, timing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "tests/core/fixtures.hpp"
+
+namespace ulc::core {
+namespace {
+
+using test::healthy;
+using test::Stepper;
+
+class ControllerTest : public ::testing::Test {
+ protected:
+  Controller ulc{test::pacifica(), test::shipped()};
+  Stepper s{ulc};
+};
+
+// ---------------------------------------------------------------------------------------------
+// Engagement and the command timeout.
+
+TEST_F(ControllerTest, HealthyInputsEngageBothAxes) {
+  Inputs in = healthy(10.0, 10.0);
+  const Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_TRUE(o.diag.pedals.active);
+  EXPECT_TRUE(o.send_steering && o.steering.en);
+  EXPECT_TRUE(o.send_brake && o.brake.en);
+  EXPECT_TRUE(o.send_throttle && o.throttle.en);
+  EXPECT_EQ(o.steering.cmd_type, dbw::SteerCmdType::kAngle);
+  EXPECT_EQ(o.brake.cmd_type, dbw::BrakeCmdType::kTorque);
+  EXPECT_EQ(o.throttle.cmd_type, dbw::ThrottleCmdType::kPercent);
+  EXPECT_TRUE(o.report.steer);
+  EXPECT_TRUE(o.report.pedals);
+  EXPECT_FALSE(o.report.tmout);
+}
+
+TEST_F(ControllerTest, NothingIsSentBeforeTheFirstCommand) {
+  Inputs in = healthy(0.0);
+  in.command.age_s = kNeverReceived;
+  const Outputs o = s.step(in);
+  EXPECT_FALSE(o.send_steering || o.send_brake || o.send_throttle || o.send_gear);
+  EXPECT_TRUE(o.report.tmout);
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kCommandTimeout);
+}
+
+TEST_F(ControllerTest, CommandTimeoutReleasesBothAxesWithinOneCycle) {
+  Inputs in = healthy(10.0, 10.0);
+  s.steps(in, 10);
+  in.command.age_s = 0.101;
+  const Outputs o = s.step(in);
+  EXPECT_TRUE(o.report.tmout);
+  EXPECT_FALSE(o.report.steer);
+  EXPECT_FALSE(o.report.pedals);
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kCommandTimeout);
+  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kCommandTimeout);
+  // The streams go on, disabled: an intended release with a live COUNT.
+  EXPECT_TRUE(o.send_steering && !o.steering.en);
+  EXPECT_TRUE(o.send_brake && !o.brake.en);
+  EXPECT_TRUE(o.send_throttle && !o.throttle.en);
+  EXPECT_EQ(o.diag.counters.command_timeouts, 1u);
+}
+
+TEST_F(ControllerTest, CommandAtExactlyTheTimeoutIsStillFresh) {
+  Inputs in = healthy(10.0, 10.0);
+  in.command.age_s = 0.1;
+  EXPECT_FALSE(s.step(in).report.tmout);
+}
+
+TEST_F(ControllerTest, NotRequestedAxesStayOff) {
+  Inputs in = healthy(5.0, 5.0);
+  in.command.msg.steer = false;
+  const Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kNotRequested);
+  EXPECT_FALSE(o.send_steering);
+  EXPECT_TRUE(o.diag.pedals.active);
+}
+
+TEST_F(ControllerTest, ConfigTimeoutRestoresTheDefaults) {
+  Inputs in = healthy(10.0, 10.0);
+  in.config.msg = {2.5, 5.0, 8.0, 3.0};
+  Outputs o = s.step(in);
+  EXPECT_DOUBLE_EQ(o.diag.lat_accel_mps2, 8.0);
+  in.config.age_s = 1.01;
+  o = s.step(in);
+  EXPECT_TRUE(o.diag.config_timed_out);
+  EXPECT_DOUBLE_EQ(o.diag.lin_decel_mps2, 1.5);
+  EXPECT_DOUBLE_EQ(o.diag.lat_accel_mps2, 4.0);
+  EXPECT_DOUBLE_EQ(o.diag.ang_accel_radps2, 1.0);
+  EXPECT_EQ(o.diag.counters.config_timeouts, 1u);
+}
+
+TEST_F(ControllerTest, LinVelIsSaturatedAndCounted) {
+  Inputs in = healthy(10.0, 60.0);
+  const Outputs o = s.step(in);
+  EXPECT_DOUBLE_EQ(o.diag.lin_vel_mps, 45.0);
+  EXPECT_TRUE(o.diag.limits[Limit::kLinVelSaturated]);
+  EXPECT_EQ(o.diag.counters.limits[static_cast<std::size_t>(Limit::kLinVelSaturated)], 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Stale reports and faults.
+
+TEST_F(ControllerTest, EachStaleReportDisablesTheAxisThatNeedsIt) {
+  auto check = [&](auto member, AxisReason steer, AxisReason pedals, double age) {
+    Controller c(test::pacifica(), test::shipped());
+    Stepper st(c);
+    Inputs in = healthy(5.0, 5.0);
+    (in.*member).age_s = age;
+    const Outputs o = st.step(in);
+    EXPECT_EQ(o.diag.steering.reason, steer) << to_string(o.diag.steering.reason);
+    EXPECT_EQ(o.diag.pedals.reason, pedals) << to_string(o.diag.pedals.reason);
+  };
+  check(&Inputs::steering, AxisReason::kStaleSteeringReport, AxisReason::kActive, 0.11);
+  check(&Inputs::wheel_speed, AxisReason::kActive, AxisReason::kStaleWheelSpeed, 0.051);
+  check(&Inputs::brake_info, AxisReason::kActive, AxisReason::kStaleBrakeInfo, 0.11);
+  check(&Inputs::throttle_info, AxisReason::kActive, AxisReason::kStaleThrottleInfo, 0.051);
+  check(&Inputs::brake, AxisReason::kActive, AxisReason::kStaleBrakeReport, 0.11);
+  check(&Inputs::throttle, AxisReason::kActive, AxisReason::kStaleThrottleReport, 0.11);
+  check(&Inputs::wheel_speed, AxisReason::kActive, AxisReason::kStaleWheelSpeed, std::nan(""));
+}
+
+TEST_F(ControllerTest, SteeringRunsOnTheSteeringReportSpeedWithoutWheelSpeeds) {
+  Inputs in = healthy(20.0, 20.0);
+  in.wheel_speed.age_s = kNeverReceived;
+  in.command.msg.yaw_cmd = 0.1;
+  const Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_NEAR(o.diag.speed_meas_mps, 20.0, 1e-9);
+  EXPECT_NEAR(o.diag.curvature_requested_1pm, 0.1 / 20.0, 1e-12);
+}
+
+TEST_F(ControllerTest, StaleGearReportDisablesShiftingAndDriving) {
+  Inputs in = healthy(0.0, 3.0);
+  in.command.msg.shift = true;
+  in.gear.age_s = 0.2;
+  const Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.shift.reason, AxisReason::kStaleGearReport);
+  EXPECT_EQ(o.diag.speed_target_mps, 0.0);  // gear unknown: stop and hold
+  EXPECT_TRUE(o.diag.limits[Limit::kTargetGatedByGear]);
+}
+
+TEST_F(ControllerTest, ModuleFaultsDisableTheirAxis) {
+  {
+    Inputs in = healthy(5.0, 5.0);
+    in.steering.msg.fltcal = true;
+    const Outputs o = s.step(in);
+    EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringFault);
+    EXPECT_TRUE(o.diag.pedals.active);
+  }
+  for (int which = 0; which < 2; ++which) {
+    Controller c(test::pacifica(), test::shipped());
+    Stepper st(c);
+    Inputs in = healthy(5.0, 5.0);
+    (which == 0 ? in.brake.msg.flt1 : in.throttle.msg.fltwdc) = true;
+    const Outputs o = st.step(in);
+    EXPECT_EQ(o.diag.pedals.reason, which == 0 ? AxisReason::kBrakeFault : AxisReason::kThrottleFault);
+    EXPECT_TRUE(o.diag.steering.active);
+    EXPECT_EQ(o.diag.counters.module_faults, 1u);
+  }
+}
+
+TEST_F(ControllerTest, ModuleTimeoutWhileSendingLatchesUntilTheRequestIsCleared) {
+  Inputs in = healthy(5.0, 5.0);
+  in.steering.msg.tmout = true;  // expected at first: nothing was sent before
+  Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.steering.active);
+  o = s.steps(in, 10);  // 0.2 s of sending and the module still says TMOUT
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringModuleTimeout);
+  in.steering.msg.tmout = false;
+  EXPECT_EQ(s.step(in).diag.steering.reason, AxisReason::kSteeringModuleTimeout);
+  in.command.msg.steer = false;
+  s.step(in);
+  in.command.msg.steer = true;
+  EXPECT_TRUE(s.step(in).diag.steering.active);
+}
+
+TEST_F(ControllerTest, NonFiniteCommandReleasesAndIsCounted) {
+  Inputs in = healthy(5.0, 5.0);
+  in.command.msg.yaw_cmd = std::nan("");
+  const Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kInvalidCommand);
+  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kInvalidCommand);
+  EXPECT_EQ(o.diag.counters.invalid_inputs, 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Override and CLEAR.
+
+TEST_F(ControllerTest, AnyModulesOverrideLatchesAndReleasesEveryAxis) {
+  for (int which = 0; which < 4; ++which) {
+    Controller c(test::pacifica(), test::shipped());
+    Stepper st(c);
+    Inputs in = healthy(5.0, 5.0);
+    st.steps(in, 3);
+    switch (which) {
+      case 0: in.steering.msg.override = true; break;
+      case 1: in.brake.msg.override = true; break;
+      case 2: in.throttle.msg.override = true; break;
+      default: in.gear.msg.override = true; break;
+    }
+    Outputs o = st.step(in);
+    EXPECT_TRUE(o.report.override) << which;
+    EXPECT_FALSE(o.steering.en || o.brake.en || o.throttle.en) << which;
+    EXPECT_EQ(o.diag.steering.reason, AxisReason::kOverride);
+    EXPECT_EQ(o.diag.pedals.reason, AxisReason::kOverride);
+    // The module lets go of its flag: the ULC's latch holds.
+    (which == 0 ? in.steering.msg.override
+                : which == 1 ? in.brake.msg.override
+                             : which == 2 ? in.throttle.msg.override : in.gear.msg.override) = false;
+    o = st.step(in);
+    EXPECT_TRUE(o.report.override);
+    EXPECT_EQ(o.diag.counters.overrides_latched, 1u);
+  }
+}
+
+TEST_F(ControllerTest, ClearInANewFreshCommandClearsAndIsForwarded) {
+  Inputs in = healthy(5.0, 5.0);
+  s.steps(in, 3);
+  in.brake.msg.override = true;
+  s.step(in);
+  in.command.msg.clear = true;  // the module still reports OVERRIDE: the grace ignores it
+  const Outputs o = s.step(in);
+  EXPECT_FALSE(o.report.override);
+  EXPECT_TRUE(o.diag.clear_forwarded);
+  EXPECT_TRUE(o.send_steering && o.steering.clear);
+  EXPECT_TRUE(o.send_brake && o.brake.clear);
+  EXPECT_TRUE(o.send_throttle && o.throttle.clear);
+  EXPECT_TRUE(o.send_gear && o.gear.clear);
+  EXPECT_EQ(o.gear.gcmd, dbw::Gear::kNone);
+  EXPECT_TRUE(o.steering.en && o.brake.en);
+  EXPECT_EQ(o.diag.counters.overrides_cleared, 1u);
+  // After the grace, a module that still says OVERRIDE latches again.
+  in.command.msg.clear = false;
+  const Outputs later = s.steps(in, 11);
+  EXPECT_TRUE(later.report.override);
+}
+
+TEST_F(ControllerTest, ClearInARepeatedFrameDoesNothing) {
+  Inputs in = healthy(5.0, 5.0);
+  in.brake.msg.override = true;
+  Outputs o = s.step(in);
+  ASSERT_TRUE(o.report.override);
+  in.brake.msg.override = false;
+  in.command.msg.clear = true;
+  // Same COUNT as the last step: not a new frame.
+  o = ulc.step(in, s.now_ns() + test::kPeriodNs);
+  EXPECT_TRUE(o.report.override);
+  EXPECT_FALSE(o.diag.clear_forwarded);
+}
+
+TEST_F(ControllerTest, ClearInATimedOutCommandDoesNothing) {
+  Inputs in = healthy(5.0, 5.0);
+  in.brake.msg.override = true;
+  s.step(in);
+  in.brake.msg.override = false;
+  in.command.msg.clear = true;
+  in.command.age_s = 0.2;
+  EXPECT_TRUE(s.step(in).report.override);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Preemption.
+
+TEST_F(ControllerTest, ForeignSteeringPreemptsWithinOneCycleAndRecoversAfterSilence) {
+  Inputs in = healthy(10.0, 10.0);
+  s.steps(in, 5);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.003;
+  Outputs o = s.step(in);
+  EXPECT_TRUE(o.report.pre_st);
+  EXPECT_FALSE(o.report.pre_pd);
+  EXPECT_FALSE(o.send_steering);
+  EXPECT_FALSE(o.report.steer);
+  EXPECT_TRUE(o.diag.pedals.active);
+  EXPECT_EQ(o.diag.counters.steering_preemptions, 1u);
+  // The other sender stops; its last frame ages. Preempted until 100 ms after it.
+  for (int k = 1; k <= 4; ++k) {
+    in.foreign.steering.age_s = 0.003 + 0.02 * k;  // up to 0.083 s
+    o = s.step(in);
+    EXPECT_TRUE(o.report.pre_st) << k;
+    EXPECT_FALSE(o.send_steering) << k;
+  }
+  in.foreign.steering.age_s = 0.103;
+  o = s.step(in);
+  EXPECT_FALSE(o.report.pre_st);
+  EXPECT_TRUE(o.send_steering && o.steering.en);
+}
+
+TEST_F(ControllerTest, ForeignSenderThatDisablesEndsThePreemptionAfterTheTimeout) {
+  Inputs in = healthy(10.0, 10.0);
+  s.step(in);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.0;
+  s.step(in);
+  in.foreign.steering.msg.en = false;  // it lets go but keeps sending
+  for (int i = 0; i < 4; ++i) EXPECT_TRUE(s.step(in).report.pre_st) << i;
+  const Outputs o = s.step(in);  // 100 ms after its last EN = 1
+  EXPECT_FALSE(o.report.pre_st);
+  EXPECT_FALSE(o.send_steering) << "silent while another sender is on 0x064";
+  EXPECT_TRUE(o.diag.steering.active);
+}
+
+TEST_F(ControllerTest, ForeignPedalsPreemptThePedals) {
+  for (int which = 0; which < 2; ++which) {
+    Controller c(test::pacifica(), test::shipped());
+    Stepper st(c);
+    Inputs in = healthy(10.0, 10.0);
+    st.step(in);
+    auto& f = which == 0 ? in.foreign.brake.msg.en : in.foreign.throttle.msg.en;
+    f = true;
+    (which == 0 ? in.foreign.brake.age_s : in.foreign.throttle.age_s) = 0.01;
+    const Outputs o = st.step(in);
+    EXPECT_TRUE(o.report.pre_pd);
+    EXPECT_FALSE(o.send_brake || o.send_throttle);
+    EXPECT_FALSE(o.report.pedals);
+    EXPECT_TRUE(o.report.steer);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Watchdog COUNT.
+
+TEST_F(ControllerTest, CountIncrementsByOnePerFramePerMessageAndWraps) {
+  Inputs in = healthy(5.0, 5.0);
+  Outputs o = s.step(in);
+  EXPECT_EQ(o.steering.count, 0);
+  EXPECT_EQ(o.brake.count, 0);
+  EXPECT_EQ(o.throttle.count, 0);
+  for (int i = 1; i < 300; ++i) {
+    o = s.step(in);
+    EXPECT_EQ(o.steering.count, static_cast<std::uint8_t>(i));
+    EXPECT_EQ(o.throttle.count, static_cast<std::uint8_t>(i));
+  }
+  EXPECT_EQ(o.diag.counters.steering_frames, 300u);
+}
+
+TEST_F(ControllerTest, CountSkipsNothingAcrossAPreemption) {
+  Inputs in = healthy(5.0, 5.0);
+  const Outputs first = s.step(in);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.0;
+  s.step(in);
+  in.foreign.steering.age_s = kNeverReceived;
+  Outputs back;
+  for (int i = 0; i < 10 && !back.send_steering; ++i) back = s.step(in);
+  ASSERT_TRUE(back.send_steering);
+  EXPECT_EQ(back.steering.count, static_cast<std::uint8_t>(first.steering.count + 1));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Gear.
+
+TEST_F(ControllerTest, ReverseRequestStopsHoldsThenShifts) {
+  Inputs in = healthy(0.0, -2.0);
+  in.command.msg.shift = true;
+  Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.lon_state, LonState::kHolding);
+  EXPECT_EQ(o.diag.gear_target, dbw::Gear::kReverse);
+  EXPECT_EQ(o.diag.speed_target_mps, 0.0);
+  EXPECT_FALSE(o.send_gear) << "waits for the brake to settle";
+  o = s.steps(in, 11);
+  EXPECT_TRUE(o.send_gear);
+  EXPECT_EQ(o.gear.gcmd, dbw::Gear::kReverse);
+  in.gear.msg.state = dbw::Gear::kReverse;
+  o = s.step(in);
+  EXPECT_FALSE(o.send_gear);
+  EXPECT_EQ(o.diag.speed_target_mps, -2.0);
+  EXPECT_EQ(o.diag.counters.shifts_completed, 1u);
+}
+
+TEST_F(ControllerTest, ParkNeedsTheParkBitToShift) {
+  Inputs in = healthy(0.0, 2.0);
+  in.command.msg.shift = true;
+  in.gear.msg.state = dbw::Gear::kPark;
+  Outputs o = s.steps(in, 20);
+  EXPECT_FALSE(o.send_gear);
+  in.command.msg.park = true;
+  o = s.step(in);
+  EXPECT_TRUE(o.send_gear);
+  EXPECT_EQ(o.gear.gcmd, dbw::Gear::kDrive);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Time.
+
+TEST_F(ControllerTest, DtComesFromConsecutiveTimestamps) {
+  Inputs in = healthy(5.0, 5.0);
+  Outputs o = ulc.step(in, 1'000'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kFirst);
+  EXPECT_DOUBLE_EQ(o.diag.dt_s, 0.02);
+  o = ulc.step(in, 1'025'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kNominal);
+  EXPECT_NEAR(o.diag.dt_s, 0.025, 1e-12);
+  o = ulc.step(in, 1'025'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kRepeated);
+  EXPECT_EQ(o.diag.dt_s, 0.0);
+  o = ulc.step(in, 1'000'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kBackwards);
+  EXPECT_EQ(o.diag.dt_s, 0.0);
+  o = ulc.step(in, 3'000'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kGap);
+  EXPECT_DOUBLE_EQ(o.diag.dt_s, 0.02);
+  EXPECT_EQ(o.diag.mode, TrackingMode::kLoose);
+  EXPECT_EQ(o.diag.loose_reason, LooseReason::kEngaging);
+  EXPECT_EQ(o.diag.counters.time_anomalies, 3u);
+}
+
+TEST_F(ControllerTest, RepeatedTimestampMovesNoReference) {
+  Inputs in = healthy(5.0, 20.0);
+  ulc.step(in, 1'000'000'000);
+  const Outputs a = ulc.step(in, 1'020'000'000);
+  const Outputs b = ulc.step(in, 1'020'000'000);
+  EXPECT_EQ(a.diag.speed_ref_mps, b.diag.speed_ref_mps);
+  EXPECT_EQ(a.diag.steering_wheel_angle_deg, b.diag.steering_wheel_angle_deg);
+}
+
+TEST_F(ControllerTest, ResetForgetsEverything) {
+  Inputs in = healthy(5.0, 5.0);
+  s.steps(in, 50);
+  ulc.reset();
+  const Outputs o = ulc.step(in, 5'000'000'000);
+  EXPECT_EQ(o.diag.time_step, TimeStep::kFirst);
+  EXPECT_EQ(o.steering.count, 0);
+  EXPECT_EQ(o.diag.counters.steps, 1u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Report and tracking.
+
+TEST_F(ControllerTest, ReportCarriesTheState) {
+  Inputs in = healthy(20.0, 20.0);
+  in.command.msg.curv = true;
+  in.command.msg.yaw_cmd = 0.001;
+  in.config.msg = {0.0, 0.0, 2.0, 1.0};
+  const Outputs o = s.steps(in, 30);
+  const dbw::UlcReport& r = o.report;
+  EXPECT_NEAR(r.speed_ref_mps, 20.0, 1e-9);
+  EXPECT_NEAR(r.speed_meas_mps, 20.0, 1e-9);
+  EXPECT_TRUE(r.curv);
+  EXPECT_TRUE(r.mode);
+  EXPECT_NEAR(r.max_ang_deg, 20.832, 1e-3);
+  EXPECT_NEAR(r.max_rate_degps, 208.33, 0.01);
+  EXPECT_EQ(r.max_rate_degps, o.steering.svel_degps);
+  EXPECT_FALSE(r.override || r.tmout || r.pre_st || r.pre_pd);
+  EXPECT_EQ(r.accel_ref_mps2, 0.0);
+}
+
+TEST_F(ControllerTest, LooseModeReanchorsTheReferenceToTheCar) {
+  Inputs in = healthy(10.0, 10.0);
+  s.steps(in, 40);
+  ASSERT_EQ(s.step(in).diag.mode, TrackingMode::kTight);
+  // The car is suddenly 3 m/s slower than the reference (a hill, a tow): loose, re-anchored.
+  in = healthy(7.0, 10.0);
+  const Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.mode, TrackingMode::kLoose);
+  EXPECT_EQ(o.diag.loose_reason, LooseReason::kSpeedError);
+  EXPECT_NEAR(o.report.speed_ref_mps, 7.0, 0.05);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Construction.
+
+std::string construction_error(const params::VehicleParams& v, const params::ControllerParams& p) {
+  try {
+    Controller c(v, p);
+  } catch (const params::ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ControllerConstruction, ShippedParametersAreAccepted) {
+  EXPECT_EQ(construction_error(test::pacifica(), test::shipped()), "");
+  EXPECT_STREQ(Controller(test::pacifica(), test::shipped()).name(), "ulc");
+}
+
+TEST(ControllerConstruction, HoldTorqueTooWeakForATenPercentGradeIsRejected) {
+  params::ControllerParams p = test::shipped();
+  p.standstill.hold_brake_torque_nm = 900.0;
+  const std::string e = construction_error(test::pacifica(), p);
+  EXPECT_NE(e.find("controller.standstill.hold_brake_torque_nm = 900 is below 9"), std::string::npos) << e;
+  EXPECT_NE(e.find("on a 10 % grade"), std::string::npos) << e;
+}
+
+TEST(ControllerConstruction, NonPositiveDivisorIsRejectedByName) {
+  params::VehicleParams v = test::pacifica();
+  v.wheel_radius_m = 0.0;
+  EXPECT_EQ(construction_error(v, test::shipped()),
+            "vehicle.wheel_radius_m = 0 must be a finite number > 0");
+  params::ControllerParams p = test::shipped();
+  p.defaults.lin_accel.accel_mps2[1] = 4.0;
+  EXPECT_EQ(construction_error(test::pacifica(), p),
+            "controller.defaults.lin_accel_table[1] accel = 4 is outside [0.3, 3] m/s^2");
+}
+
+}  // namespace
+}  // namespace ulc::core
