@@ -147,7 +147,7 @@ class Plant {
 /// the wire), steps the controller, and applies its frames to the plant's "modules".
 class Loop {
  public:
-  Loop(LatLonController& c, const PlantParams& p = {}) : ctrl_(c), plant(p) {}
+  Loop(LatLonController& c, const PlantParams& p = {}) : plant(p), ctrl_(c) {}
 
   Plant plant;
   dbw::UlcCmd command;

@@ -297,10 +297,14 @@ TEST_F(ControllerTest, ForeignSenderThatDisablesEndsThePreemptionAfterTheTimeout
   s.step(in);
   in.foreign.steering.msg.en = false;  // it lets go but keeps sending
   for (int i = 0; i < 4; ++i) EXPECT_TRUE(s.step(in).report.pre_st) << i;
-  const Outputs o = s.step(in);  // 100 ms after its last EN = 1
+  Outputs o = s.step(in);  // 100 ms after its last EN = 1
   EXPECT_FALSE(o.report.pre_st);
   EXPECT_FALSE(o.send_steering) << "silent while another sender is on 0x064";
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kForeignSender);
+  in.foreign.steering.age_s = 0.101;  // it went quiet
+  o = s.step(in);
   EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_TRUE(o.send_steering && o.steering.en);
 }
 
 TEST_F(ControllerTest, ForeignPedalsPreemptThePedals) {

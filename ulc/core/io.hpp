@@ -60,6 +60,7 @@ enum class AxisReason : std::uint8_t {
   kNotRequested,          ///< the command's STEER / PEDALS / SHIFT bit is 0
   kOverride,              ///< a driver override is latched (OVERRIDE)
   kPreempted,             ///< another sender is commanding this actuator (PRE_ST / PRE_PD)
+  kForeignSender,         ///< another sender's frames (EN=0) are on this command's id
   kStaleSteeringReport,   ///< 0x065 older than its staleness limit
   kStaleWheelSpeed,       ///< 0x06A older than its staleness limit
   kStaleBrakeInfo,        ///< 0x074 older than its staleness limit
@@ -86,6 +87,7 @@ constexpr const char* to_string(AxisReason r) noexcept {
     case AxisReason::kNotRequested: return "not requested";
     case AxisReason::kOverride: return "driver override";
     case AxisReason::kPreempted: return "preempted";
+    case AxisReason::kForeignSender: return "another sender on the id";
     case AxisReason::kStaleSteeringReport: return "stale steering report 0x065";
     case AxisReason::kStaleWheelSpeed: return "stale wheel speed 0x06A";
     case AxisReason::kStaleBrakeInfo: return "stale brake info 0x074";

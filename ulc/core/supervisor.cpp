@@ -142,6 +142,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   st.check(!steer_requested, AxisReason::kNotRequested);
   st.check(s_.override_latched, AxisReason::kOverride);
   st.check(r.steering_preempted, AxisReason::kPreempted);
+  st.check(r.foreign_steering_present, AxisReason::kForeignSender);
   st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
   st.check(!steer_rep_finite, AxisReason::kInvalidVehicleReport);
   st.check(steering_fault(in.steering.msg), AxisReason::kSteeringFault);
@@ -155,6 +156,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   p.check(!pedals_requested, AxisReason::kNotRequested);
   p.check(s_.override_latched, AxisReason::kOverride);
   p.check(r.pedals_preempted, AxisReason::kPreempted);
+  p.check(r.foreign_brake_present || r.foreign_throttle_present, AxisReason::kForeignSender);
   p.check(!wheels_recent, AxisReason::kStaleWheelSpeed);
   p.check(!brake_info_recent, AxisReason::kStaleBrakeInfo);
   p.check(!throttle_info_recent, AxisReason::kStaleThrottleInfo);

@@ -14,7 +14,9 @@
 // Preemption: a foreign 0x064 (0x060 or 0x062) with EN set and 0 <= age <= foreign_command_s
 // preempts steering (pedals) until foreign_command_s after that frame was received, i.e. until
 // the other sender has been silent or disabled for foreign_command_s. PRE_ST (PRE_PD) is set
-// when the axis would otherwise be active.
+// when the axis would otherwise be active. A foreign frame with EN=0 younger than
+// foreign_command_s does not preempt, but two senders cannot share an id: the axis stays off
+// (kForeignSender) and the ULC silent on that id until the other sender has stopped.
 //
 // Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering; FLTWDC, FLT1,
 // FLT2, FLTPWR of 0x061 or 0x063 disable the pedals; FLTBUS or REJECT = FAULT of 0x067 disable

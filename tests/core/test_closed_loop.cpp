@@ -1,0 +1,127 @@
+// The controller in closed loop with tests/core/plant.hpp: a point mass with the simulator's
+// kind of lags and creep, a kinematic bicycle with understeer, a lagged steering actuator, and
+// "true" parameters that differ from the controller's (mass 2300 vs 2242 kg, drag, rolling
+// resistance, creep, understeer). A sanity check that the laws close the loop, not a score.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "tests/core/fixtures.hpp"
+#include "tests/core/plant.hpp"
+
+namespace ulc::core {
+namespace {
+
+using test::Loop;
+
+class ClosedLoop : public ::testing::Test {
+ protected:
+  ClosedLoop() {
+    loop.command.steer = true;
+    loop.command.pedals = true;
+    loop.config = {1.0, 1.5, 4.0, 1.0};
+  }
+  Controller ulc{test::pacifica(), test::shipped()};
+  Loop loop{ulc};
+};
+
+TEST_F(ClosedLoop, ReachesAndHoldsTenMetresPerSecond) {
+  loop.run(1.0);
+  loop.command.lin_vel_mps = 10.0;
+  double sq = 0.0;
+  int n = 0;
+  double v_max = 0.0;
+  loop.run(20.0, [&](Loop& l) {
+    const double e = l.out.diag.speed_ref_mps - l.plant.v;
+    sq += e * e;
+    ++n;
+    v_max = std::max(v_max, l.plant.v);
+  });
+  EXPECT_NEAR(loop.plant.v, 10.0, 0.05);
+  EXPECT_LT(std::sqrt(sq / n), 0.1) << "RMS of SPEED_REF - v";
+  EXPECT_LT(v_max, 10.25) << "overshoot";
+  EXPECT_EQ(loop.out.diag.mode, TrackingMode::kTight);
+  // Holding it: 5 s more within 5 cm/s.
+  loop.run(5.0, [&](Loop& l) { EXPECT_NEAR(l.plant.v, 10.0, 0.05); });
+}
+
+TEST_F(ClosedLoop, StopsAndHoldsWithoutCreeping) {
+  loop.command.lin_vel_mps = 10.0;
+  loop.run(15.0);
+  loop.command.lin_vel_mps = 0.0;
+  loop.run(10.0);
+  EXPECT_EQ(loop.plant.v, 0.0);
+  EXPECT_EQ(loop.out.diag.lon_state, LonState::kHolding);
+  const double x = loop.plant.x;
+  loop.run(5.0);
+  EXPECT_LT(std::fabs(loop.plant.x - x), 0.005) << "creep against the hold";
+  EXPECT_GE(loop.out.brake.pcmd, 1600.0);
+}
+
+TEST_F(ClosedLoop, HoldsStartsAndStopsOnATenPercentGrade) {
+  loop.plant.params().grade = 0.10;
+  loop.plant.gear = dbw::Gear::kPark;
+  loop.command.shift = true;
+  loop.command.park = true;
+  loop.run(2.0);  // held in park, brake on
+  const double x0 = loop.plant.x;
+  double x_min = x0;
+  loop.command.lin_vel_mps = 3.0;  // out of park, up the hill
+  loop.run(12.0, [&](Loop& l) { x_min = std::min(x_min, l.plant.x); });
+  EXPECT_EQ(loop.plant.gear, dbw::Gear::kDrive);
+  EXPECT_NEAR(loop.plant.v, 3.0, 0.05);
+  EXPECT_GT(x_min, x0 - 0.05) << "rollback at the start";
+  loop.command.lin_vel_mps = 0.0;
+  loop.run(6.0);
+  EXPECT_EQ(loop.plant.v, 0.0);
+  const double x_stop = loop.plant.x;
+  loop.run(10.0);
+  EXPECT_LT(std::fabs(loop.plant.x - x_stop), 0.005) << "rolls while held on the hill";
+}
+
+TEST_F(ClosedLoop, ReversesThroughTheGear) {
+  loop.command.shift = true;
+  loop.command.lin_vel_mps = -2.0;
+  loop.run(10.0);
+  EXPECT_EQ(loop.plant.gear, dbw::Gear::kReverse);
+  EXPECT_NEAR(loop.plant.v, -2.0, 0.05);
+  EXPECT_LT(loop.plant.x, -5.0);
+}
+
+TEST_F(ClosedLoop, TracksAYawRateDespiteTheUndersteerMismatch) {
+  loop.command.lin_vel_mps = 10.0;
+  loop.run(15.0);
+  loop.command.yaw_cmd = 0.2;
+  loop.run(4.0);
+  EXPECT_NEAR(loop.plant.yaw_rate, 0.2, 0.002);
+  loop.command.yaw_cmd = -0.1;
+  loop.run(4.0);
+  EXPECT_NEAR(loop.plant.yaw_rate, -0.1, 0.002);
+}
+
+TEST_F(ClosedLoop, TracksACurvature) {
+  loop.command.lin_vel_mps = 10.0;
+  loop.run(15.0);
+  loop.command.curv = true;
+  loop.command.yaw_cmd = 0.02;  // 50 m radius
+  loop.run(5.0);
+  EXPECT_NEAR(loop.plant.yaw_rate / loop.plant.v, 0.02, 0.0002);
+}
+
+TEST_F(ClosedLoop, LateralAccelerationStaysWithinLatAccel) {
+  loop.config.lat_accel_mps2 = 2.0;
+  loop.command.lin_vel_mps = 15.0;
+  loop.run(20.0);
+  loop.command.yaw_cmd = 0.5;  // asks for 7.5 m/s^2
+  double a_lat_max = 0.0;
+  loop.run(5.0, [&](Loop& l) { a_lat_max = std::max(a_lat_max, std::fabs(l.plant.yaw_rate * l.plant.v)); });
+  // The bound is a steering-wheel angle from the controller's model, whose understeer is 18 %
+  // above the plant's: the car first turns ~3 % tighter, until the yaw-rate feedback pulls the
+  // curvature back to the bound.
+  EXPECT_LT(a_lat_max, 2.0 * 1.05);
+  EXPECT_NEAR(loop.plant.yaw_rate * loop.plant.v, 2.0, 2.0 * 0.01);
+}
+
+}  // namespace
+}  // namespace ulc::core
