@@ -1,1 +1,1 @@
-# Filled in by its issue.
+add_subdirectory(core)

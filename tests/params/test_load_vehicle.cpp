@@ -24,6 +24,8 @@ TEST(LoadVehicle, ShippedPacificaFileLoadsWithTheDatasheetGeometry) {
   EXPECT_DOUBLE_EQ(p.steering_ratio, 16.2);
   EXPECT_DOUBLE_EQ(p.wheel_radius_m, 0.365);
   EXPECT_DOUBLE_EQ(p.max_steering_wheel_angle_deg, 550.0);
+  EXPECT_DOUBLE_EQ(p.creep_torque_nm, 350.0);
+  EXPECT_DOUBLE_EQ(p.creep_fade_speed_mps, 2.5);
 }
 
 TEST(LoadVehicle, OutOfRangeFieldNamesFieldValueAndRange) {

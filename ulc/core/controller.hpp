@@ -27,8 +27,9 @@ namespace ulc::core {
 ///
 /// Speed reference (jerk-limited ramp), with e = v_target - v_ref, J the jerk limit and
 /// A = LIN_ACCEL when |v_ref| grows, LIN_DECEL when it shrinks:
-///   a_des = sign(e) * min(A, sqrt(2 J |e|)),  a_ref += clamp(a_des - a_ref, -J dt, J dt),
-///   |a_ref| <= A,  v_ref += (a_ref_prev + a_ref) / 2 * dt  (snapped to v_target on crossing).
+///   a_des = sign(e) * min(A, a_stop),  a_stop the discrete form of sqrt(2 J |e|),
+///   a_ref += clamp(a_des - a_ref, -J dt, J dt),  |a_ref| <= A,
+///   v_ref += (a_ref_prev + a_ref) / 2 * dt  (settles on v_target; speed_reference.hpp).
 /// From rest toward a far target: v_ref(t) = J t^2 / 2 for t <= A/J, A t - A^2 / (2 J) after.
 ///
 /// Tracking mode: loose while any cause holds (pedals inactive or just engaged, launching,
@@ -37,15 +38,16 @@ namespace ulc::core {
 /// before each ramp step, so the reference never runs away from the car.
 ///
 /// Speed control (feedforward + PI with anti-windup through an inverse longitudinal model):
-///   a_cmd = a_ref + kp (v_ref - v) + ki * integral(v_ref - v),
-///   F = m (a_cmd + g sin(theta_est)) + sgn(v) (0.5 rho CdA v^2 + Crr m g),
+///   a_cmd = a_ref + t_lead d(a_ref)/dt + kp (v_ref - v) + ki * integral(v_ref - v),
+///   F = m (a_cmd + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll),
 ///   drive torque F r as throttle fraction of T_max(v) = min(T_drive_max, P_max r / |v|),
-///   brake torque -F r, with a +-coast_band_n hysteresis band between the pedals;
-///   at standstill the brake holds hold_brake_torque_nm; a launch releases it over
-///   launch_release_s minus the drive torque already applied.
+///   brake torque (creep - F r), with a +-coast_band_n hysteresis band between the pedals;
+///   at standstill the brake holds hold_brake_torque_nm; a launch lets the hold decay over
+///   launch_release_s, less the drive torque already asked for (speed_controller.hpp).
 ///
 /// Steering: kappa = YAW_CMD / max(|v|, v_min) (yaw-rate mode) or YAW_CMD (curvature mode);
 ///   |kappa| <= LAT_ACCEL / v^2;  |d kappa / dt| <= ANG_ACCEL / max(|v|, v_min);
+///   plus integral yaw-rate feedback against the lagged reference (steering_controller.hpp);
 ///   steering-wheel angle = ratio * (atan(L kappa) + K v^2 kappa), capped at the physical stop
 ///   and rate-limited to SVEL = MAX_RATE = ratio (L + K v^2) ANG_ACCEL / max(|v|, v_min).
 ///
@@ -53,6 +55,9 @@ namespace ulc::core {
 /// any module latches OVERRIDE and releases every axis until CLEAR in a fresh command; a fresh
 /// enabled foreign command preempts its axis (PRE_ST / PRE_PD) until it has been silent or
 /// disabled for 100 ms; stale reports and module faults disable the axis that needs them.
+///
+/// Frames: once an axis has been active its command stream never pauses (EN=0 while inactive,
+/// COUNT +1 per frame), except while another sender uses the id. docs/controller.md has it all.
 ///
 /// Real-time: step() allocates nothing, throws nothing, reads no clock and does no I/O.
 class Controller final : public LatLonController {
