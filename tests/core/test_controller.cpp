@@ -162,6 +162,18 @@ TEST_F(ControllerTest, ModuleFaultsDisableTheirAxis) {
   }
 }
 
+TEST_F(ControllerTest, WatchdogFaultFromThePedalsLeavesSteeringActive) {
+  Inputs in = healthy(5.0, 5.0);
+  in.steering.msg.fltwdc = in.brake.msg.fltwdc = in.throttle.msg.fltwdc = true;
+  in.brake.msg.wdcsrc = in.throttle.msg.wdcsrc = 4;  // BRAKE_COUNTER
+  Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kBrakeFault);
+  in.brake.msg.wdcsrc = in.throttle.msg.wdcsrc = 12;  // STEERING_COUNTER
+  o = s.step(in);
+  EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringFault);
+}
+
 TEST_F(ControllerTest, ModuleTimeoutWhileSendingLatchesUntilTheRequestIsCleared) {
   Inputs in = healthy(5.0, 5.0);
   in.steering.msg.tmout = true;  // expected at first: nothing was sent before

@@ -23,8 +23,16 @@ void track_foreign(const Stamped<Cmd>& f, double limit_s, std::int64_t now_ns, b
   }
 }
 
-bool steering_fault(const dbw::SteeringReport& r) noexcept {
-  return r.fltpwr || r.fltwdc || r.flt1 || r.flt2 || r.fltcal;
+// WDCSRC values (0x061/0x063) of a watchdog fault raised by the brake or the throttle: OTHER_BRAKE,
+// OTHER_THROTTLE, and BRAKE_* / THROTTLE_* (4..11) of the Dataspeed watchdog-source enum.
+bool pedal_watchdog_source(std::uint8_t wdcsrc) noexcept {
+  return wdcsrc == 1 || wdcsrc == 2 || (wdcsrc >= 4 && wdcsrc <= 11);
+}
+
+// Spec 7.2: "steering will continue to respond to commands if the fault is caused by the brake
+// or throttle", so FLTWDC on 0x065 counts only when no fresh pedal report names such a source.
+bool steering_fault(const dbw::SteeringReport& r, bool watchdog_from_pedals) noexcept {
+  return r.fltpwr || (r.fltwdc && !watchdog_from_pedals) || r.flt1 || r.flt2 || r.fltcal;
 }
 template <class PedalReport>
 bool pedal_fault(const PedalReport& r) noexcept {
@@ -145,7 +153,9 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   st.check(r.foreign_steering_present, AxisReason::kForeignSender);
   st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
   st.check(!steer_rep_finite, AxisReason::kInvalidVehicleReport);
-  st.check(steering_fault(in.steering.msg), AxisReason::kSteeringFault);
+  const bool watchdog_from_pedals = (brake_rep_fresh && pedal_watchdog_source(in.brake.msg.wdcsrc)) ||
+                                    (throttle_rep_fresh && pedal_watchdog_source(in.throttle.msg.wdcsrc));
+  st.check(steering_fault(in.steering.msg, watchdog_from_pedals), AxisReason::kSteeringFault);
   st.check(s_.steering_module_timeout, AxisReason::kSteeringModuleTimeout);
   r.steering = st.status();
 

@@ -18,7 +18,9 @@
 // foreign_command_s does not preempt, but two senders cannot share an id: the axis stays off
 // (kForeignSender) and the ULC silent on that id until the other sender has stopped.
 //
-// Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering; FLTWDC, FLT1,
+// Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering (FLTWDC not when
+// a fresh 0x061/0x063 names the brake or throttle as its source, WDCSRC: spec 7.2 keeps
+// steering responding then); FLTWDC, FLT1,
 // FLT2, FLTPWR of 0x061 or 0x063 disable the pedals; FLTBUS or REJECT = FAULT of 0x067 disable
 // shifting. A module's TMOUT bit is expected while the ULC is not sending to it; once the ULC
 // has sent enabled frames for module_timeout_grace_s, TMOUT means its frames are not arriving:
