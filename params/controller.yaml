@@ -73,3 +73,4 @@ controller:
 
   supervisor:
     clear_grace_s: 0.2
+    release_cycles: 5           # ulc_node's shutdown: cycles of EN=0 frames before it goes silent

@@ -30,6 +30,7 @@ TEST(LoadController, ShippedFileLoadsWithTheSpecDefaults) {
   EXPECT_DOUBLE_EQ(p.defaults.lin_accel.accel_mps2[2], 1.2);
   EXPECT_TRUE(p.speed_control.wheel_speed_signed);
   EXPECT_DOUBLE_EQ(p.supervisor.clear_grace_s, 0.2);
+  EXPECT_EQ(p.supervisor.release_cycles, 5);
 }
 
 TEST(LoadController, ShippedFileMatchesTheStructDefaults) {

@@ -95,6 +95,9 @@ struct SteeringParams {
 
 struct SupervisorParams {
   double clear_grace_s = 0.2; ///< module OVERRIDE bits ignored this long after a CLEAR
+  /// Shutdown of a host that stops stepping the core (ulc_node): cycles of letting go, with
+  /// EN=0 frames, before it falls silent. The core itself never stops a started stream.
+  int release_cycles = 5;
 };
 
 struct ControllerParams {

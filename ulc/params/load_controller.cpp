@@ -137,6 +137,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
 
   Section sv = c.section("supervisor");
   p.supervisor.clear_grace_s = sv.number("clear_grace_s", 0.0, 2.0, "s");
+  p.supervisor.release_cycles = static_cast<int>(sv.integer("release_cycles", 1, 100));
   sv.reject_unknown();
 
   c.reject_unknown();
