@@ -2,3 +2,4 @@
 add_subdirectory(can_io)
 add_subdirectory(dbw)
 add_subdirectory(sim)
+add_subdirectory(core)
