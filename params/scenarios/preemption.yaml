@@ -1,0 +1,17 @@
+# Preemption by another steering sender: at 12 m/s in a gentle curve, a second sender puts
+# enabled 0x064 angle commands on the bus for 3 s. The ULC must set PRE_ST and stop steering
+# (speed control goes on), then steer again once the other sender is gone.
+scenario:
+  description: "Steering preempted by another 0x064 sender for 3 s"
+  duration_s: 40
+  commands:
+    - {t_s: 0, lin_vel_mps: 0, yaw_rate_radps: 0, steer: true, pedals: true, shift: true, park: true}
+    - {t_s: 1, lin_vel_mps: 12}
+    - {t_s: 14, yaw_rate_radps: {ramp: {to: 0.08, duration_s: 2}}}
+    - {t_s: 32, yaw_rate_radps: {ramp: {to: 0.0, duration_s: 2}}}
+  configs:
+    - {t_s: 0, lin_accel_mps2: 2.0, lin_decel_mps2: 2.0, lat_accel_mps2: 4.0, ang_accel_radps2: 1.0}
+  events:
+    - {t_s: 20, type: foreign_steering, angle_deg: 20.0, duration_s: 3.0}
+  checks:
+    preemption_release_time_s: {max: 0.1}

@@ -1,0 +1,270 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ulc/scenario/load.hpp"
+
+namespace ulc::scenario {
+namespace {
+
+using params::ParamError;
+
+Scenario from_text(const std::string& yaml) { return load_scenario(YAML::Load(yaml), "t.yaml"); }
+
+std::string error_of(const std::string& yaml) {
+  try {
+    from_text(yaml);
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+constexpr std::int64_t ms(std::int64_t v) { return v * 1'000'000; }
+
+TEST(LoadScenario, NameDefaultsToTheFileStem) {
+  const Scenario sc = load_scenario(YAML::Load("scenario: {duration_s: 1}"), "dir/speed_steps.yaml");
+  EXPECT_EQ(sc.name, "speed_steps");
+  EXPECT_EQ(sc.duration_ns, ms(1000));
+  EXPECT_TRUE(sc.bits.empty());
+  EXPECT_TRUE(sc.configs.empty());
+}
+
+TEST(LoadScenario, LaterEntriesKeepWhatTheyDoNotSet) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands:
+    - {t_s: 0, lin_vel_mps: 5, yaw_rate_radps: 0.1, steer: true, pedals: true}
+    - {t_s: 2, lin_vel_mps: 7}
+    - {t_s: 4, curvature_1pm: 0.02, pedals: false}
+)");
+  const dbw::UlcCmd at3 = sc.command_at(ms(3000));
+  EXPECT_DOUBLE_EQ(at3.lin_vel_mps, 7.0);
+  EXPECT_DOUBLE_EQ(at3.yaw_cmd, 0.1);
+  EXPECT_FALSE(at3.curv);
+  EXPECT_TRUE(at3.steer);
+  EXPECT_TRUE(at3.pedals);
+  const dbw::UlcCmd at5 = sc.command_at(ms(5000));
+  EXPECT_DOUBLE_EQ(at5.lin_vel_mps, 7.0);
+  EXPECT_DOUBLE_EQ(at5.yaw_cmd, 0.02);
+  EXPECT_TRUE(at5.curv);
+  EXPECT_TRUE(at5.steer);
+  EXPECT_FALSE(at5.pedals);
+}
+
+TEST(LoadScenario, RampStartsFromTheValueInForce) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 20
+  commands:
+    - {t_s: 0, lin_vel_mps: 10}
+    - {t_s: 5, lin_vel_mps: {ramp: {to: 20, duration_s: 4}}}
+)");
+  EXPECT_DOUBLE_EQ(sc.lin_vel_mps.at(ms(5000)), 10.0);
+  EXPECT_DOUBLE_EQ(sc.lin_vel_mps.at(ms(6000)), 12.5);
+  EXPECT_DOUBLE_EQ(sc.lin_vel_mps.at(ms(9000)), 20.0);
+  EXPECT_DOUBLE_EQ(sc.lin_vel_mps.at(ms(15000)), 20.0);
+}
+
+TEST(LoadScenario, SineFollowsMeanAmplitudePeriodAndPhase) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 20
+  commands:
+    - {t_s: 1, lin_vel_mps: {sine: {mean: 2.5, amplitude: 2.5, period_s: 10, phase_deg: -90}}}
+)");
+  EXPECT_NEAR(sc.lin_vel_mps.at(ms(1000)), 0.0, 1e-12);   // sin(-90 deg)
+  EXPECT_NEAR(sc.lin_vel_mps.at(ms(3500)), 2.5, 1e-12);   // quarter period later
+  EXPECT_NEAR(sc.lin_vel_mps.at(ms(6000)), 5.0, 1e-12);   // half a period
+  EXPECT_NEAR(sc.lin_vel_mps.at(ms(11000)), 0.0, 1e-12);  // a full period
+}
+
+TEST(LoadScenario, ValueBeforeTheFirstEntryIsZeroAndDisabled) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 5
+  commands:
+    - {t_s: 2, lin_vel_mps: 3, steer: true}
+)");
+  const dbw::UlcCmd c = sc.command_at(ms(1000));
+  EXPECT_DOUBLE_EQ(c.lin_vel_mps, 0.0);
+  EXPECT_FALSE(c.steer);
+  EXPECT_FALSE(sc.commands_sent_at(ms(1000)));
+  EXPECT_TRUE(sc.commands_sent_at(ms(2000)));
+  EXPECT_FALSE(sc.commands_sent_at(ms(5000)));  // the end is exclusive
+}
+
+TEST(LoadScenario, ConfigsArePiecewiseConstant) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 5
+  configs:
+    - {t_s: 0, lin_accel_mps2: 1.0, lat_accel_mps2: 2.0}
+    - {t_s: 3, lin_accel_mps2: 2.0}
+)");
+  EXPECT_DOUBLE_EQ(sc.config_at(ms(1000)).lin_accel_mps2, 1.0);
+  EXPECT_DOUBLE_EQ(sc.config_at(ms(4000)).lin_accel_mps2, 2.0);
+  EXPECT_DOUBLE_EQ(sc.config_at(ms(4000)).lat_accel_mps2, 2.0);
+  EXPECT_DOUBLE_EQ(sc.config_at(ms(4000)).lin_decel_mps2, 0.0);  // 0 = the ULC's default
+}
+
+TEST(LoadScenario, EventsAreReadWithTheirFieldsAndSortedByTime) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  events:
+    - {t_s: 5, type: drop, id: 0x076, duration_s: 0.5}
+    - {t_s: 1, type: grade, percent: 10}
+    - {t_s: 2, type: delay, id: 0x065, delay_ms: 40, duration_s: 1}
+    - {t_s: 3, type: module_fault, module: brake, duration_s: 1}
+    - {t_s: 4, type: driver_shift, gear: neutral}
+)");
+  ASSERT_EQ(sc.events.size(), 5u);
+  EXPECT_EQ(sc.events[0].type, Event::Type::kGrade);
+  EXPECT_DOUBLE_EQ(sc.events[0].value, 10.0);
+  EXPECT_EQ(sc.events[0].duration_ns, 0);
+  EXPECT_EQ(sc.events[1].type, Event::Type::kDelay);
+  EXPECT_EQ(sc.events[1].can_id, 0x065u);
+  EXPECT_DOUBLE_EQ(sc.events[1].value, 0.040);
+  EXPECT_EQ(sc.events[2].module, Event::Module::kBrake);
+  EXPECT_EQ(sc.events[3].gear, dbw::Gear::kNeutral);
+  EXPECT_EQ(sc.events[4].can_id, 0x076u);
+  EXPECT_EQ(sc.events[4].duration_ns, ms(500));
+}
+
+TEST(LoadScenario, CommandLossStopsCommandsAndConfigsForItsDuration) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands: [{t_s: 0, lin_vel_mps: 1}]
+  configs: [{t_s: 0, lin_accel_mps2: 1}]
+  events: [{t_s: 2, type: command_loss, duration_s: 1}]
+)");
+  EXPECT_TRUE(sc.commands_sent_at(ms(1999)));
+  EXPECT_FALSE(sc.commands_sent_at(ms(2000)));
+  EXPECT_FALSE(sc.configs_sent_at(ms(2999)));
+  EXPECT_TRUE(sc.commands_sent_at(ms(3000)));
+}
+
+TEST(LoadScenario, ChecksKeepTheirBounds) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  checks:
+    release_time_s: {max: 0.2}
+    final_speed_mps: {min: -0.1, max: 0.1}
+)");
+  ASSERT_EQ(sc.checks.size(), 2u);
+  EXPECT_EQ(sc.checks[0].metric, "release_time_s");
+  EXPECT_FALSE(sc.checks[0].has_min);
+  EXPECT_DOUBLE_EQ(sc.checks[0].max, 0.2);
+  EXPECT_TRUE(sc.checks[1].has_min);
+}
+
+TEST(LoadScenarioErrors, OutOfRangeSpeedNamesTheEntryFieldValueAndRange) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 1, commands: [{t_s: 0}, {t_s: 0.5, lin_vel_mps: 90}]}"),
+            "t.yaml: scenario.commands[1].lin_vel_mps = 90 is outside [-81.92, 81.9175] m/s");
+}
+
+TEST(LoadScenarioErrors, EntryAfterTheEndIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 1, commands: [{t_s: 2}]}"),
+            "t.yaml: scenario.commands[0].t_s = 2 is outside [0, 1] s");
+}
+
+TEST(LoadScenarioErrors, EntriesMustComeInTimeOrder) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, commands: [{t_s: 3}, {t_s: 3}]}"),
+            "t.yaml: scenario.commands[1].t_s = 3 must come after the previous command (t_s = 3)");
+}
+
+TEST(LoadScenarioErrors, MisspeltFieldIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 1, commands: [{t_s: 0, lin_vel: 3}]}"),
+            "t.yaml: scenario.commands[0].lin_vel is not a known field (misspelt?)");
+}
+
+TEST(LoadScenarioErrors, YawRateAndCurvatureTogetherAreRejected) {
+  EXPECT_EQ(
+      error_of("scenario: {duration_s: 1, commands: [{t_s: 0, yaw_rate_radps: 0, curvature_1pm: 0}]}"),
+      "t.yaml: scenario.commands[0].curvature_1pm and yaw_rate_radps cannot both be set: YAW_CMD is "
+      "one or the other");
+}
+
+TEST(LoadScenarioErrors, RampAcrossASteeringModeChangeIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, commands: [{t_s: 0, yaw_rate_radps: 0.1}, "
+                     "{t_s: 1, curvature_1pm: {ramp: {to: 0.01, duration_s: 1}}}]}"),
+            "t.yaml: scenario.commands[1].curvature_1pm ramps from a yaw rate to a curvature: a ramp "
+            "cannot cross a change of steering mode");
+}
+
+TEST(LoadScenarioErrors, SineThatLeavesTheWireRangeIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, commands: [{t_s: 0, curvature_1pm: "
+                     "{sine: {mean: 0.15, amplitude: 0.1, period_s: 2}}}]}"),
+            "t.yaml: scenario.commands[0].curvature_1pm.sine.amplitude: mean 0.15 +- amplitude 0.1 "
+            "leaves [-0.199885, 0.199879] 1/m");
+}
+
+TEST(LoadScenarioErrors, ValueThatIsNeitherNumberRampNorSineIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, commands: [{t_s: 0, lin_vel_mps: {step: 3}}]}"),
+            "t.yaml: scenario.commands[0].lin_vel_mps must be a number, {ramp: {to, duration_s}} or "
+            "{sine: {mean, amplitude, period_s}}");
+}
+
+TEST(LoadScenarioErrors, UnknownEventTypeListsTheKnownOnes) {
+  const std::string e = error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: earthquake}]}");
+  EXPECT_EQ(e.rfind("t.yaml: scenario.events[0].type = 'earthquake' is not one of grade, driver_steer,", 0),
+            0u)
+      << e;
+}
+
+TEST(LoadScenarioErrors, TimedEventWithoutDurationIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: cut_bus}]}"),
+            "t.yaml: scenario.events[0].duration_s is missing");
+}
+
+TEST(LoadScenarioErrors, CanIdBeyondElevenBitsIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: drop, id: 0x800, duration_s: 1}]}"),
+            "t.yaml: scenario.events[0].id = 2048 is outside [0, 2047]");
+}
+
+TEST(LoadScenarioErrors, ConfigBeyondTheWireRangeIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, configs: [{t_s: 0, ang_accel_radps2: 6}]}"),
+            "t.yaml: scenario.configs[0].ang_accel_radps2 = 6 is outside [0, 5.1] rad/s^2");
+}
+
+TEST(LoadScenarioErrors, MovingStartInParkIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, initial: {speed_mps: 5}}"),
+            "t.yaml: scenario.initial.speed_mps is not 0, so initial.gear must be drive, low or reverse");
+}
+
+TEST(LoadScenarioErrors, CheckWithoutBoundIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, checks: {release_time_s: {}}}"),
+            "t.yaml: scenario.checks.release_time_s needs a min, a max or both");
+}
+
+TEST(ResolveScenario, UnknownNameListsTheScenariosInTheDirectory) {
+  const std::string dir = std::string(ULC_SOURCE_DIR) + "/params/scenarios";
+  const std::string p = resolve_scenario_path("demo_drive", dir);
+  EXPECT_EQ(p, dir + "/demo_drive.yaml");
+  try {
+    resolve_scenario_path("no_such_scenario", dir);
+    FAIL() << "expected a ParamError";
+  } catch (const ParamError& e) {
+    EXPECT_NE(std::string(e.what()).find("(known: "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("demo_drive"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ShippedScenarios, EveryFileLoads) {
+  const std::string dir = std::string(ULC_SOURCE_DIR) + "/params/scenarios";
+  const std::vector<std::string> names = list_scenarios(dir);
+  EXPECT_GE(names.size(), 13u);
+  for (const std::string& n : names) {
+    SCOPED_TRACE(n);
+    const Scenario sc = load_scenario_file(dir + "/" + n + ".yaml");
+    EXPECT_FALSE(sc.description.empty());
+    EXPECT_FALSE(sc.bits.empty());
+  }
+}
+
+}  // namespace
+}  // namespace ulc::scenario

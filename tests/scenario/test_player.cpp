@@ -1,0 +1,218 @@
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "ulc/scenario/load.hpp"
+#include "ulc/scenario/player.hpp"
+
+namespace ulc::scenario {
+namespace {
+
+constexpr std::int64_t ms(std::int64_t v) { return v * 1'000'000; }
+
+Scenario from_text(const std::string& yaml) { return load_scenario(YAML::Load(yaml), "t.yaml"); }
+
+std::vector<PlayedFrame> frames_until(Player& p, std::int64_t now_ns) {
+  std::vector<PlayedFrame> out;
+  PlayedFrame f;
+  while (p.next_frame(now_ns, f)) out.push_back(f);
+  return out;
+}
+
+std::vector<PlayedFrame> frames_of(const std::vector<PlayedFrame>& all, PlayedFrame::Kind kind) {
+  std::vector<PlayedFrame> out;
+  for (const PlayedFrame& f : all) {
+    if (f.kind == kind) out.push_back(f);
+  }
+  return out;
+}
+
+TEST(Player, SendsCommandsEvery20msFromTheFirstEntryUntilTheEnd) {
+  const Scenario sc = from_text("scenario: {duration_s: 1, commands: [{t_s: 0.5, lin_vel_mps: 2}]}");
+  Player p(sc);
+  const auto all = frames_until(p, ms(2000));
+  ASSERT_EQ(all.size(), 25u);  // 0.50, 0.52, ..., 0.98
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    EXPECT_EQ(all[k].kind, PlayedFrame::Kind::kUlcCmd);
+    EXPECT_EQ(all[k].t_ns, ms(500) + static_cast<std::int64_t>(k) * ms(20));
+    EXPECT_DOUBLE_EQ(all[k].ulc_cmd.lin_vel_mps, 2.0);
+  }
+  EXPECT_TRUE(p.finished());
+}
+
+TEST(Player, SendsConfigsEvery200msAndBeforeTheCommandDueAtTheSameTime) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  commands: [{t_s: 0}]
+  configs: [{t_s: 0, lat_accel_mps2: 2.5}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(1000));
+  const auto cfgs = frames_of(all, PlayedFrame::Kind::kUlcCfg);
+  ASSERT_EQ(cfgs.size(), 5u);
+  for (std::size_t k = 0; k < cfgs.size(); ++k) {
+    EXPECT_EQ(cfgs[k].t_ns, static_cast<std::int64_t>(k) * ms(200));
+    EXPECT_DOUBLE_EQ(cfgs[k].ulc_cfg.lat_accel_mps2, 2.5);
+  }
+  EXPECT_EQ(frames_of(all, PlayedFrame::Kind::kUlcCmd).size(), 50u);
+  EXPECT_EQ(all[0].kind, PlayedFrame::Kind::kUlcCfg);
+  EXPECT_EQ(all[1].kind, PlayedFrame::Kind::kUlcCmd);
+  EXPECT_EQ(all[1].t_ns, 0);
+}
+
+TEST(Player, HandsOutOnlyWhatIsDueAndStampsItWithItsDueTime) {
+  const Scenario sc = from_text("scenario: {duration_s: 1, commands: [{t_s: 0}]}");
+  Player p(sc);
+  EXPECT_EQ(frames_until(p, ms(0)).size(), 1u);
+  EXPECT_EQ(frames_until(p, ms(19)).size(), 0u);
+  const auto late = frames_until(p, ms(65));  // a slow poll gets 20, 40, 60 in order
+  ASSERT_EQ(late.size(), 3u);
+  EXPECT_EQ(late[0].t_ns, ms(20));
+  EXPECT_EQ(late[2].t_ns, ms(60));
+}
+
+TEST(Player, EachFrameCarriesTheCommandAtItsOwnTime) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 2
+  commands:
+    - {t_s: 0, lin_vel_mps: 0, steer: true}
+    - {t_s: 1, lin_vel_mps: {ramp: {to: 10, duration_s: 1}}, yaw_rate_radps: 0.2}
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(2000));
+  ASSERT_EQ(all.size(), 100u);
+  EXPECT_DOUBLE_EQ(all[50].ulc_cmd.lin_vel_mps, 0.0);   // t = 1.00 s, ramp start
+  EXPECT_DOUBLE_EQ(all[75].ulc_cmd.lin_vel_mps, 5.0);   // t = 1.50 s
+  EXPECT_DOUBLE_EQ(all[75].ulc_cmd.yaw_cmd, 0.2);
+  EXPECT_TRUE(all[75].ulc_cmd.steer);
+  EXPECT_DOUBLE_EQ(all[49].ulc_cmd.yaw_cmd, 0.0);
+}
+
+TEST(Player, CommandLossSilencesTheStackAndSendingResumesOnTheGrid) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 2
+  commands: [{t_s: 0}]
+  configs: [{t_s: 0}]
+  events: [{t_s: 0.51, type: command_loss, duration_s: 0.5}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(2000));
+  const auto cmds = frames_of(all, PlayedFrame::Kind::kUlcCmd);
+  const auto cfgs = frames_of(all, PlayedFrame::Kind::kUlcCfg);
+  // Commands at 0..500 ms (26), none in [510, 1010), again at 1020..1980 ms (49).
+  ASSERT_EQ(cmds.size(), 26u + 49u);
+  EXPECT_EQ(cmds[25].t_ns, ms(500));
+  EXPECT_EQ(cmds[26].t_ns, ms(1020));
+  // Configs at 0, 200, 400, then 1200, 1400, ... (600, 800, 1000 fall in the loss).
+  ASSERT_EQ(cfgs.size(), 3u + 4u);
+  EXPECT_EQ(cfgs[3].t_ns, ms(1200));
+}
+
+TEST(Player, ForeignSteeringIsSentEnabledWithACountingWatchdogWhileItLasts) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 3
+  events: [{t_s: 1, type: foreign_steering, angle_deg: -30, duration_s: 0.1}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(3000));
+  ASSERT_EQ(all.size(), 5u);  // 1.00 .. 1.08
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    EXPECT_EQ(all[k].kind, PlayedFrame::Kind::kSteering);
+    EXPECT_EQ(all[k].t_ns, ms(1000) + static_cast<std::int64_t>(k) * ms(20));
+    EXPECT_TRUE(all[k].steering.en);
+    EXPECT_EQ(all[k].steering.cmd_type, dbw::SteerCmdType::kAngle);
+    EXPECT_DOUBLE_EQ(all[k].steering.scmd, -30.0);
+    EXPECT_EQ(all[k].steering.count, k);
+  }
+}
+
+TEST(Player, ForeignPedalsUseTorqueBrakeAndPercentThrottle) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events:
+    - {t_s: 0, type: foreign_brake, torque_nm: 800, duration_s: 0.02}
+    - {t_s: 0, type: foreign_throttle, pedal: 0.2, duration_s: 0.02}
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].kind, PlayedFrame::Kind::kBrake);
+  EXPECT_EQ(all[0].brake.cmd_type, dbw::BrakeCmdType::kTorque);
+  EXPECT_DOUBLE_EQ(all[0].brake.pcmd, 800.0);
+  EXPECT_TRUE(all[0].brake.en);
+  EXPECT_EQ(all[1].kind, PlayedFrame::Kind::kThrottle);
+  EXPECT_EQ(all[1].throttle.cmd_type, dbw::ThrottleCmdType::kPercent);
+  EXPECT_DOUBLE_EQ(all[1].throttle.pcmd, 0.2);
+}
+
+TEST(Player, EventsStartAndEndInTimeOrderWithEndsFirstAtEqualTimes) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  events:
+    - {t_s: 1, type: driver_brake, pedal: 0.3, duration_s: 1}
+    - {t_s: 2, type: driver_brake, pedal: 0.6, duration_s: 1}
+    - {t_s: 0.5, type: grade, percent: 10}
+)");
+  Player p(sc);
+  EventEdge e;
+  std::vector<EventEdge> got;
+  while (p.next_event(ms(10000), e)) got.push_back(e);
+  ASSERT_EQ(got.size(), 5u);
+  EXPECT_EQ(got[0].event->type, Event::Type::kGrade);
+  EXPECT_TRUE(got[0].start);
+  EXPECT_EQ(got[1].t_ns, ms(1000));
+  EXPECT_TRUE(got[1].start);
+  EXPECT_EQ(got[2].t_ns, ms(2000));
+  EXPECT_FALSE(got[2].start);  // the 0.3 press ends...
+  EXPECT_DOUBLE_EQ(got[2].event->value, 0.3);
+  EXPECT_TRUE(got[3].start);   // ...before the 0.6 press starts
+  EXPECT_DOUBLE_EQ(got[3].event->value, 0.6);
+  EXPECT_EQ(got[4].t_ns, ms(3000));
+  EXPECT_FALSE(got[4].start);
+}
+
+TEST(Player, EventsAreNotHandedOutEarly) {
+  const Scenario sc = from_text("scenario: {duration_s: 10, events: [{t_s: 1, type: ok_button}]}");
+  Player p(sc);
+  EventEdge e;
+  EXPECT_FALSE(p.next_event(ms(999), e));
+  EXPECT_FALSE(p.finished());
+  EXPECT_TRUE(p.next_event(ms(1000), e));
+  EXPECT_EQ(e.t_ns, ms(1000));
+  EXPECT_FALSE(p.next_event(ms(10000), e));
+  EXPECT_TRUE(p.finished());
+}
+
+TEST(Player, ResetReplaysTheSameSequence) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  commands: [{t_s: 0, lin_vel_mps: {sine: {mean: 1, amplitude: 1, period_s: 0.3}}}]
+  configs: [{t_s: 0.1}]
+  events: [{t_s: 0.2, type: foreign_steering, angle_deg: 5, duration_s: 0.3}]
+)");
+  Player p(sc);
+  const auto first = frames_until(p, ms(1000));
+  p.reset();
+  std::vector<PlayedFrame> second;
+  PlayedFrame f;
+  for (std::int64_t t = 0; t <= ms(1000); t += ms(7)) {  // a different polling pattern
+    while (p.next_frame(t, f)) second.push_back(f);
+  }
+  ASSERT_EQ(first.size(), second.size());
+  for (std::size_t k = 0; k < first.size(); ++k) {
+    EXPECT_EQ(first[k].t_ns, second[k].t_ns);
+    EXPECT_EQ(first[k].kind, second[k].kind);
+    EXPECT_DOUBLE_EQ(first[k].ulc_cmd.lin_vel_mps, second[k].ulc_cmd.lin_vel_mps);
+    EXPECT_EQ(first[k].steering.count, second[k].steering.count);
+  }
+}
+
+}  // namespace
+}  // namespace ulc::scenario

@@ -1,0 +1,9 @@
+# ulc::scenario: scenario files (yaml-cpp, start-up only) and the pure player that turns a
+# scenario into the frames and events due at a given time.
+add_library(ulc_scenario
+  scenario.cpp
+  load.cpp
+  player.cpp)
+add_library(ulc::scenario ALIAS ulc_scenario)
+ulc_project_options(ulc_scenario)
+target_link_libraries(ulc_scenario PUBLIC ulc::dbw ulc::params)

@@ -1,0 +1,131 @@
+#include "ulc/scenario/player.hpp"
+
+#include <algorithm>
+
+namespace ulc::scenario {
+
+Player::Player(const Scenario& scenario) : sc_(scenario) {
+  for (std::size_t i = 0; i < sc_.events.size(); ++i) {
+    const Event& e = sc_.events[i];
+    edges_.push_back({e.t_ns, true, &e});
+    if (!e.instantaneous()) {
+      edges_.push_back({e.t_ns + e.duration_ns, false, &e});
+    }
+    if (e.type == Event::Type::kForeignSteering || e.type == Event::Type::kForeignBrake ||
+        e.type == Event::Type::kForeignThrottle) {
+      foreign_.push_back(i);
+    }
+  }
+  std::stable_sort(edges_.begin(), edges_.end(), [](const EventEdge& a, const EventEdge& b) {
+    return a.t_ns != b.t_ns ? a.t_ns < b.t_ns : (!a.start && b.start);
+  });
+  foreign_next_ns_.resize(foreign_.size());
+  reset();
+}
+
+void Player::reset() noexcept {
+  next_edge_ = 0;
+  command_grid_ns_ = sc_.bits.empty() ? kNever : sc_.bits.front().t0_ns;
+  config_grid_ns_ = sc_.configs.empty() ? kNever : sc_.configs.front().t0_ns;
+  for (std::size_t k = 0; k < foreign_.size(); ++k) {
+    foreign_next_ns_[k] = sc_.events[foreign_[k]].t_ns;
+  }
+  steering_count_ = brake_count_ = throttle_count_ = 0;
+}
+
+// The grids run on through command losses; a grid time inside a loss is skipped, not sent.
+std::int64_t Player::next_command_ns() const noexcept {
+  return command_grid_ns_ < sc_.duration_ns ? command_grid_ns_ : kNever;
+}
+std::int64_t Player::next_config_ns() const noexcept {
+  return config_grid_ns_ < sc_.duration_ns ? config_grid_ns_ : kNever;
+}
+
+bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
+  for (;;) {
+    const std::int64_t cfg_t = next_config_ns();
+    const std::int64_t cmd_t = next_command_ns();
+    std::int64_t foreign_t = kNever;
+    std::size_t foreign_k = 0;
+    for (std::size_t k = 0; k < foreign_.size(); ++k) {
+      const Event& e = sc_.events[foreign_[k]];
+      const std::int64_t t = foreign_next_ns_[k];
+      if (t < e.t_ns + e.duration_ns && t < sc_.duration_ns && t < foreign_t) {
+        foreign_t = t;
+        foreign_k = k;
+      }
+    }
+    const std::int64_t t = std::min({cfg_t, cmd_t, foreign_t});
+    if (t == kNever || t > now_ns) {
+      return false;
+    }
+    out = PlayedFrame{};
+    out.t_ns = t;
+    if (cfg_t == t) {
+      config_grid_ns_ += kConfigPeriodNs;
+      if (!sc_.configs_sent_at(t)) continue;
+      out.kind = PlayedFrame::Kind::kUlcCfg;
+      out.ulc_cfg = sc_.config_at(t);
+      return true;
+    }
+    if (cmd_t == t) {
+      command_grid_ns_ += kCommandPeriodNs;
+      if (!sc_.commands_sent_at(t)) continue;
+      out.kind = PlayedFrame::Kind::kUlcCmd;
+      out.ulc_cmd = sc_.command_at(t);
+      return true;
+    }
+    foreign_next_ns_[foreign_k] += kForeignPeriodNs;
+    const Event& e = sc_.events[foreign_[foreign_k]];
+    switch (e.type) {
+      case Event::Type::kForeignSteering:
+        out.kind = PlayedFrame::Kind::kSteering;
+        out.steering.scmd = e.value;
+        out.steering.cmd_type = dbw::SteerCmdType::kAngle;
+        out.steering.en = true;
+        out.steering.count = steering_count_++;
+        break;
+      case Event::Type::kForeignBrake:
+        out.kind = PlayedFrame::Kind::kBrake;
+        out.brake.pcmd = e.value;
+        out.brake.cmd_type = dbw::BrakeCmdType::kTorque;
+        out.brake.en = true;
+        out.brake.count = brake_count_++;
+        break;
+      default:  // kForeignThrottle: foreign_ holds nothing else
+        out.kind = PlayedFrame::Kind::kThrottle;
+        out.throttle.pcmd = e.value;
+        out.throttle.cmd_type = dbw::ThrottleCmdType::kPercent;
+        out.throttle.en = true;
+        out.throttle.count = throttle_count_++;
+        break;
+    }
+    return true;
+  }
+}
+
+bool Player::next_event(std::int64_t now_ns, EventEdge& out) noexcept {
+  if (next_edge_ >= edges_.size() || edges_[next_edge_].t_ns > now_ns) {
+    return false;
+  }
+  out = edges_[next_edge_++];
+  return true;
+}
+
+bool Player::finished() const noexcept {
+  if (next_edge_ < edges_.size() && edges_[next_edge_].t_ns < sc_.duration_ns) {
+    return false;
+  }
+  if (next_command_ns() != kNever || next_config_ns() != kNever) {
+    return false;
+  }
+  for (std::size_t k = 0; k < foreign_.size(); ++k) {
+    const Event& e = sc_.events[foreign_[k]];
+    if (foreign_next_ns_[k] < e.t_ns + e.duration_ns && foreign_next_ns_[k] < sc_.duration_ns) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace ulc::scenario

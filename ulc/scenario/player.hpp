@@ -1,0 +1,93 @@
+#pragma once
+// Plays a Scenario: the part of the autonomy stack (ULC command 0x076 every 20 ms, ULC config
+// 0x077 every 200 ms), of other senders on the bus (foreign 0x064 / 0x060 / 0x062 every 20 ms
+// while a foreign_* event lasts), and the timeline of events for the simulator.
+//
+// Pure and real-time safe after construction: time is passed in, nothing reads a clock, the
+// polls allocate nothing and throw nothing. The caller polls with non-decreasing now_ns, as often
+// as it likes; each poll hands out, one per call and in time order, what fell due at or before
+// now_ns, stamped with the time it was due (not the poll time). The canonical loop per step:
+//
+//   while (player.next_event(now, edge)) apply(edge);   // events first...
+//   while (player.next_frame(now, frame)) send(frame);  // ...then the frames due
+//
+// Schedules (times from the scenario's start):
+//   0x076 at t_c + k * 20 ms,  t_c = the first command entry, while t < duration
+//   0x077 at t_f + k * 200 ms, t_f = the first config entry, while t < duration
+//   both suppressed while a command_loss event lasts (the stack is gone; the grid keeps running,
+//   so sending resumes on the first grid time after the loss)
+//   foreign frames at t_e + k * 20 ms for t in [t_e, t_e + duration) of each foreign_* event
+//   frames due at the same time come out config, command, foreign (in event order).
+// Each frame's content is the scenario's state at its own time (Scenario::command_at).
+
+#include <cstdint>
+#include <vector>
+
+#include "ulc/dbw/messages.hpp"
+#include "ulc/scenario/scenario.hpp"
+
+namespace ulc::scenario {
+
+/// One frame the scenario puts on the bus, as typed data (encode with the dbw codec).
+struct PlayedFrame {
+  enum class Kind : std::uint8_t {
+    kUlcCmd,    ///< 0x076, the autonomy stack's command
+    kUlcCfg,    ///< 0x077, the autonomy stack's config
+    kSteering,  ///< 0x064 from a foreign sender (preemption)
+    kBrake,     ///< 0x060 from a foreign sender
+    kThrottle,  ///< 0x062 from a foreign sender
+  };
+  std::int64_t t_ns = 0;  ///< when it is due
+  Kind kind = Kind::kUlcCmd;
+  dbw::UlcCmd ulc_cmd;         ///< kUlcCmd
+  dbw::UlcCfg ulc_cfg;         ///< kUlcCfg
+  dbw::SteeringCmd steering;   ///< kSteering
+  dbw::BrakeCmd brake;         ///< kBrake
+  dbw::ThrottleCmd throttle;   ///< kThrottle
+};
+
+/// The start or the end of one scenario event.
+struct EventEdge {
+  std::int64_t t_ns = 0;  ///< event.t_ns at the start, event.t_ns + event.duration_ns at the end
+  bool start = true;      ///< false: the event's effect ends now (never for instantaneous ones)
+  const Event* event = nullptr;  ///< points into the scenario
+};
+
+class Player {
+ public:
+  /// Keeps a reference: the scenario must outlive the player. Allocates here, never later.
+  explicit Player(const Scenario& scenario);
+
+  /// Back to the start of the scenario.
+  void reset() noexcept;
+
+  /// The next frame due at or before now_ns, or false when none is due yet.
+  bool next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept;
+  /// The next event start or end at or before now_ns (ends before starts at equal times, so a
+  /// new action replaces the old one), or false when none is due yet.
+  bool next_event(std::int64_t now_ns, EventEdge& out) noexcept;
+
+  /// True once every frame and event edge up to the scenario's end has been handed out.
+  bool finished() const noexcept;
+
+  const Scenario& scenario() const noexcept { return sc_; }
+
+ private:
+  static constexpr std::int64_t kNever = INT64_MAX;
+
+  std::int64_t next_command_ns() const noexcept;
+  std::int64_t next_config_ns() const noexcept;
+
+  const Scenario& sc_;
+  std::vector<EventEdge> edges_;          // all edges, sorted, built once
+  std::vector<std::size_t> foreign_;      // indices of foreign_* events in sc_.events
+  std::vector<std::int64_t> foreign_next_ns_;  // next frame time per foreign_ event
+  std::size_t next_edge_ = 0;
+  std::int64_t command_grid_ns_ = kNever;  // next 0x076 grid time (sent or suppressed)
+  std::int64_t config_grid_ns_ = kNever;
+  std::uint8_t steering_count_ = 0;  // watchdog counters of the foreign senders
+  std::uint8_t brake_count_ = 0;
+  std::uint8_t throttle_count_ = 0;
+};
+
+}  // namespace ulc::scenario
