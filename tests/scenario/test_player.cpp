@@ -216,3 +216,74 @@ scenario:
 
 }  // namespace
 }  // namespace ulc::scenario
+
+namespace ulc::scenario {
+namespace {
+
+// Expected bytes from the spec's own examples (spec 4.2.1 / 4.2.2 with NOTES).
+TEST(PlayerEncoding, CommandFrameCarriesLinVelYawAndBitsAsTheSpecLaysThemOut) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  commands:
+    - {t_s: 0, lin_vel_mps: 45, yaw_rate_radps: 8.19175, steer: true, pedals: true}
+    - {t_s: 0.5, lin_vel_mps: -7, curvature_1pm: -0.1998848, shift: true, park: true, clear: true}
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 50u);
+  const CanFrame& a = all[0].frame;
+  EXPECT_EQ(a.id, 0x076u);
+  EXPECT_EQ(a.len, 8u);
+  EXPECT_EQ(a.data[0], 0x50);  // LIN_VEL 0x4650 = 45 m/s
+  EXPECT_EQ(a.data[1], 0x46);
+  EXPECT_EQ(a.data[2], 0xFF);  // YAW_CMD 0x7FFF = 8.19175 rad/s
+  EXPECT_EQ(a.data[3], 0x7F);
+  EXPECT_EQ(a.data[4], 0x18);  // STEER bit 35, PEDALS bit 36; CURV 0
+  const CanFrame& b = all[25].frame;
+  EXPECT_EQ(b.data[0], 0x10);  // LIN_VEL 0xF510 = -7 m/s
+  EXPECT_EQ(b.data[1], 0xF5);
+  EXPECT_EQ(b.data[2], 0x00);  // YAW_CMD 0x8000, full right in curvature mode
+  EXPECT_EQ(b.data[3], 0x80);
+  EXPECT_EQ(b.data[4], 0x3F);  // CURV, PARK, SHIFT, STEER, PEDALS, CLEAR: bits 32..37
+  EXPECT_EQ(all[25].timed().t_ns, ms(500));
+  EXPECT_EQ(p.encode_errors(), 0u);
+}
+
+TEST(PlayerEncoding, ConfigFrameCarriesTheSaturationExamplesOfTheSpec) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 0.1
+  configs: [{t_s: 0, lin_accel_mps2: 3.0, lin_decel_mps2: 6.0, lat_accel_mps2: 1.0, ang_accel_radps2: 0.5}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(100));
+  ASSERT_EQ(all.size(), 1u);
+  const CanFrame& f = all[0].frame;
+  EXPECT_EQ(f.id, 0x077u);
+  EXPECT_EQ(f.data[0], 0x78);  // LIN_ACCEL 3.0 m/s^2
+  EXPECT_EQ(f.data[1], 0xF0);  // LIN_DECEL 6.0 m/s^2
+  EXPECT_EQ(f.data[2], 0x14);  // LAT_ACCEL 1.0 m/s^2
+  EXPECT_EQ(f.data[3], 0x19);  // ANG_ACCEL 0.5 rad/s^2
+}
+
+TEST(PlayerEncoding, ForeignSteeringFrameIsAnEnabledAngleCommandWithItsCount) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events: [{t_s: 0, type: foreign_steering, angle_deg: -550, duration_s: 0.04}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 2u);
+  const CanFrame& f = all[1].frame;
+  EXPECT_EQ(f.id, 0x064u);
+  EXPECT_EQ(f.data[0], 0x84);  // SCMD 0xEA84 = 550 deg right
+  EXPECT_EQ(f.data[1], 0xEA);
+  EXPECT_EQ(f.data[2], 0x01);  // EN, angle mode
+  EXPECT_EQ(f.data[3], 0xFA);  // SVEL 500 deg/s
+  EXPECT_EQ(f.data[7], 0x01);  // COUNT of the second frame
+}
+
+}  // namespace
+}  // namespace ulc::scenario

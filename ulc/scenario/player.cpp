@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ulc/dbw/codec.hpp"
+
 namespace ulc::scenario {
 
 Player::Player(const Scenario& scenario) : sc_(scenario) {
@@ -31,6 +33,7 @@ void Player::reset() noexcept {
     foreign_next_ns_[k] = sc_.events[foreign_[k]].t_ns;
   }
   steering_count_ = brake_count_ = throttle_count_ = 0;
+  encode_errors_ = 0;
 }
 
 // The grids run on through command losses; a grid time inside a loss is skipped, not sent.
@@ -59,47 +62,52 @@ bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
     if (t == kNever || t > now_ns) {
       return false;
     }
-    out = PlayedFrame{};
-    out.t_ns = t;
+    PlayedFrame f;
+    f.t_ns = t;
+    dbw::EncodeStatus status;
     if (cfg_t == t) {
       config_grid_ns_ += kConfigPeriodNs;
       if (!sc_.configs_sent_at(t)) continue;
-      out.kind = PlayedFrame::Kind::kUlcCfg;
-      out.ulc_cfg = sc_.config_at(t);
-      return true;
-    }
-    if (cmd_t == t) {
+      f.kind = PlayedFrame::Kind::kUlcCfg;
+      f.ulc_cfg = sc_.config_at(t);
+      status = dbw::encode(f.ulc_cfg, f.frame);
+    } else if (cmd_t == t) {
       command_grid_ns_ += kCommandPeriodNs;
       if (!sc_.commands_sent_at(t)) continue;
-      out.kind = PlayedFrame::Kind::kUlcCmd;
-      out.ulc_cmd = sc_.command_at(t);
-      return true;
+      f.kind = PlayedFrame::Kind::kUlcCmd;
+      f.ulc_cmd = sc_.command_at(t);
+      status = dbw::encode(f.ulc_cmd, f.frame);
+    } else {
+      foreign_next_ns_[foreign_k] += kForeignPeriodNs;
+      const Event& e = sc_.events[foreign_[foreign_k]];
+      if (e.type == Event::Type::kForeignSteering) {
+        f.kind = PlayedFrame::Kind::kSteering;
+        f.steering.scmd = e.value;
+        f.steering.cmd_type = dbw::SteerCmdType::kAngle;
+        f.steering.en = true;
+        f.steering.count = steering_count_++;
+        status = dbw::encode(f.steering, f.frame);
+      } else if (e.type == Event::Type::kForeignBrake) {
+        f.kind = PlayedFrame::Kind::kBrake;
+        f.brake.pcmd = e.value;
+        f.brake.cmd_type = dbw::BrakeCmdType::kTorque;
+        f.brake.en = true;
+        f.brake.count = brake_count_++;
+        status = dbw::encode(f.brake, f.frame);
+      } else {  // kForeignThrottle: foreign_ holds nothing else
+        f.kind = PlayedFrame::Kind::kThrottle;
+        f.throttle.pcmd = e.value;
+        f.throttle.cmd_type = dbw::ThrottleCmdType::kPercent;
+        f.throttle.en = true;
+        f.throttle.count = throttle_count_++;
+        status = dbw::encode(f.throttle, f.frame);
+      }
     }
-    foreign_next_ns_[foreign_k] += kForeignPeriodNs;
-    const Event& e = sc_.events[foreign_[foreign_k]];
-    switch (e.type) {
-      case Event::Type::kForeignSteering:
-        out.kind = PlayedFrame::Kind::kSteering;
-        out.steering.scmd = e.value;
-        out.steering.cmd_type = dbw::SteerCmdType::kAngle;
-        out.steering.en = true;
-        out.steering.count = steering_count_++;
-        break;
-      case Event::Type::kForeignBrake:
-        out.kind = PlayedFrame::Kind::kBrake;
-        out.brake.pcmd = e.value;
-        out.brake.cmd_type = dbw::BrakeCmdType::kTorque;
-        out.brake.en = true;
-        out.brake.count = brake_count_++;
-        break;
-      default:  // kForeignThrottle: foreign_ holds nothing else
-        out.kind = PlayedFrame::Kind::kThrottle;
-        out.throttle.pcmd = e.value;
-        out.throttle.cmd_type = dbw::ThrottleCmdType::kPercent;
-        out.throttle.en = true;
-        out.throttle.count = throttle_count_++;
-        break;
+    if (!status.ok()) {
+      ++encode_errors_;
+      continue;
     }
+    out = f;
     return true;
   }
 }

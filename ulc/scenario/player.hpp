@@ -23,12 +23,13 @@
 #include <cstdint>
 #include <vector>
 
+#include "ulc/common/can_frame.hpp"
 #include "ulc/dbw/messages.hpp"
 #include "ulc/scenario/scenario.hpp"
 
 namespace ulc::scenario {
 
-/// One frame the scenario puts on the bus, as typed data (encode with the dbw codec).
+/// One frame the scenario puts on the bus: the typed message and its encoding (dbw codec).
 struct PlayedFrame {
   enum class Kind : std::uint8_t {
     kUlcCmd,    ///< 0x076, the autonomy stack's command
@@ -44,6 +45,9 @@ struct PlayedFrame {
   dbw::SteeringCmd steering;   ///< kSteering
   dbw::BrakeCmd brake;         ///< kBrake
   dbw::ThrottleCmd throttle;   ///< kThrottle
+  CanFrame frame;              ///< the message above, encoded
+
+  TimedFrame timed() const noexcept { return TimedFrame{t_ns, frame}; }
 };
 
 /// The start or the end of one scenario event.
@@ -61,7 +65,9 @@ class Player {
   /// Back to the start of the scenario.
   void reset() noexcept;
 
-  /// The next frame due at or before now_ns, or false when none is due yet.
+  /// The next frame due at or before now_ns, or false when none is due yet. A message the
+  /// codec refuses to encode (impossible for a loaded scenario, whose values are range-checked)
+  /// is skipped and counted in encode_errors().
   bool next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept;
   /// The next event start or end at or before now_ns (ends before starts at equal times, so a
   /// new action replaces the old one), or false when none is due yet.
@@ -71,6 +77,7 @@ class Player {
   bool finished() const noexcept;
 
   const Scenario& scenario() const noexcept { return sc_; }
+  std::uint32_t encode_errors() const noexcept { return encode_errors_; }
 
  private:
   static constexpr std::int64_t kNever = INT64_MAX;
@@ -88,6 +95,7 @@ class Player {
   std::uint8_t steering_count_ = 0;  // watchdog counters of the foreign senders
   std::uint8_t brake_count_ = 0;
   std::uint8_t throttle_count_ = 0;
+  std::uint32_t encode_errors_ = 0;
 };
 
 }  // namespace ulc::scenario

@@ -12,14 +12,22 @@
 #include <string>
 #include <vector>
 
+#include "ulc/dbw/descriptors.hpp"
 #include "ulc/dbw/messages.hpp"
 
 namespace ulc::scenario {
 
 inline constexpr std::int64_t kNsPerS = 1'000'000'000;
-inline constexpr std::int64_t kCommandPeriodNs = 20'000'000;  ///< 0x076 receive rate (spec 4.2.1)
-inline constexpr std::int64_t kConfigPeriodNs = 200'000'000;  ///< 0x077 receive rate (spec 4.2.2)
-inline constexpr std::int64_t kForeignPeriodNs = 20'000'000;  ///< 0x060/0x062/0x064 rate
+
+/// A message's period from its dbw descriptor, in nanoseconds.
+constexpr std::int64_t period_ns(std::uint32_t can_id) {
+  return static_cast<std::int64_t>(dbw::find_descriptor(can_id)->period_ms) * 1'000'000;
+}
+inline constexpr std::int64_t kCommandPeriodNs = period_ns(dbw::id::kUlcCmd);  ///< 20 ms (spec 4.2.1)
+inline constexpr std::int64_t kConfigPeriodNs = period_ns(dbw::id::kUlcCfg);   ///< 200 ms (spec 4.2.2)
+/// Foreign senders use the steering command's rate (20 ms) for 0x064, 0x060 and 0x062 alike.
+inline constexpr std::int64_t kForeignPeriodNs = period_ns(dbw::id::kSteeringCmd);
+static_assert(kCommandPeriodNs == 20'000'000 && kConfigPeriodNs == 200'000'000);
 
 /// One piece of a piecewise signal, in force from t0_ns until the next segment starts.
 ///   kHold:  v(t) = value
