@@ -119,8 +119,9 @@ scenario:
     - {t_s: 2, type: delay, id: 0x065, delay_ms: 40, duration_s: 1}
     - {t_s: 3, type: module_fault, module: brake, duration_s: 1}
     - {t_s: 4, type: driver_shift, gear: neutral}
+    - {t_s: 6, type: corrupt, id: 0x065, byte: 2, xor_mask: 0x0F, duration_s: 1}
 )");
-  ASSERT_EQ(sc.events.size(), 5u);
+  ASSERT_EQ(sc.events.size(), 6u);
   EXPECT_EQ(sc.events[0].type, Event::Type::kGrade);
   EXPECT_DOUBLE_EQ(sc.events[0].value, 10.0);
   EXPECT_EQ(sc.events[0].duration_ns, 0);
@@ -131,6 +132,8 @@ scenario:
   EXPECT_EQ(sc.events[3].gear, dbw::Gear::kNeutral);
   EXPECT_EQ(sc.events[4].can_id, 0x076u);
   EXPECT_EQ(sc.events[4].duration_ns, ms(500));
+  EXPECT_EQ(sc.events[5].byte, 2u);
+  EXPECT_EQ(sc.events[5].xor_mask, 0x0Fu);
 }
 
 TEST(LoadScenario, CommandLossStopsCommandsAndConfigsForItsDuration) {

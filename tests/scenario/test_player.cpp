@@ -119,15 +119,31 @@ scenario:
 )");
   Player p(sc);
   const auto all = frames_until(p, ms(3000));
-  ASSERT_EQ(all.size(), 5u);  // 1.00 .. 1.08
+  ASSERT_EQ(all.size(), 6u);  // enabled at 1.00 .. 1.08, the release at 1.10
   for (std::size_t k = 0; k < all.size(); ++k) {
     EXPECT_EQ(all[k].kind, PlayedFrame::Kind::kSteering);
     EXPECT_EQ(all[k].t_ns, ms(1000) + static_cast<std::int64_t>(k) * ms(20));
-    EXPECT_TRUE(all[k].steering.en);
     EXPECT_EQ(all[k].steering.cmd_type, dbw::SteerCmdType::kAngle);
-    EXPECT_DOUBLE_EQ(all[k].steering.scmd, -30.0);
     EXPECT_EQ(all[k].steering.count, k);
   }
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_TRUE(all[k].steering.en);
+    EXPECT_DOUBLE_EQ(all[k].steering.scmd, -30.0);
+  }
+  EXPECT_FALSE(all[5].steering.en);  // the sender lets go with one disabling frame
+  EXPECT_DOUBLE_EQ(all[5].steering.scmd, 0.0);
+}
+
+TEST(Player, ForeignSenderStillActiveAtTheEndSendsNoReleaseAfterIt) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1.05
+  events: [{t_s: 1, type: foreign_steering, angle_deg: 5, duration_s: 1}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(5000));
+  ASSERT_EQ(all.size(), 3u);  // 1.00, 1.02, 1.04; nothing at or after 1.05
+  EXPECT_TRUE(all[2].steering.en);
 }
 
 TEST(Player, ForeignPedalsUseTorqueBrakeAndPercentThrottle) {
@@ -140,7 +156,9 @@ scenario:
 )");
   Player p(sc);
   const auto all = frames_until(p, ms(1000));
-  ASSERT_EQ(all.size(), 2u);
+  ASSERT_EQ(all.size(), 4u);  // each: one enabled frame at 0, its release at 20 ms
+  EXPECT_FALSE(all[2].brake.en);
+  EXPECT_FALSE(all[3].throttle.en);
   EXPECT_EQ(all[0].kind, PlayedFrame::Kind::kBrake);
   EXPECT_EQ(all[0].brake.cmd_type, dbw::BrakeCmdType::kTorque);
   EXPECT_DOUBLE_EQ(all[0].brake.pcmd, 800.0);
@@ -275,7 +293,7 @@ scenario:
 )");
   Player p(sc);
   const auto all = frames_until(p, ms(1000));
-  ASSERT_EQ(all.size(), 2u);
+  ASSERT_EQ(all.size(), 3u);
   const CanFrame& f = all[1].frame;
   EXPECT_EQ(f.id, 0x064u);
   EXPECT_EQ(f.data[0], 0x84);  // SCMD 0xEA84 = 550 deg right

@@ -220,9 +220,13 @@ void read_events(Section& root, Scenario& sc) {
       case T::kDriverThrottle: e.value = s.number("pedal", 0.0, 1.0, "(fraction)"); break;
       case T::kDriverShift: e.gear = read_gear(s, "gear"); break;
       case T::kOkButton: break;
+      case T::kCorrupt:
+        if (s.has("byte")) e.byte = static_cast<std::uint8_t>(s.integer("byte", 0, 7));
+        if (s.has("xor_mask")) e.xor_mask = static_cast<std::uint8_t>(s.integer("xor_mask", 1, 0xFF));
+        e.can_id = static_cast<std::uint32_t>(s.integer("id", 0, 0x7FF));
+        break;
       case T::kDelay: e.value = s.number("delay_ms", 1.0, 5000.0, "ms") / 1000.0; [[fallthrough]];
       case T::kDrop:
-      case T::kCorrupt:
       case T::kStallReport: e.can_id = static_cast<std::uint32_t>(s.integer("id", 0, 0x7FF)); break;
       case T::kModuleFault: e.module = read_module(s); break;
       case T::kCutBus:

@@ -22,6 +22,7 @@ Player::Player(const Scenario& scenario) : sc_(scenario) {
     return a.t_ns != b.t_ns ? a.t_ns < b.t_ns : (!a.start && b.start);
   });
   foreign_next_ns_.resize(foreign_.size());
+  foreign_released_.resize(foreign_.size());
   reset();
 }
 
@@ -31,6 +32,7 @@ void Player::reset() noexcept {
   config_grid_ns_ = sc_.configs.empty() ? kNever : sc_.configs.front().t0_ns;
   for (std::size_t k = 0; k < foreign_.size(); ++k) {
     foreign_next_ns_[k] = sc_.events[foreign_[k]].t_ns;
+    foreign_released_[k] = 0;
   }
   steering_count_ = brake_count_ = throttle_count_ = 0;
   encode_errors_ = 0;
@@ -44,6 +46,17 @@ std::int64_t Player::next_config_ns() const noexcept {
   return config_grid_ns_ < sc_.duration_ns ? config_grid_ns_ : kNever;
 }
 
+// The k-th foreign sender's next frame: on its 20 ms grid while the event lasts, then the
+// disabling frame at the event's end, then none; nothing at or after the scenario's end.
+std::int64_t Player::next_foreign_ns(std::size_t k) const noexcept {
+  const Event& e = sc_.events[foreign_[k]];
+  const std::int64_t end = e.t_ns + e.duration_ns;
+  const std::int64_t t = foreign_next_ns_[k] < end ? foreign_next_ns_[k]
+                         : foreign_released_[k]   ? kNever
+                                                  : end;
+  return t < sc_.duration_ns ? t : kNever;
+}
+
 bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
   for (;;) {
     const std::int64_t cfg_t = next_config_ns();
@@ -51,9 +64,8 @@ bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
     std::int64_t foreign_t = kNever;
     std::size_t foreign_k = 0;
     for (std::size_t k = 0; k < foreign_.size(); ++k) {
-      const Event& e = sc_.events[foreign_[k]];
-      const std::int64_t t = foreign_next_ns_[k];
-      if (t < e.t_ns + e.duration_ns && t < sc_.duration_ns && t < foreign_t) {
+      const std::int64_t t = next_foreign_ns(k);
+      if (t < foreign_t) {
         foreign_t = t;
         foreign_k = k;
       }
@@ -78,27 +90,34 @@ bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
       f.ulc_cmd = sc_.command_at(t);
       status = dbw::encode(f.ulc_cmd, f.frame);
     } else {
-      foreign_next_ns_[foreign_k] += kForeignPeriodNs;
       const Event& e = sc_.events[foreign_[foreign_k]];
+      // While the event lasts: enabled frames with its value; at its end one disabling frame.
+      const bool en = foreign_next_ns_[foreign_k] < e.t_ns + e.duration_ns;
+      if (en) {
+        foreign_next_ns_[foreign_k] += kForeignPeriodNs;
+      } else {
+        foreign_released_[foreign_k] = 1;
+      }
+      const double value = en ? e.value : 0.0;
       if (e.type == Event::Type::kForeignSteering) {
         f.kind = PlayedFrame::Kind::kSteering;
-        f.steering.scmd = e.value;
+        f.steering.scmd = value;
         f.steering.cmd_type = dbw::SteerCmdType::kAngle;
-        f.steering.en = true;
+        f.steering.en = en;
         f.steering.count = steering_count_++;
         status = dbw::encode(f.steering, f.frame);
       } else if (e.type == Event::Type::kForeignBrake) {
         f.kind = PlayedFrame::Kind::kBrake;
-        f.brake.pcmd = e.value;
+        f.brake.pcmd = value;
         f.brake.cmd_type = dbw::BrakeCmdType::kTorque;
-        f.brake.en = true;
+        f.brake.en = en;
         f.brake.count = brake_count_++;
         status = dbw::encode(f.brake, f.frame);
       } else {  // kForeignThrottle: foreign_ holds nothing else
         f.kind = PlayedFrame::Kind::kThrottle;
-        f.throttle.pcmd = e.value;
+        f.throttle.pcmd = value;
         f.throttle.cmd_type = dbw::ThrottleCmdType::kPercent;
-        f.throttle.en = true;
+        f.throttle.en = en;
         f.throttle.count = throttle_count_++;
         status = dbw::encode(f.throttle, f.frame);
       }
@@ -128,8 +147,7 @@ bool Player::finished() const noexcept {
     return false;
   }
   for (std::size_t k = 0; k < foreign_.size(); ++k) {
-    const Event& e = sc_.events[foreign_[k]];
-    if (foreign_next_ns_[k] < e.t_ns + e.duration_ns && foreign_next_ns_[k] < sc_.duration_ns) {
+    if (next_foreign_ns(k) != kNever) {
       return false;
     }
   }

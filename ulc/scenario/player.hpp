@@ -16,7 +16,8 @@
 //   0x077 at t_f + k * 200 ms, t_f = the first config entry, while t < duration
 //   both suppressed while a command_loss event lasts (the stack is gone; the grid keeps running,
 //   so sending resumes on the first grid time after the loss)
-//   foreign frames at t_e + k * 20 ms for t in [t_e, t_e + duration) of each foreign_* event
+//   foreign frames at t_e + k * 20 ms for t in [t_e, t_e + duration) of each foreign_* event,
+//   EN set, then one frame with EN clear (value 0) at t_e + duration: the sender lets go
 //   frames due at the same time come out config, command, foreign (in event order).
 // Each frame's content is the scenario's state at its own time (Scenario::command_at).
 
@@ -84,11 +85,13 @@ class Player {
 
   std::int64_t next_command_ns() const noexcept;
   std::int64_t next_config_ns() const noexcept;
+  std::int64_t next_foreign_ns(std::size_t k) const noexcept;
 
   const Scenario& sc_;
   std::vector<EventEdge> edges_;          // all edges, sorted, built once
   std::vector<std::size_t> foreign_;      // indices of foreign_* events in sc_.events
-  std::vector<std::int64_t> foreign_next_ns_;  // next frame time per foreign_ event
+  std::vector<std::int64_t> foreign_next_ns_;  // next enabled frame time per foreign_ event
+  std::vector<std::uint8_t> foreign_released_;  // its disabling frame has been sent
   std::size_t next_edge_ = 0;
   std::int64_t command_grid_ns_ = kNever;  // next 0x076 grid time (sent or suppressed)
   std::int64_t config_grid_ns_ = kNever;

@@ -79,7 +79,7 @@ struct Event {
     kOkButton,         ///< driver presses the OK button (clears a watchdog fault); instantaneous
     kDrop,             ///< the bus drops every frame with id `can_id`
     kDelay,            ///< the bus delivers frames with id `can_id` `value` seconds late
-    kCorrupt,          ///< frames with id `can_id` arrive with a corrupted payload
+    kCorrupt,          ///< frames with id `can_id` arrive with byte `byte` XORed by `xor_mask`
     kStallReport,      ///< the module stops sending report `can_id`
     kModuleFault,      ///< module `module` raises a fault (FLT1 in its report)
     kCutBus,           ///< nothing crosses the bus in either direction
@@ -95,6 +95,8 @@ struct Event {
   std::int64_t duration_ns = 0;  ///< 0 for instantaneous types; > 0 otherwise
   double value = 0.0;            ///< meaning set by type (see above)
   std::uint32_t can_id = 0;      ///< kDrop, kDelay, kCorrupt, kStallReport
+  std::uint8_t byte = 0;         ///< kCorrupt: which payload byte, 0..7
+  std::uint8_t xor_mask = 0xFF;  ///< kCorrupt: the bits flipped in it
   Module module = Module::kSteering;  ///< kModuleFault
   dbw::Gear gear = dbw::Gear::kNone;  ///< kDriverShift
 
