@@ -155,11 +155,11 @@ TEST(LoadScenario, ChecksKeepTheirBounds) {
 scenario:
   duration_s: 1
   checks:
-    release_time_s: {max: 0.2}
+    override_release_time_s: {max: 0.2}
     final_speed_mps: {min: -0.1, max: 0.1}
 )");
   ASSERT_EQ(sc.checks.size(), 2u);
-  EXPECT_EQ(sc.checks[0].metric, "release_time_s");
+  EXPECT_EQ(sc.checks[0].metric, "override_release_time_s");
   EXPECT_FALSE(sc.checks[0].has_min);
   EXPECT_DOUBLE_EQ(sc.checks[0].max, 0.2);
   EXPECT_TRUE(sc.checks[1].has_min);
@@ -239,9 +239,17 @@ TEST(LoadScenarioErrors, MovingStartInParkIsRejected) {
             "t.yaml: scenario.initial.speed_mps is not 0, so initial.gear must be drive, low or reverse");
 }
 
+TEST(LoadScenarioErrors, CheckOnAMetricTheRunnerDoesNotComputeIsRejected) {
+  const std::string e = error_of("scenario: {duration_s: 9, checks: {happiness: {min: 1}}}");
+  EXPECT_EQ(e.rfind("t.yaml: scenario.checks.happiness is not a metric the runner computes (known: "
+                    "speed_rms_error_mps, ", 0),
+            0u)
+      << e;
+}
+
 TEST(LoadScenarioErrors, CheckWithoutBoundIsRejected) {
-  EXPECT_EQ(error_of("scenario: {duration_s: 9, checks: {release_time_s: {}}}"),
-            "t.yaml: scenario.checks.release_time_s needs a min, a max or both");
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, checks: {rollback_m: {}}}"),
+            "t.yaml: scenario.checks.rollback_m needs a min, a max or both");
 }
 
 TEST(ResolveScenario, UnknownNameListsTheScenariosInTheDirectory) {

@@ -1,5 +1,7 @@
 #include "ulc/scenario/load.hpp"
 
+#include "ulc/scenario/score.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -249,6 +251,12 @@ void read_checks(Section& root, Scenario& sc) {
   Section checks = root.section("checks");
   for (const auto& kv : root.node("checks")) {
     const std::string metric = kv.first.as<std::string>();
+    const std::vector<std::string>& known = metric_names();
+    if (std::find(known.begin(), known.end(), metric) == known.end()) {
+      std::string list;
+      for (const std::string& k : known) list += list.empty() ? k : ", " + k;
+      throw ParamError(checks.where(metric) + " is not a metric the runner computes (known: " + list + ")");
+    }
     Section b = checks.section(metric);
     Check c;
     c.metric = metric;

@@ -1,0 +1,398 @@
+#include "ulc/scenario/score.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ulc/dbw/codec.hpp"
+
+namespace ulc::scenario {
+namespace {
+
+// Spec 4.2 with NOTES: receiver-side saturation and defaults of 0x076 / 0x077.
+constexpr double kLinVelMin = -7.0, kLinVelMax = 45.0;
+constexpr double kLinAccelMin = 0.3, kLinAccelMax = 3.0;
+constexpr double kLinDecelDefault = 1.5, kLinDecelMin = 0.3, kLinDecelMax = 6.0;
+constexpr double kLatAccelDefault = 4.0, kLatAccelMin = 1.0, kLatAccelMax = 12.75;
+constexpr double kAngAccelDefault = 1.0, kAngAccelMin = 0.5, kAngAccelMax = 5.1;
+constexpr std::int64_t kConfigTimeoutNs = 1'000'000'000;
+constexpr double kLatLimitMinSpeedMps = 0.1;
+constexpr double kStoppedMps = 0.01;
+constexpr std::int64_t kNever = INT64_MAX;
+
+// What the receiver sees: the message after the wire's quantisation.
+template <class Msg>
+Msg wire(const Msg& m) noexcept {
+  CanFrame f;
+  Msg out = m;
+  if (dbw::encode(m, f).ok()) {
+    Msg decoded;
+    if (dbw::decode(f, decoded).ok()) out = decoded;
+  }
+  return out;
+}
+
+double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+double table_at(const params::LinAccelTable& t, double speed_mps) {
+  if (t.size == 0) return kLinAccelMin;
+  if (speed_mps <= t.speed_mps[0]) return t.accel_mps2[0];
+  for (std::size_t i = 1; i < t.size; ++i) {
+    if (speed_mps <= t.speed_mps[i]) {
+      const double f = (speed_mps - t.speed_mps[i - 1]) / (t.speed_mps[i] - t.speed_mps[i - 1]);
+      return t.accel_mps2[i - 1] + f * (t.accel_mps2[i] - t.accel_mps2[i - 1]);
+    }
+  }
+  return t.accel_mps2[t.size - 1];
+}
+
+double or_default(double wire_value, double dflt, double lo, double hi) {
+  return wire_value == 0.0 ? dflt : std::clamp(wire_value, lo, hi);
+}
+
+bool is_driver(Event::Type t) {
+  return t == Event::Type::kDriverSteer || t == Event::Type::kDriverBrake ||
+         t == Event::Type::kDriverThrottle || t == Event::Type::kDriverShift;
+}
+
+bool is_fault(Event::Type t) {
+  return t == Event::Type::kDrop || t == Event::Type::kDelay || t == Event::Type::kCorrupt ||
+         t == Event::Type::kStallReport || t == Event::Type::kModuleFault || t == Event::Type::kCutBus;
+}
+
+// The first time at or after t_ns at which the stack sends CLEAR (or the scenario's end).
+std::int64_t first_clear_at_or_after(const Scenario& sc, std::int64_t t_ns) {
+  for (std::size_t i = 0; i < sc.bits.size(); ++i) {
+    const std::int64_t start = sc.bits[i].t0_ns;
+    const std::int64_t end = i + 1 < sc.bits.size() ? sc.bits[i + 1].t0_ns : sc.duration_ns;
+    if (sc.bits[i].clear && end > t_ns) return std::max(start, t_ns);
+  }
+  return sc.duration_ns;
+}
+
+}  // namespace
+
+const char* to_string(ReleaseTime::State state) noexcept {
+  switch (state) {
+    case ReleaseTime::State::kNotApplicable: return "n/a";
+    case ReleaseTime::State::kNotTriggered: return "not triggered";
+    case ReleaseTime::State::kReleased: return "released";
+    case ReleaseTime::State::kNever: return "never";
+  }
+  return "?";
+}
+
+Scorer::Scorer(const Scenario& scenario, const ScoreParams& params) : sc_(scenario), p_(params) {
+  const auto foreign_ns = static_cast<std::int64_t>(std::llround(p_.foreign_release_s * 1e9));
+  for (const Event& e : sc_.events) {
+    const std::int64_t end = e.t_ns + e.duration_ns;
+    if (is_driver(e.type)) {
+      const std::int64_t resume = first_clear_at_or_after(sc_, end);
+      speed_pause_.push_back({e.t_ns, resume});
+      yaw_pause_.push_back({e.t_ns, resume});
+      if (e.type != Event::Type::kDriverShift) {
+        triggers_.push_back({Trigger::Kind::kOverride, e.t_ns, resume});
+        has_override_ = true;
+      }
+    } else if (e.type == Event::Type::kCommandLoss) {
+      speed_pause_.push_back({e.t_ns, end});
+      yaw_pause_.push_back({e.t_ns, end});
+      triggers_.push_back({Trigger::Kind::kTimeout, e.t_ns, end});
+      has_timeout_ = true;
+    } else if (e.type == Event::Type::kForeignSteering) {
+      yaw_pause_.push_back({e.t_ns, end + foreign_ns});
+      triggers_.push_back({Trigger::Kind::kPreemptSteering, e.t_ns, end});
+      has_preemption_ = true;
+    } else if (e.type == Event::Type::kForeignBrake || e.type == Event::Type::kForeignThrottle) {
+      speed_pause_.push_back({e.t_ns, end + foreign_ns});
+      triggers_.push_back({Trigger::Kind::kPreemptPedals, e.t_ns, end});
+      has_preemption_ = true;
+    } else if (is_fault(e.type)) {
+      speed_pause_.push_back({e.t_ns, end});
+      yaw_pause_.push_back({e.t_ns, end});
+    }
+  }
+  cfg_grid_ns_ = sc_.configs.empty() ? kNever : sc_.configs.front().t0_ns;
+}
+
+bool Scorer::inside(const std::vector<Window>& w, std::int64_t t) noexcept {
+  for (const Window& x : w) {
+    if (t >= x.from_ns && t < x.until_ns) return true;
+  }
+  return false;
+}
+
+void Scorer::update_config(std::int64_t t_ns) noexcept {
+  while (cfg_grid_ns_ <= t_ns) {
+    if (sc_.configs_sent_at(cfg_grid_ns_)) {
+      cfg_sent_ns_ = cfg_grid_ns_;
+      cfg_ = wire(sc_.config_at(cfg_grid_ns_));
+    }
+    cfg_grid_ns_ += kConfigPeriodNs;
+  }
+}
+
+void Scorer::update_triggers(const Sample& s) noexcept {
+  for (Trigger& g : triggers_) {
+    if (g.released_ns >= 0) continue;
+    if (g.triggered_ns < 0) {
+      const bool armed = s.t_ns >= g.from_ns && s.t_ns < g.until_ns;
+      const bool fires = g.kind == Trigger::Kind::kOverride ? s.override_latched : true;
+      if (armed && fires) g.triggered_ns = s.t_ns;
+    }
+    if (g.triggered_ns < 0) continue;
+    bool released = false;
+    switch (g.kind) {
+      case Trigger::Kind::kTimeout:
+        released = !s.steering_enabled && !s.brake_enabled && !s.throttle_enabled;
+        break;
+      case Trigger::Kind::kOverride:
+        released = !s.sent_steering_en && !s.sent_pedals_en;
+        break;
+      case Trigger::Kind::kPreemptSteering:
+        released = !s.sent_steering_en;
+        break;
+      case Trigger::Kind::kPreemptPedals:
+        released = !s.sent_pedals_en;
+        break;
+    }
+    if (released) g.released_ns = s.t_ns;
+  }
+}
+
+Reference Scorer::add(const Sample& s) noexcept {
+  Reference ref;
+  const double dt = have_prev_ ? static_cast<double>(s.t_ns - prev_.t_ns) * 1e-9 : 0.0;
+  const double v = s.speed_mps;
+  ++acc_.samples;
+
+  // What the controller is given at this time.
+  update_config(s.t_ns);
+  const bool cfg_fresh = cfg_sent_ns_ >= 0 && s.t_ns - cfg_sent_ns_ <= kConfigTimeoutNs;
+  const dbw::UlcCfg cfg = cfg_fresh ? cfg_ : dbw::UlcCfg{};
+  const bool sent = sc_.commands_sent_at(s.t_ns);
+  const dbw::UlcCmd cmd = wire(sc_.command_at(s.t_ns));
+  const double target = std::clamp(cmd.lin_vel_mps, kLinVelMin, kLinVelMax);
+  ref.lin_vel_mps = cmd.lin_vel_mps;
+  ref.lin_accel_mps2 = cfg.lin_accel_mps2 == 0.0
+                           ? table_at(p_.lin_accel_table, std::abs(r_))
+                           : std::clamp(cfg.lin_accel_mps2, kLinAccelMin, kLinAccelMax);
+  ref.lin_decel_mps2 = or_default(cfg.lin_decel_mps2, kLinDecelDefault, kLinDecelMin, kLinDecelMax);
+  ref.lat_accel_mps2 = or_default(cfg.lat_accel_mps2, kLatAccelDefault, kLatAccelMin, kLatAccelMax);
+  ref.ang_accel_radps2 = or_default(cfg.ang_accel_radps2, kAngAccelDefault, kAngAccelMin, kAngAccelMax);
+
+  const bool speed_scored = sent && cmd.pedals && !inside(speed_pause_, s.t_ns);
+  const bool yaw_scored = sent && cmd.steer && !inside(yaw_pause_, s.t_ns);
+  ref.speed_scored = speed_scored;
+  ref.yaw_scored = yaw_scored;
+
+  // Ideal speed reference.
+  if (speed_scored) {
+    pedals_ever_ = true;
+    if (!prev_speed_scored_) {
+      r_ = v;  // (re)start: anchored to the truth
+    } else {
+      const double r0 = r_;
+      const bool grows = r0 == 0.0 || sign(target - r0) == sign(r0);
+      if (grows) {
+        r_ = r0 + std::clamp(target - r0, -ref.lin_accel_mps2 * dt, ref.lin_accel_mps2 * dt);
+      } else if (target * r0 < 0.0) {
+        r_ = r0 - sign(r0) * std::min(std::abs(r0), ref.lin_decel_mps2 * dt);  // to 0 first
+      } else {
+        r_ = r0 + std::clamp(target - r0, -ref.lin_decel_mps2 * dt, ref.lin_decel_mps2 * dt);
+      }
+      ref.accel_ref_mps2 = dt > 0.0 ? (r_ - r0) / dt : 0.0;
+    }
+    const double e = r_ - v;
+    speed_sq_ += e * e;
+    acc_.speed_max_error_mps = std::max(acc_.speed_max_error_mps, std::abs(e));
+    ++acc_.speed_samples;
+  }
+  ref.speed_ref_mps = r_;
+
+  // Ideal yaw-rate reference.
+  const double w_cmd = cmd.curv ? cmd.yaw_cmd * v : cmd.yaw_cmd;
+  ref.yaw_rate_cmd_radps = w_cmd;
+  if (yaw_scored) {
+    yaw_nonzero_ = yaw_nonzero_ || cmd.yaw_cmd != 0.0;
+    if (!prev_yaw_scored_) {
+      q_ = s.yaw_rate_radps;
+    } else {
+      double w_lim = w_cmd;
+      if (std::abs(v) > kLatLimitMinSpeedMps) {
+        const double w_max = ref.lat_accel_mps2 / std::abs(v);
+        w_lim = std::clamp(w_cmd, -w_max, w_max);
+      }
+      q_ += std::clamp(w_lim - q_, -ref.ang_accel_radps2 * dt, ref.ang_accel_radps2 * dt);
+    }
+    const double e = q_ - s.yaw_rate_radps;
+    yaw_sq_ += e * e;
+    acc_.yaw_rate_max_error_radps = std::max(acc_.yaw_rate_max_error_radps, std::abs(e));
+    ++acc_.yaw_samples;
+  }
+  ref.yaw_rate_ref_radps = q_;
+
+  // Peaks and violations while the axis is scored (jerk and yaw acceleration need two samples).
+  if (speed_scored) {
+    acc_.lon_accel_max_mps2 = std::max(acc_.lon_accel_max_mps2, s.accel_mps2);
+    acc_.lon_decel_max_mps2 = std::max(acc_.lon_decel_max_mps2, -s.accel_mps2);
+    if (prev_speed_scored_ && dt > 0.0) {
+      acc_.lon_jerk_max_mps3 =
+          std::max(acc_.lon_jerk_max_mps3, std::abs(s.accel_mps2 - prev_.accel_mps2) / dt);
+    }
+    const bool controlling = (s.brake_enabled || s.throttle_enabled) && s.sent_pedals_en;
+    const bool speeding_up = s.accel_mps2 * v > 0.0;
+    const double limit = (speeding_up ? ref.lin_accel_mps2 : ref.lin_decel_mps2) + p_.lon_accel_tolerance_mps2;
+    if (controlling && std::abs(s.accel_mps2) > limit) {
+      ++acc_.lon_accel_violations;
+      ref.violation = true;
+    }
+  }
+  if (yaw_scored) {
+    acc_.lat_accel_max_mps2 = std::max(acc_.lat_accel_max_mps2, std::abs(s.lat_accel_mps2));
+    acc_.steer_rate_max_degps = std::max(acc_.steer_rate_max_degps, std::abs(s.steering_wheel_rate_degps));
+    const bool controlling = s.steering_enabled && s.sent_steering_en;
+    if (controlling && std::abs(s.lat_accel_mps2) > ref.lat_accel_mps2 + p_.lat_accel_tolerance_mps2) {
+      ++acc_.lat_accel_violations;
+      ref.violation = true;
+    }
+    if (prev_yaw_scored_ && dt > 0.0) {
+      acc_.lat_jerk_max_mps3 =
+          std::max(acc_.lat_jerk_max_mps3, std::abs(s.lat_accel_mps2 - prev_.lat_accel_mps2) / dt);
+      const double yaw_accel = std::abs(s.yaw_rate_radps - prev_.yaw_rate_radps) / dt;
+      acc_.yaw_accel_max_radps2 = std::max(acc_.yaw_accel_max_radps2, yaw_accel);
+      if (controlling && std::abs(v) > p_.yaw_accel_min_speed_mps &&
+          yaw_accel > ref.ang_accel_radps2 + p_.yaw_accel_tolerance_radps2) {
+        ++acc_.yaw_accel_violations;
+        ref.violation = true;
+      }
+    }
+  }
+
+  // Standstill creep: distance moved while command and reference are 0, from the first rest.
+  // Rollback: distance moved against the target's direction in a launch from standstill.
+  if (speed_scored && target == 0.0 && r_ == 0.0) {
+    if (!holding_ && std::abs(v) < kStoppedMps) {
+      holding_ = true;
+      hold_start_m_ = s.distance_m;
+    }
+    if (holding_) {
+      acc_.standstill_creep_m = std::max(acc_.standstill_creep_m, s.distance_m - hold_start_m_);
+    }
+  } else {
+    holding_ = false;
+  }
+  if (speed_scored && target != 0.0) {
+    const bool new_target = prev_target_ == 0.0 || sign(target) != dir_;
+    if (launching_ && sign(target) != dir_) launching_ = false;
+    dir_ = sign(target);
+    if (!launching_ && new_target && dir_ * v <= p_.launch_end_speed_mps) {
+      launching_ = true;
+      launch_rollback_m_ = 0.0;
+    }
+    if (launching_) {
+      launch_rollback_m_ += std::max(0.0, -dir_ * v) * dt;
+      acc_.rollback_m = std::max(acc_.rollback_m, launch_rollback_m_);
+      if (dir_ * v > p_.launch_end_speed_mps) launching_ = false;
+    }
+  } else {
+    launching_ = false;
+  }
+
+  prev_target_ = speed_scored ? target : 0.0;
+  update_triggers(s);
+  acc_.final_speed_mps = std::abs(v);
+  prev_ = s;
+  have_prev_ = true;
+  prev_speed_scored_ = speed_scored;
+  prev_yaw_scored_ = yaw_scored;
+  return ref;
+}
+
+Scores Scorer::finish() const {
+  Scores s = acc_;
+  s.speed_rms_error_mps = s.speed_samples ? std::sqrt(speed_sq_ / static_cast<double>(s.speed_samples)) : 0.0;
+  s.yaw_rate_rms_error_radps = s.yaw_samples ? std::sqrt(yaw_sq_ / static_cast<double>(s.yaw_samples)) : 0.0;
+
+  s.speed_compared = s.speed_samples > 0 && pedals_ever_;
+  if (!s.speed_compared) s.speed_skip_reason = "speed is never scored (PEDALS never set while commands flow)";
+  s.yaw_compared = s.yaw_samples > 0 && yaw_nonzero_;
+  if (s.yaw_samples == 0) {
+    s.yaw_skip_reason = "yaw rate is never scored (STEER never set while commands flow)";
+  } else if (!yaw_nonzero_) {
+    s.yaw_skip_reason = "YAW_CMD is 0 throughout: straight-line hold, scored but not compared";
+  }
+
+  auto aggregate = [&](bool applicable, Trigger::Kind a, Trigger::Kind b, ReleaseTime& out) {
+    if (!applicable) return;
+    out.state = ReleaseTime::State::kNotTriggered;
+    for (const Trigger& g : triggers_) {
+      if (g.kind != a && g.kind != b) continue;
+      if (g.triggered_ns < 0) continue;
+      if (g.released_ns < 0) {
+        out.state = ReleaseTime::State::kNever;
+        out.seconds = 0.0;
+        return;
+      }
+      out.state = ReleaseTime::State::kReleased;
+      out.seconds = std::max(out.seconds, static_cast<double>(g.released_ns - g.triggered_ns) * 1e-9);
+    }
+  };
+  aggregate(has_timeout_, Trigger::Kind::kTimeout, Trigger::Kind::kTimeout, s.timeout_release);
+  aggregate(has_override_, Trigger::Kind::kOverride, Trigger::Kind::kOverride, s.override_release);
+  aggregate(has_preemption_, Trigger::Kind::kPreemptSteering, Trigger::Kind::kPreemptPedals,
+            s.preemption_release);
+  return s;
+}
+
+const std::vector<std::string>& metric_names() {
+  static const std::vector<std::string> kNames = {
+      "speed_rms_error_mps",  "speed_max_error_mps",     "yaw_rate_rms_error_radps",
+      "yaw_rate_max_error_radps", "lon_accel_max_mps2",  "lon_decel_max_mps2",
+      "lon_jerk_max_mps3",    "lat_accel_max_mps2",      "lat_jerk_max_mps3",
+      "yaw_accel_max_radps2", "steer_rate_max_degps",    "standstill_creep_m",
+      "rollback_m",           "final_speed_mps",         "timeout_release_time_s",
+      "override_release_time_s", "preemption_release_time_s", "limit_violations",
+  };
+  return kNames;
+}
+
+bool metric_value(const Scores& s, const std::string& name, double& value) {
+  auto release = [&](const ReleaseTime& r) {
+    if (r.state != ReleaseTime::State::kReleased) return false;
+    value = r.seconds;
+    return true;
+  };
+  if (name == "speed_rms_error_mps") { value = s.speed_rms_error_mps; return true; }
+  if (name == "speed_max_error_mps") { value = s.speed_max_error_mps; return true; }
+  if (name == "yaw_rate_rms_error_radps") { value = s.yaw_rate_rms_error_radps; return true; }
+  if (name == "yaw_rate_max_error_radps") { value = s.yaw_rate_max_error_radps; return true; }
+  if (name == "lon_accel_max_mps2") { value = s.lon_accel_max_mps2; return true; }
+  if (name == "lon_decel_max_mps2") { value = s.lon_decel_max_mps2; return true; }
+  if (name == "lon_jerk_max_mps3") { value = s.lon_jerk_max_mps3; return true; }
+  if (name == "lat_accel_max_mps2") { value = s.lat_accel_max_mps2; return true; }
+  if (name == "lat_jerk_max_mps3") { value = s.lat_jerk_max_mps3; return true; }
+  if (name == "yaw_accel_max_radps2") { value = s.yaw_accel_max_radps2; return true; }
+  if (name == "steer_rate_max_degps") { value = s.steer_rate_max_degps; return true; }
+  if (name == "standstill_creep_m") { value = s.standstill_creep_m; return true; }
+  if (name == "rollback_m") { value = s.rollback_m; return true; }
+  if (name == "final_speed_mps") { value = s.final_speed_mps; return true; }
+  if (name == "timeout_release_time_s") return release(s.timeout_release);
+  if (name == "override_release_time_s") return release(s.override_release);
+  if (name == "preemption_release_time_s") return release(s.preemption_release);
+  if (name == "limit_violations") { value = s.limit_violations(); return true; }
+  return false;
+}
+
+std::vector<CheckResult> evaluate_checks(const Scenario& sc, const Scores& s) {
+  std::vector<CheckResult> out;
+  for (const Check& c : sc.checks) {
+    CheckResult r;
+    r.check = c;
+    r.has_value = metric_value(s, c.metric, r.value);
+    r.pass = r.has_value && (!c.has_min || r.value >= c.min) && (!c.has_max || r.value <= c.max);
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace ulc::scenario

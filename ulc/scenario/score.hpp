@@ -1,0 +1,207 @@
+#pragma once
+// Scores one closed-loop run of a scenario from what really happened (the simulator's truth and
+// the frames the controller put on the bus), never from what the controller says about itself.
+// The definitions are in docs/scenarios.md, "Scores"; in short, per 20 ms sample:
+//
+// Ideal speed reference r (what a perfect ULC would track), with v_cmd = clamp(LIN_VEL, -7, 45):
+//   r += clamp(v_cmd - r, -D dt, A dt) while |r| grows (A = LIN_ACCEL), with D = LIN_DECEL and A
+//   swapped while |r| shrinks (stopping at 0 first when v_cmd has the other sign);
+//   LIN_ACCEL 0 -> the default table at |r|, else clamped to [0.3, 3.0]; LIN_DECEL 0 -> 1.5,
+//   else [0.3, 6.0]; a config older than 1 s -> the defaults.
+// Ideal yaw-rate reference q, with w_cmd = YAW_CMD (yaw-rate mode) or YAW_CMD * v (curvature):
+//   w_lim = clamp(w_cmd, -LAT / |v|, LAT / |v|) (no bound below 0.1 m/s),
+//   q += clamp(w_lim - q, -ANG dt, ANG dt); LAT_ACCEL 0 -> 4.0, else [1.0, 12.75];
+//   ANG_ACCEL 0 -> 1.0, else [0.5, 5.1].
+// Both references re-anchor to the true speed / yaw rate whenever scoring (re)starts.
+// A sample is scored for speed (yaw) while the stack sends commands with PEDALS (STEER) set and
+// no interruption is under way: driver actions until the first CLEAR after them, command loss,
+// foreign senders (until 0.1 s after they let go), bus and module faults.
+//
+// Pure: no allocation in add(), no clock, no I/O.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ulc/dbw/messages.hpp"
+#include "ulc/params/controller.hpp"
+#include "ulc/scenario/scenario.hpp"
+
+namespace ulc::scenario {
+
+/// One controller cycle: the simulator's truth at the cycle's time and the controller's frames
+/// on the bus in that cycle.
+struct Sample {
+  std::int64_t t_ns = 0;
+  // Truth.
+  double speed_mps = 0.0;       ///< signed, negative in reverse
+  double accel_mps2 = 0.0;      ///< d speed / dt
+  double yaw_rate_radps = 0.0;  ///< left positive
+  double lat_accel_mps2 = 0.0;
+  double steering_wheel_angle_deg = 0.0;
+  double steering_wheel_rate_degps = 0.0;
+  double distance_m = 0.0;      ///< path length travelled so far
+  bool steering_enabled = false;  ///< the module is under computer control
+  bool brake_enabled = false;
+  bool throttle_enabled = false;
+  bool override_latched = false;  ///< any module's driver-override latch
+  // The controller's frames this cycle.
+  bool sent_steering_en = false;  ///< a 0x064 with EN set
+  bool sent_pedals_en = false;    ///< a 0x060 or 0x062 with EN set
+};
+
+/// Tolerances and the defaults the spec leaves to the implementation.
+struct ScoreParams {
+  params::LinAccelTable lin_accel_table;  ///< LIN_ACCEL when the config says 0 (controller.yaml)
+  double lat_accel_tolerance_mps2 = 0.3;   ///< violation: |a_y| > LAT_ACCEL + this
+  double yaw_accel_tolerance_radps2 = 0.3; ///< violation: |d yaw rate / dt| > ANG_ACCEL + this
+  double yaw_accel_min_speed_mps = 1.0;    ///< ... counted above this |v| only
+  double lon_accel_tolerance_mps2 = 0.5;   ///< violation: |a| > LIN_ACCEL (or LIN_DECEL) + this
+  double foreign_release_s = 0.1;          ///< scoring resumes this long after a sender lets go
+  double launch_end_speed_mps = 0.5;       ///< a launch (from below this speed toward a new
+                                           ///< target) ends above it: the rollback window
+};
+
+/// The per-sample view for traces and plots.
+struct Reference {
+  double lin_vel_mps = 0.0;          ///< LIN_VEL as received (after the wire's quantisation)
+  double speed_ref_mps = 0.0;        ///< ideal speed reference r
+  double accel_ref_mps2 = 0.0;       ///< its slope
+  double yaw_rate_cmd_radps = 0.0;   ///< YAW_CMD as a yaw rate
+  double yaw_rate_ref_radps = 0.0;   ///< ideal yaw-rate reference q
+  double lin_accel_mps2 = 0.0;       ///< limits in force
+  double lin_decel_mps2 = 0.0;
+  double lat_accel_mps2 = 0.0;
+  double ang_accel_radps2 = 0.0;
+  bool speed_scored = false;
+  bool yaw_scored = false;
+  bool violation = false;            ///< any limit violated in this sample
+};
+
+/// How long the controller took to let go after it had to.
+struct ReleaseTime {
+  enum class State : std::uint8_t {
+    kNotApplicable,  ///< the scenario has no such trigger
+    kNotTriggered,   ///< it has, but the trigger never happened (e.g. no override latched)
+    kReleased,
+    kNever,          ///< triggered, not released by the end of the run
+  };
+  State state = State::kNotApplicable;
+  double seconds = 0.0;  ///< kReleased: the longest over the scenario's triggers
+};
+const char* to_string(ReleaseTime::State state) noexcept;
+
+struct Scores {
+  std::size_t samples = 0;
+  std::size_t speed_samples = 0;  ///< scored for speed
+  std::size_t yaw_samples = 0;    ///< scored for yaw rate
+
+  // Whether the comparison with another controller means something here, and why not.
+  bool speed_compared = false;
+  std::string speed_skip_reason;
+  bool yaw_compared = false;
+  std::string yaw_skip_reason;
+
+  double speed_rms_error_mps = 0.0;
+  double speed_max_error_mps = 0.0;
+  double yaw_rate_rms_error_radps = 0.0;
+  double yaw_rate_max_error_radps = 0.0;
+  double lon_accel_max_mps2 = 0.0;   ///< largest forward acceleration
+  double lon_decel_max_mps2 = 0.0;   ///< largest deceleration (positive number)
+  double lon_jerk_max_mps3 = 0.0;
+  double lat_accel_max_mps2 = 0.0;
+  double lat_jerk_max_mps3 = 0.0;
+  double yaw_accel_max_radps2 = 0.0;
+  double steer_rate_max_degps = 0.0;
+  double standstill_creep_m = 0.0;   ///< the largest distance moved in one standstill hold
+  double rollback_m = 0.0;           ///< the largest distance rolled the wrong way in one launch
+  double final_speed_mps = 0.0;      ///< |v| at the end
+
+  ReleaseTime timeout_release;
+  ReleaseTime override_release;
+  ReleaseTime preemption_release;
+
+  std::uint32_t lat_accel_violations = 0;  ///< samples (20 ms each)
+  std::uint32_t yaw_accel_violations = 0;
+  std::uint32_t lon_accel_violations = 0;
+  std::uint32_t limit_violations() const noexcept {
+    return lat_accel_violations + yaw_accel_violations + lon_accel_violations;
+  }
+};
+
+/// The metrics a scenario's `checks:` may bound, in table order.
+const std::vector<std::string>& metric_names();
+/// The value of metric `name`; false when it has none here (unknown name, a release that never
+/// happened or does not apply).
+bool metric_value(const Scores& s, const std::string& name, double& value);
+
+/// The result of one check against a run's scores.
+struct CheckResult {
+  Check check;
+  bool has_value = false;
+  double value = 0.0;
+  bool pass = false;
+};
+std::vector<CheckResult> evaluate_checks(const Scenario& sc, const Scores& s);
+
+class Scorer {
+ public:
+  /// Keeps a reference to the scenario. Allocates here (interruption windows), never in add().
+  Scorer(const Scenario& scenario, const ScoreParams& params);
+
+  /// One sample per controller cycle, in time order, 20 ms apart.
+  Reference add(const Sample& s) noexcept;
+  /// The scores of everything added so far.
+  Scores finish() const;
+
+ private:
+  struct Window {
+    std::int64_t from_ns;
+    std::int64_t until_ns;
+  };
+  struct Trigger {
+    enum class Kind : std::uint8_t { kTimeout, kOverride, kPreemptSteering, kPreemptPedals };
+    Kind kind;
+    std::int64_t from_ns;   ///< the trigger can happen from here...
+    std::int64_t until_ns;  ///< ...until here (override: the latch must appear in this window)
+    std::int64_t triggered_ns = -1;
+    std::int64_t released_ns = -1;
+  };
+
+  static bool inside(const std::vector<Window>& w, std::int64_t t) noexcept;
+  void update_config(std::int64_t t_ns) noexcept;
+  void update_triggers(const Sample& s) noexcept;
+
+  const Scenario& sc_;
+  ScoreParams p_;
+  std::vector<Window> speed_pause_;
+  std::vector<Window> yaw_pause_;
+  std::vector<Trigger> triggers_;
+  bool has_timeout_ = false, has_override_ = false, has_preemption_ = false;
+
+  // Running state.
+  bool have_prev_ = false;
+  Sample prev_{};
+  bool prev_speed_scored_ = false;
+  bool prev_yaw_scored_ = false;
+  double r_ = 0.0;   // ideal speed reference
+  double q_ = 0.0;   // ideal yaw-rate reference
+  std::int64_t cfg_grid_ns_ = 0;   // next 0x077 grid time to look at
+  std::int64_t cfg_sent_ns_ = -1;  // last 0x077 the stack sent
+  dbw::UlcCfg cfg_{};
+  double dir_ = 1.0;               // direction of the last non-zero target
+  bool holding_ = false;           // standstill hold under way
+  double hold_start_m_ = 0.0;
+  bool launching_ = false;
+  double prev_target_ = 0.0;       // v_cmd of the previous sample (0 when not scored)
+  double launch_rollback_m_ = 0.0;
+  bool pedals_ever_ = false;
+  bool yaw_nonzero_ = false;
+
+  // Accumulators.
+  Scores acc_;
+  double speed_sq_ = 0.0;
+  double yaw_sq_ = 0.0;
+};
+
+}  // namespace ulc::scenario
