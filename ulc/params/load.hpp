@@ -4,6 +4,7 @@
 #include <string>
 
 #include "ulc/params/controller.hpp"
+#include "ulc/params/sim.hpp"
 #include "ulc/params/vehicle.hpp"
 #include "ulc/params/yaml_fields.hpp"
 
@@ -21,5 +22,10 @@ VehicleParams load_vehicle_file(const std::string& path);
 /// LIN_ACCEL's saturated range [0.3, 3.0] m/s^2.
 ControllerParams load_controller(const YAML::Node& root, const std::string& file);
 ControllerParams load_controller_file(const std::string& path);
+
+/// Reads the `sim:` section of a vehicle file: the simulator's truth (ulc/sim). Same rules as
+/// load_vehicle: every field required and range-checked, unknown fields rejected.
+SimParams load_sim(const YAML::Node& root, const std::string& file);
+SimParams load_sim_file(const std::string& path);
 
 }  // namespace ulc::params
