@@ -1,1 +1,2 @@
 # Filled in by its issue.
+add_subdirectory(ulc_node)
