@@ -1,6 +1,12 @@
 # ulc_node tests: loop plumbing, command line, telemetry (in-process on memq://, and across
 # processes inside a private network namespace so nothing leaves the machine).
 
+ulc_add_test(NAME test_node_plumbing
+  SOURCES test_deadline_loop.cpp test_loop_timing.cpp test_options.cpp test_realtime.cpp
+          test_shutdown_signals.cpp
+  LIBS ulc_node_lib
+  LABELS node)
+
 ulc_add_test(NAME test_telemetry
   SOURCES test_telemetry.cpp
   LIBS ulc::telemetry

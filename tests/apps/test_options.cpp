@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "apps/ulc_node/options.hpp"
+
+namespace ulc::node {
+namespace {
+
+const std::string kParams = ULC_SOURCE_DIR "/params";
+
+ParseResult parse(std::vector<const char*> args) {
+  args.insert(args.begin(), "ulc_node");
+  return parse_options(static_cast<int>(args.size()), args.data(), kParams);
+}
+
+TEST(NodeOptions, SimWithDefaults) {
+  const ParseResult r = parse({"--sim"});
+  ASSERT_TRUE(r.run) << r.err;
+  EXPECT_TRUE(r.options.sim);
+  EXPECT_EQ(r.options.params_path, kParams);
+  EXPECT_EQ(r.options.scenario, kDefaultScenario);
+  EXPECT_EQ(r.options.channel, kDefaultTelemetryChannel);
+  EXPECT_FALSE(r.options.lcm_url_given);
+  EXPECT_TRUE(r.options.lcm_url.empty());  // LCM's own default
+  EXPECT_FALSE(r.options.fast);
+  EXPECT_EQ(r.options.duration_s, 0.0);
+  EXPECT_EQ(r.options.rt_priority, 0);
+}
+
+TEST(NodeOptions, EveryOptionReachesItsField) {
+  const ParseResult r =
+      parse({"--sim", "--fast", "--scenario", "lane_change", "--lcm", "memq://", "--channel",
+             "T", "--record", "/tmp/x.log", "--duration", "12.5", "--summary", "/tmp/s.json",
+             "--rt-priority", "80", "--lock-memory", "--quiet", "--params", kParams.c_str()});
+  ASSERT_TRUE(r.run) << r.err;
+  const NodeOptions& o = r.options;
+  EXPECT_TRUE(o.fast);
+  EXPECT_EQ(o.scenario, "lane_change");
+  EXPECT_EQ(o.lcm_url, "memq://");
+  EXPECT_TRUE(o.lcm_url_given);
+  EXPECT_EQ(o.channel, "T");
+  EXPECT_EQ(o.record_path, "/tmp/x.log");
+  EXPECT_EQ(o.duration_s, 12.5);
+  EXPECT_EQ(o.summary_path, "/tmp/s.json");
+  EXPECT_EQ(o.rt_priority, 80);
+  EXPECT_TRUE(o.lock_memory);
+  EXPECT_TRUE(o.quiet);
+}
+
+TEST(NodeOptions, EmptyLcmUrlGivenExplicitlyIsStillRecordedAsGiven) {
+  const ParseResult r = parse({"--can", "can0", "--lcm", ""});
+  ASSERT_TRUE(r.run) << r.err;
+  EXPECT_EQ(r.options.can_interface, "can0");
+  EXPECT_TRUE(r.options.lcm_url_given);
+}
+
+TEST(NodeOptions, NeitherCanNorSimIsAUsageError) {
+  const ParseResult r = parse({});
+  EXPECT_FALSE(r.run);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--can IFACE"), std::string::npos) << r.err;
+}
+
+TEST(NodeOptions, CanAndSimTogetherAreRejected) {
+  const ParseResult r = parse({"--can", "can0", "--sim"});
+  EXPECT_FALSE(r.run);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("excludes"), std::string::npos) << r.err;
+}
+
+TEST(NodeOptions, FastAndScenarioNeedSim) {
+  EXPECT_EQ(parse({"--can", "can0", "--fast"}).exit_code, 2);
+  EXPECT_EQ(parse({"--can", "can0", "--scenario", "x"}).exit_code, 2);
+}
+
+TEST(NodeOptions, OutOfRangeValuesNameTheOption) {
+  const ParseResult prio = parse({"--sim", "--rt-priority", "120"});
+  EXPECT_EQ(prio.exit_code, 2);
+  EXPECT_NE(prio.err.find("--rt-priority"), std::string::npos) << prio.err;
+  const ParseResult dur = parse({"--sim", "--duration", "-1"});
+  EXPECT_EQ(dur.exit_code, 2);
+  EXPECT_NE(dur.err.find("--duration"), std::string::npos) << dur.err;
+}
+
+TEST(NodeOptions, MissingParamsPathIsNamed) {
+  const ParseResult r = parse({"--sim", "--params", "/nonexistent/params"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/params"), std::string::npos) << r.err;
+}
+
+TEST(NodeOptions, HelpListsEveryOptionAndExitsZero) {
+  const ParseResult r = parse({"--help"});
+  EXPECT_FALSE(r.run);
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* opt : {"--can", "--sim", "--params", "--lcm", "--channel", "--record",
+                          "--scenario", "--fast", "--duration", "--summary", "--rt-priority",
+                          "--lock-memory", "--quiet"}) {
+    EXPECT_NE(r.out.find(opt), std::string::npos) << opt << " missing from\n" << r.out;
+  }
+}
+
+}  // namespace
+}  // namespace ulc::node
