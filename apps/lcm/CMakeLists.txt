@@ -3,8 +3,8 @@
 # ulc_lcm_target() for the LCM library itself.
 
 set(ULC_LCM_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/ulc_telemetry.lcm)
-set(ULC_LCM_TYPES command_t limits_t references_t measurements_t outputs_t modes_t
-                  diagnostics_t loop_timing_t bus_t telemetry_t)
+set(ULC_LCM_TYPES command_t limits_t references_t measurements_t speed_control_t outputs_t
+                  report_t modes_t diagnostics_t loop_timing_t bus_t telemetry_t)
 set(ULC_LCM_GEN_DIR ${CMAKE_CURRENT_BINARY_DIR}/gen)
 
 set(ULC_LCM_HEADERS)

@@ -34,9 +34,10 @@ TEST(TelemetryPublisher, EveryFieldArrivesOnTheChannelInProcess) {
   EXPECT_EQ(m.utime, sent.utime);
   EXPECT_EQ(m.command.lin_vel_mps, 12.5);
   EXPECT_TRUE(std::isinf(m.command.cfg_age_s));
-  EXPECT_EQ(m.outputs.steering_wheel_angle_cmd_deg, -42.5);
+  EXPECT_EQ(m.outputs.steering_scmd_deg, -42.5);
+  EXPECT_EQ(m.modes.pedals_reason, "stale wheel speed 0x06A");
   EXPECT_EQ(m.diagnostics.limit_name, sent.diagnostics.limit_name);
-  EXPECT_EQ(m.diagnostics.limit_events, sent.diagnostics.limit_events);
+  EXPECT_EQ(m.diagnostics.limit_cycles, sent.diagnostics.limit_cycles);
   EXPECT_EQ(m.timing.period_ns, 20'000'123);
   EXPECT_EQ(m.bus.frames_received, sent.bus.frames_received);
   // Encoding the received copy gives the bytes that were sent: nothing lost or reordered.
