@@ -1,0 +1,97 @@
+#pragma once
+// From received CAN frames to the controller's Inputs.
+//
+// accept() takes each received frame (in bus order, with its receive time), decodes it with the
+// dbw codec and keeps the latest of each message the controller uses, with its receive time
+// and a frame count. A frame that fails to decode is counted against its id and dropped whole:
+// the previous value stays, never a half-decoded one. inputs(now) then gives core::Inputs with
+// every message's age at the step time.
+//
+// Foreign commands: the ULC's own transport never returns the frames it sent (a raw socket does
+// not receive its own frames; the virtual bus behaves the same), so every 0x064, 0x060 and 0x062
+// that arrives is another sender's and goes to Inputs::foreign, where the core sees preemption.
+//
+// Pure and real-time safe: no allocation, no exceptions, no clock reads, no I/O.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "ulc/common/can_frame.hpp"
+#include "ulc/core/io.hpp"
+#include "ulc/dbw/codec.hpp"
+
+namespace ulc::bridge {
+
+/// What accept() did with a frame.
+enum class FrameUse : std::uint8_t {
+  kUsed,      ///< decoded; now the latest of its message
+  kRejected,  ///< one of the controller's ids, but it failed to decode: counted, not used
+  kIgnored,   ///< an id (or format) the controller does not read
+};
+
+/// The messages the controller reads, one slot each.
+enum class Slot : std::uint8_t {
+  kUlcCmd = 0,        ///< 0x076
+  kUlcCfg,            ///< 0x077
+  kSteeringReport,    ///< 0x065
+  kWheelSpeed,        ///< 0x06A
+  kBrakeInfo,         ///< 0x074
+  kThrottleInfo,      ///< 0x075
+  kBrakeReport,       ///< 0x061
+  kThrottleReport,    ///< 0x063
+  kGearReport,        ///< 0x067
+  kForeignSteering,   ///< 0x064 from another sender
+  kForeignBrake,      ///< 0x060 from another sender
+  kForeignThrottle,   ///< 0x062 from another sender
+  kCount
+};
+inline constexpr std::size_t kSlotCount = static_cast<std::size_t>(Slot::kCount);
+
+/// The CAN id of a slot.
+std::uint32_t slot_id(Slot slot) noexcept;
+/// The message's name, e.g. "SteeringReport 0x065".
+const char* slot_name(Slot slot) noexcept;
+
+/// Reception of one message.
+struct SlotStats {
+  std::uint64_t used = 0;            ///< frames decoded and kept
+  std::uint64_t rejected = 0;        ///< frames that failed to decode
+  std::uint64_t reserved_bits = 0;   ///< used frames with reserved bits set (accepted by policy)
+  dbw::DecodeError last_error = dbw::DecodeError::kNone;  ///< why the last rejected one was
+  const char* last_error_field = nullptr;                 ///< and which field, if one
+};
+
+struct AssemblerCounters {
+  std::uint64_t frames = 0;    ///< frames offered to accept()
+  std::uint64_t used = 0;
+  std::uint64_t rejected = 0;
+  std::uint64_t ignored = 0;
+};
+
+class InputAssembler {
+ public:
+  FrameUse accept(const TimedFrame& frame) noexcept;
+
+  /// The latest of every message with its age at now_ns (0 if it arrived after now_ns).
+  core::Inputs inputs(std::int64_t now_ns) const noexcept;
+
+  /// Forgets every message and count.
+  void reset() noexcept { *this = InputAssembler{}; }
+
+  const AssemblerCounters& counters() const noexcept { return counters_; }
+  const SlotStats& stats(Slot slot) const noexcept {
+    return stats_[static_cast<std::size_t>(slot)];
+  }
+
+ private:
+  template <class Msg>
+  FrameUse take(const TimedFrame& frame, Slot slot, core::Stamped<Msg>& latest) noexcept;
+
+  core::Inputs latest_{};  // messages and counts; ages filled by inputs()
+  std::array<std::int64_t, kSlotCount> received_ns_{};
+  std::array<SlotStats, kSlotCount> stats_{};
+  AssemblerCounters counters_{};
+};
+
+}  // namespace ulc::bridge
