@@ -11,6 +11,7 @@ APT_PACKAGES=(
   libeigen3-dev                    # vehicle model
   libyaml-cpp-dev                  # parameter files
   libcli11-dev                     # command lines
+  nlohmann-json3-dev               # ulc_node --summary JSON
   liblcm-dev liblcm-bin libglib2.0-dev   # telemetry (LCM's pkg-config needs glib)
   iproute2 util-linux              # ip + unshare for the private-network LCM test
   python3-pip python3-venv

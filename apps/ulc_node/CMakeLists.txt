@@ -3,13 +3,32 @@
 # The telemetry types and publisher (apps/lcm) are built from here, the only user.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../lcm ${CMAKE_CURRENT_BINARY_DIR}/../lcm)
 
-# Everything but main(), as a library the node tests link.
+find_package(nlohmann_json 3 REQUIRED)
+
+# Everything but main(), as a library the node tests and benchmarks link.
 add_library(ulc_node_lib STATIC
   deadline_loop.cpp
+  frame_recorder.cpp
   loop_timing.cpp
+  node_loop.cpp
+  node_params.cpp
   options.cpp
   realtime.cpp
-  shutdown_signals.cpp)
+  run_observer.cpp
+  run_summary.cpp
+  shutdown_signals.cpp
+  sim_world.cpp
+  telemetry_builder.cpp
+  ulc_node.cpp)
 ulc_project_options(ulc_node_lib)
 ulc_lcm_target(ulc_node_lib)
-target_link_libraries(ulc_node_lib PUBLIC ulc::telemetry CLI11::CLI11)
+target_link_libraries(ulc_node_lib PUBLIC
+  ulc::telemetry ulc::bridge ulc::core ulc::sim ulc::scenario ulc::can_io ulc::params
+  CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(ulc_node main.cpp)
+ulc_project_options(ulc_node)
+ulc_lcm_target(ulc_node)
+target_link_libraries(ulc_node PRIVATE ulc_node_lib)
+# --params defaults to this source tree's params/ (the demo and the tests run from anywhere).
+target_compile_definitions(ulc_node PRIVATE ULC_DEFAULT_PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")

@@ -48,18 +48,16 @@ LoopTiming::LoopTiming(std::int64_t nominal_period_ns)
       cycle_(nominal_period_ns) {}
 
 void LoopTiming::begin(std::int64_t deadline_ns, std::int64_t start_ns) noexcept {
-  start_ns_ = start_ns;
   current_.lateness_ns = start_ns - deadline_ns;
   current_.period_ns = previous_start_ns_ < 0 ? 0 : start_ns - previous_start_ns_;
   current_.step_ns = 0;
-  current_.cycle_ns = 0;
   lateness_.add(current_.lateness_ns);
   if (previous_start_ns_ >= 0) jitter_.add(std::abs(current_.period_ns - nominal_ns_));
   previous_start_ns_ = start_ns;
 }
 
-void LoopTiming::end(std::int64_t end_ns, std::int64_t skipped) noexcept {
-  current_.cycle_ns = end_ns - start_ns_;
+void LoopTiming::end(std::int64_t cycle_ns, std::int64_t skipped) noexcept {
+  current_.cycle_ns = cycle_ns;
   current_.overruns += skipped;
   step_.add(current_.step_ns);
   cycle_.add(current_.cycle_ns);

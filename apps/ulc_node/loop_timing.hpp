@@ -5,7 +5,8 @@
 //   lateness_ns = start_k - deadline_k             (>= 0: the wake-up jitter)
 //   jitter_ns   = |period_ns - nominal period|     (the period jitter, summarised as p50/p99/max)
 //   step_ns     = time spent in Controller::step()
-//   cycle_ns    = time from start_k to the end of the cycle's work (decode, step, encode, send)
+//   cycle_ns    = time from start_k to the end of the cycle's work (decode, step, encode, send);
+//                 between begin() and end() current() still holds the previous cycle's
 //   overruns    = deadlines skipped because a cycle ran past the next one
 //
 // Every histogram is allocated at construction; record() allocates nothing.
@@ -41,7 +42,7 @@ struct CycleTiming {
   std::int64_t period_ns = 0;    ///< 0 on the first cycle
   std::int64_t lateness_ns = 0;
   std::int64_t step_ns = 0;
-  std::int64_t cycle_ns = 0;
+  std::int64_t cycle_ns = 0;     ///< the previous cycle's until end() sets this one's
   std::int64_t overruns = 0;     ///< cumulative
 };
 
@@ -69,8 +70,9 @@ class LoopTiming {
   void begin(std::int64_t deadline_ns, std::int64_t start_ns) noexcept;
   /// The controller step took step_ns.
   void step_took(std::int64_t step_ns) noexcept { current_.step_ns = step_ns; }
-  /// The cycle's work ended at end_ns; `skipped` deadlines were missed (DeadlineSchedule::advance).
-  void end(std::int64_t end_ns, std::int64_t skipped) noexcept;
+  /// The cycle's work took cycle_ns (wall clock); `skipped` deadlines were missed
+  /// (DeadlineSchedule::advance).
+  void end(std::int64_t cycle_ns, std::int64_t skipped) noexcept;
 
   /// The cycle being measured (between begin() and the next begin()).
   const CycleTiming& current() const { return current_; }
@@ -78,7 +80,6 @@ class LoopTiming {
 
  private:
   std::int64_t nominal_ns_;
-  std::int64_t start_ns_ = 0;
   std::int64_t previous_start_ns_ = -1;
   CycleTiming current_;
   std::int64_t cycles_ = 0;

@@ -44,14 +44,15 @@ TEST(LoopTiming, MeasuresPeriodLatenessStepAndCycle) {
   LoopTiming t(kPeriod);
   t.begin(0, 100'000);  // 100 us late
   t.step_took(30'000);
-  t.end(250'000, 0);
+  t.end(150'000, 0);
   EXPECT_EQ(t.current().period_ns, 0);  // no previous cycle
   EXPECT_EQ(t.current().lateness_ns, 100'000);
   EXPECT_EQ(t.current().step_ns, 30'000);
   EXPECT_EQ(t.current().cycle_ns, 150'000);
 
   t.begin(kPeriod, kPeriod + 40'000);  // 40 us late: period 19.94 ms
-  t.end(kPeriod + 90'000, 0);
+  EXPECT_EQ(t.current().cycle_ns, 150'000);  // still the previous cycle's until end()
+  t.end(50'000, 0);
   EXPECT_EQ(t.current().period_ns, kPeriod - 60'000);
 
   const LoopTimingSummary s = t.summary();
@@ -67,9 +68,9 @@ TEST(LoopTiming, OverrunsAccumulate) {
   t.begin(0, 0);
   t.end(45'000'000, 2);
   t.begin(60'000'000, 60'000'000);
-  t.end(61'000'000, 0);
+  t.end(1'000'000, 0);
   t.begin(80'000'000, 80'000'000);
-  t.end(101'000'000, 1);
+  t.end(21'000'000, 1);
   EXPECT_EQ(t.current().overruns, 3);
   EXPECT_EQ(t.summary().overruns, 3);
 }

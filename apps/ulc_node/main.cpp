@@ -1,0 +1,190 @@
+// ulc_node: the Universal Lat/Lon Controller on a CAN bus. See docs/node.md and --help.
+//
+// Exit status: 0 after a normal end (duration, scenario end, SIGINT, SIGTERM); 1 when setup
+// fails (bad parameters, unknown scenario, CAN interface missing or down, LCM URL refused,
+// record file not writable); 2 for a command-line error.
+
+#include <csignal>
+#include <cstdio>
+#include <ctime>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/lcm/telemetry_publisher.hpp"
+#include "apps/ulc_node/deadline_loop.hpp"
+#include "apps/ulc_node/frame_recorder.hpp"
+#include "apps/ulc_node/node_loop.hpp"
+#include "apps/ulc_node/node_params.hpp"
+#include "apps/ulc_node/options.hpp"
+#include "apps/ulc_node/realtime.hpp"
+#include "apps/ulc_node/run_observer.hpp"
+#include "apps/ulc_node/run_summary.hpp"
+#include "apps/ulc_node/shutdown_signals.hpp"
+#include "apps/ulc_node/sim_world.hpp"
+#include "apps/ulc_node/ulc_node.hpp"
+#include "can_io/socketcan.hpp"
+#include "ulc/core/controller.hpp"
+#include "ulc/scenario/load.hpp"
+
+namespace {
+
+using namespace ulc;
+using namespace ulc::node;
+
+constexpr std::uint64_t kSimSeed = 1;  // one seed: every --sim run of a scenario is identical
+
+/// The ids the controller reads: the kernel (or the virtual bus) drops everything else.
+can_io::IdFilter controller_filter() {
+  std::vector<can_io::CanId> ids;
+  for (std::size_t i = 0; i < bridge::kSlotCount; ++i) {
+    ids.push_back({bridge::slot_id(static_cast<bridge::Slot>(i)), false});
+  }
+  return can_io::IdFilter(ids);
+}
+
+std::int64_t realtime_minus_monotonic_ns() {
+  timespec rt{};
+  clock_gettime(CLOCK_REALTIME, &rt);
+  const std::int64_t mono = monotonic_now_ns();
+  return static_cast<std::int64_t>(rt.tv_sec) * 1'000'000'000 + rt.tv_nsec - mono;
+}
+
+void note(const NodeOptions& o, const std::string& text) {
+  if (!o.quiet) std::fprintf(stderr, "ulc_node: %s\n", text.c_str());
+}
+
+int run(const NodeOptions& o, ShutdownSignals& signals) {
+  const NodeParams params = load_node_params(o.params_path, o.sim);
+  core::Controller controller(params.vehicle, params.controller);
+
+  std::optional<scenario::Scenario> sc;
+  std::unique_ptr<SimWorld> world;
+  std::unique_ptr<can_io::Transport> socketcan;
+  can_io::Transport* bus = nullptr;
+  if (o.sim) {
+    sc = scenario::load_scenario_file(
+        scenario::resolve_scenario_path(o.scenario, params.scenario_dir));
+    world = std::make_unique<SimWorld>(params.vehicle, params.sim, *sc, kSimSeed,
+                                       controller_filter());
+    bus = &world->node_endpoint();
+  } else {
+    can_io::SocketCanOptions can_options;
+    can_options.filter = controller_filter();
+    socketcan = can_io::SocketCanTransport::open(o.can_interface, can_options);
+    bus = socketcan.get();
+  }
+
+  std::unique_ptr<telemetry::TelemetryPublisher> telemetry;
+  try {
+    telemetry = std::make_unique<telemetry::TelemetryPublisher>(o.lcm_url, o.channel);
+  } catch (const telemetry::LcmOpenError& e) {
+    if (o.lcm_url_given) throw;
+    note(o, std::string(e.what()) + "; running without telemetry");
+  }
+
+  std::unique_ptr<FrameRecorder> recorder;
+  if (!o.record_path.empty()) {
+    recorder = std::make_unique<FrameRecorder>(o.record_path, bus->name(),
+                                               o.sim ? 0 : realtime_minus_monotonic_ns());
+  }
+
+  if (o.lock_memory) note(o, lock_memory().message);
+  if (o.rt_priority > 0) note(o, set_fifo_priority(o.rt_priority).message);
+
+  UlcNode node(*bus, controller, recorder.get(), telemetry.get());
+
+  LoopOptions loop;
+  loop.fast = o.fast;
+  loop.release_cycles = params.controller.supervisor.release_cycles;
+  const double duration_s = o.duration_s > 0 ? o.duration_s
+                            : o.sim          ? static_cast<double>(sc->duration_ns) * 1e-9
+                                             : 0.0;
+  loop.duration_ns = static_cast<std::int64_t>(duration_s * 1e9);
+  if (o.sim) {
+    loop.base_ns = monotonic_now_ns();
+    loop.first_deadline_ns = 0;
+  } else {
+    loop.base_ns = 0;
+    loop.first_deadline_ns = monotonic_now_ns() + kCyclePeriodNs;
+  }
+
+  if (o.sim) {
+    note(o, "scenario " + sc->name + ": " + sc->description + " (" +
+                std::to_string(static_cast<int>(duration_s)) + " s" +
+                (o.fast ? ", as fast as the CPU allows" : ", real time") + ")");
+  } else {
+    note(o, "running on " + o.can_interface + "; SIGINT or SIGTERM to stop");
+  }
+  RunObserver observer(world.get(), !o.quiet, duration_s);
+  const LoopOutcome outcome = run_loop(node, signals, world.get(), recorder.get(), &observer, loop);
+  observer.finish();
+
+  RunSummary s;
+  s.mode = o.sim ? (o.fast ? "sim (fast)" : "sim (real time)") : "can";
+  s.source = o.sim ? sc->name : o.can_interface;
+  s.end_reason = outcome.signal == SIGINT    ? "SIGINT"
+                 : outcome.signal == SIGTERM ? "SIGTERM"
+                 : o.duration_s > 0          ? "duration"
+                                             : "scenario end";
+  s.duration_s = static_cast<double>(outcome.last_cycle_ns - outcome.first_cycle_ns) * 1e-9;
+  s.wall_s = outcome.wall_s;
+  s.cycles = node.cycles();
+  if (world) {
+    const sim::Truth& truth = world->car().truth();
+    s.have_truth = true;
+    s.distance_m = truth.distance_m;
+    s.final_speed_mps = truth.speed_mps;
+    s.speed_error_mps = observer.speed_error();
+    s.yaw_rate_error_radps = observer.yaw_rate_error();
+  }
+  const core::Counters& counters = node.outputs().diag.counters;
+  s.counters = counters;
+  for (std::size_t i = 0; i < core::kLimitCount; ++i) {
+    if (counters.limits[i] > 0) {
+      s.limit_cycles.emplace_back(core::to_string(static_cast<core::Limit>(i)),
+                                  counters.limits[i]);
+    }
+  }
+  s.bus = node.bus_counts();
+  s.encoder_refused = node.encoder().counters().refused;
+  s.encoder_saturated = node.encoder().counters().saturated;
+  if (telemetry) {
+    s.telemetry_published = static_cast<std::uint64_t>(telemetry->published());
+    s.telemetry_failed = static_cast<std::uint64_t>(telemetry->failed());
+  }
+  if (recorder) {
+    s.record_path = recorder->path();
+    s.record_frames = recorder->frames_written();
+    if (!recorder->good()) {
+      std::fprintf(stderr, "ulc_node: writing the record %s failed\n", recorder->path().c_str());
+    }
+  }
+  s.timing = outcome.timing;
+  s.timing_simulated = o.sim && o.fast;
+
+  if (!o.quiet) print_summary_table(s, std::cout);
+  if (!o.summary_path.empty()) write_summary_json(s, o.summary_path);
+  return recorder && !recorder->good() ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    // First, before LCM can start a thread: SIGINT/SIGTERM become a descriptor for the loop.
+    ShutdownSignals signals;
+    const ParseResult parsed = parse_options(argc, argv, ULC_DEFAULT_PARAMS_DIR);
+    if (!parsed.run) {
+      std::fputs(parsed.out.c_str(), stdout);
+      std::fputs(parsed.err.c_str(), stderr);
+      return parsed.exit_code;
+    }
+    return run(parsed.options, signals);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "ulc_node: %s\n", e.what());
+    return 1;
+  }
+}

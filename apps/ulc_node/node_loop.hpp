@@ -1,0 +1,59 @@
+#pragma once
+// The loop that runs a UlcNode: 20 ms cycles on absolute deadlines until the run's duration is
+// over or SIGINT/SIGTERM arrives, then the shutdown sequence, then the last flush of the record.
+//
+// Clocks. The node's time is CLOCK_MONOTONIC - base_ns: base 0 on SocketCAN, the start of the
+// run with --sim (simulated time 0 = start). With --fast there is no waiting at all: time jumps
+// from one piece of work to the next, and only the step and cycle durations are wall-clock.
+//
+// One wake-up (real time): one ppoll over the transport's descriptor and the signal descriptor,
+// until the next deadline or, with --sim, the next 1 ms world tick; then the world (if any) is
+// advanced to now, every waiting frame is drained into the node, and if the deadline has come the
+// node steps. A cycle that ends past the next deadline counts an overrun and the missed
+// deadlines are skipped, never caught up in a burst.
+//
+// Shutdown. From the first cycle at or past the duration, or the first after a signal, the node
+// lets go for release_cycles cycles (UlcNode::cycle with letting_go), then sends its release
+// frames (EN=0 on every axis it ever commanded), then the record is flushed.
+
+#include <cstdint>
+#include <string>
+
+#include "apps/ulc_node/frame_recorder.hpp"
+#include "apps/ulc_node/loop_timing.hpp"
+#include "apps/ulc_node/shutdown_signals.hpp"
+#include "apps/ulc_node/sim_world.hpp"
+#include "apps/ulc_node/ulc_node.hpp"
+
+namespace ulc::node {
+
+inline constexpr std::int64_t kCyclePeriodNs = 20'000'000;
+
+/// Called after every cycle (summary statistics, the progress line).
+class CycleObserver {
+ public:
+  virtual ~CycleObserver() = default;
+  virtual void after_cycle(std::int64_t now_ns, const UlcNode& node, bool letting_go) = 0;
+};
+
+struct LoopOptions {
+  bool fast = false;             ///< --sim --fast: no waiting (needs a world)
+  std::int64_t base_ns = 0;      ///< node time = CLOCK_MONOTONIC - base_ns (real time only)
+  std::int64_t first_deadline_ns = 0;  ///< the first cycle, in node time
+  std::int64_t duration_ns = 0;  ///< let go at first_deadline + duration; 0 = only on a signal
+  int release_cycles = 5;        ///< cycles of letting go before the release frames (>= 1)
+};
+
+struct LoopOutcome {
+  int signal = 0;                 ///< SIGINT/SIGTERM that ended the run, 0 if the duration did
+  std::int64_t first_cycle_ns = 0;
+  std::int64_t last_cycle_ns = 0;
+  double wall_s = 0.0;
+  LoopTimingSummary timing;
+};
+
+/// world may be null (SocketCAN), recorder and observer too.
+LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
+                     FrameRecorder* recorder, CycleObserver* observer, const LoopOptions& options);
+
+}  // namespace ulc::node

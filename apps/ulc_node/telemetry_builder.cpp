@@ -1,0 +1,227 @@
+#include "apps/ulc_node/telemetry_builder.hpp"
+
+#include <string>
+
+namespace ulc::node {
+
+namespace {
+
+constexpr std::size_t kTextCapacity = 64;  // longer than every to_string() text
+
+const char* gear_name(dbw::Gear g) {
+  switch (g) {
+    case dbw::Gear::kNone: return "none";
+    case dbw::Gear::kPark: return "park";
+    case dbw::Gear::kReverse: return "reverse";
+    case dbw::Gear::kNeutral: return "neutral";
+    case dbw::Gear::kDrive: return "drive";
+    case dbw::Gear::kLow: return "low";
+  }
+  return "undefined";
+}
+
+void reserve(std::string& s) { s.reserve(kTextCapacity); }
+
+}  // namespace
+
+TelemetryBuilder::TelemetryBuilder() {
+  auto& d = msg_.diagnostics;
+  d.n_limits = static_cast<std::int16_t>(core::kLimitCount);
+  d.limit_name.resize(core::kLimitCount);
+  d.limit_acted.resize(core::kLimitCount);
+  d.limit_cycles.resize(core::kLimitCount);
+  for (std::size_t i = 0; i < core::kLimitCount; ++i) {
+    d.limit_name[i] = core::to_string(static_cast<core::Limit>(i));
+  }
+  for (std::string* s : {&msg_.measurements.gear, &msg_.speed_control.lon_state,
+                         &msg_.outputs.gear_cmd, &msg_.modes.steering_reason,
+                         &msg_.modes.pedals_reason, &msg_.modes.shift_reason, &msg_.modes.tracking,
+                         &msg_.modes.loose_reason, &msg_.modes.gear_target, &d.time_step}) {
+    reserve(*s);
+  }
+}
+
+const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::int64_t cycle,
+                                                    const core::Inputs& in,
+                                                    const core::Outputs& out,
+                                                    const CycleTiming& timing,
+                                                    const BusCounts& bus) noexcept {
+  const core::Diagnostics& dg = out.diag;
+  ulc_lcm::telemetry_t& m = msg_;
+  m.utime = now_ns / 1000;
+  m.cycle = cycle;
+
+  auto& c = m.command;
+  c.cmd_age_s = in.command.age_s;
+  c.cmd_frames = in.command.count;
+  c.lin_vel_mps = in.command.msg.lin_vel_mps;
+  c.yaw_cmd = in.command.msg.yaw_cmd;
+  c.curv = in.command.msg.curv;
+  c.park = in.command.msg.park;
+  c.shift = in.command.msg.shift;
+  c.steer = in.command.msg.steer;
+  c.pedals = in.command.msg.pedals;
+  c.clear = in.command.msg.clear;
+  c.cfg_age_s = in.config.age_s;
+  c.cfg_frames = in.config.count;
+  c.cfg_lin_accel_mps2 = in.config.msg.lin_accel_mps2;
+  c.cfg_lin_decel_mps2 = in.config.msg.lin_decel_mps2;
+  c.cfg_lat_accel_mps2 = in.config.msg.lat_accel_mps2;
+  c.cfg_ang_accel_radps2 = in.config.msg.ang_accel_radps2;
+
+  auto& l = m.limits;
+  l.lin_accel_mps2 = dg.lin_accel_mps2;
+  l.lin_decel_mps2 = dg.lin_decel_mps2;
+  l.lat_accel_mps2 = dg.lat_accel_mps2;
+  l.ang_accel_radps2 = dg.ang_accel_radps2;
+  l.curvature_max_1pm = dg.curvature_max_1pm;
+  l.max_ang_deg = dg.max_ang_deg;
+  l.max_rate_degps = dg.max_rate_degps;
+
+  auto& r = m.references;
+  r.lin_vel_mps = dg.lin_vel_mps;
+  r.speed_target_mps = dg.speed_target_mps;
+  r.speed_ref_mps = dg.speed_ref_mps;
+  r.accel_ref_mps2 = dg.accel_ref_mps2;
+  r.curvature_requested_1pm = dg.curvature_requested_1pm;
+  r.curvature_limited_1pm = dg.curvature_limited_1pm;
+  r.curvature_ramped_1pm = dg.curvature_ramped_1pm;
+  r.curvature_feedback_1pm = dg.curvature_feedback_1pm;
+  r.curvature_cmd_1pm = dg.curvature_cmd_1pm;
+  r.steering_wheel_angle_deg = dg.steering_wheel_angle_deg;
+
+  auto& ms = m.measurements;
+  ms.speed_mps = dg.speed_meas_mps;
+  ms.accel_mps2 = dg.accel_meas_mps2;
+  ms.yaw_rate_radps = dg.yaw_rate_meas_radps;
+  ms.steering_wheel_angle_deg = in.steering.msg.angle_deg;
+  ms.steering_column_torque_nm = in.steering.msg.torque_nm;
+  ms.wheel_speed_fl_radps = in.wheel_speed.msg.fl_radps;
+  ms.wheel_speed_fr_radps = in.wheel_speed.msg.fr_radps;
+  ms.wheel_speed_rl_radps = in.wheel_speed.msg.rl_radps;
+  ms.wheel_speed_rr_radps = in.wheel_speed.msg.rr_radps;
+  ms.gear = gear_name(dg.gear);
+  ms.steering_enabled = in.steering.msg.en;
+  ms.brake_enabled = in.brake.msg.enabled;
+  ms.throttle_enabled = in.throttle.msg.enabled;
+  ms.steering_override = in.steering.msg.override;
+  ms.brake_override = in.brake.msg.override;
+  ms.throttle_override = in.throttle.msg.override;
+  ms.gear_override = in.gear.msg.override;
+  ms.steering_report_age_s = in.steering.age_s;
+  ms.wheel_speed_age_s = in.wheel_speed.age_s;
+  ms.brake_info_age_s = in.brake_info.age_s;
+  ms.throttle_info_age_s = in.throttle_info.age_s;
+  ms.brake_report_age_s = in.brake.age_s;
+  ms.throttle_report_age_s = in.throttle.age_s;
+  ms.gear_report_age_s = in.gear.age_s;
+
+  auto& sc = m.speed_control;
+  sc.lon_state = core::to_string(dg.lon_state);
+  sc.braking = dg.braking;
+  sc.coasting = dg.coasting;
+  sc.speed_error_mps = dg.speed_error_mps;
+  sc.accel_feedback_mps2 = dg.accel_feedback_mps2;
+  sc.integrator_mps2 = dg.integrator_mps2;
+  sc.grade_accel_mps2 = dg.grade_accel_mps2;
+  sc.wheel_force_n = dg.wheel_force_n;
+  sc.drive_torque_nm = dg.drive_torque_nm;
+  sc.drive_torque_max_nm = dg.drive_torque_max_nm;
+
+  auto& o = m.outputs;
+  o.steering_sent = out.send_steering;
+  o.steering_en = out.steering.en;
+  o.steering_scmd_deg = out.steering.scmd;
+  o.steering_svel_degps = out.steering.svel_degps;
+  o.steering_clear = out.steering.clear;
+  o.steering_count = out.steering.count;
+  o.brake_sent = out.send_brake;
+  o.brake_en = out.brake.en;
+  o.brake_torque_nm = out.brake.pcmd;
+  o.brake_clear = out.brake.clear;
+  o.brake_count = out.brake.count;
+  o.throttle_sent = out.send_throttle;
+  o.throttle_en = out.throttle.en;
+  o.throttle_fraction = out.throttle.pcmd;
+  o.throttle_clear = out.throttle.clear;
+  o.throttle_count = out.throttle.count;
+  o.gear_sent = out.send_gear;
+  o.gear_cmd = gear_name(out.gear.gcmd);
+
+  const dbw::UlcReport& rep = out.report;
+  auto& rp = m.report;
+  rp.speed_ref_mps = rep.speed_ref_mps;
+  rp.speed_meas_mps = rep.speed_meas_mps;
+  rp.accel_ref_mps2 = rep.accel_ref_mps2;
+  rp.accel_meas_mps2 = rep.accel_meas_mps2;
+  rp.max_ang_deg = rep.max_ang_deg;
+  rp.max_rate_degps = rep.max_rate_degps;
+  rp.tmout = rep.tmout;
+  rp.pedals = rep.pedals;
+  rp.mode = rep.mode;
+  rp.override = rep.override;
+  rp.steer = rep.steer;
+  rp.curv = rep.curv;
+  rp.pre_st = rep.pre_st;
+  rp.pre_pd = rep.pre_pd;
+
+  auto& md = m.modes;
+  md.steering_active = dg.steering.active;
+  md.steering_reason = core::to_string(dg.steering.reason);
+  md.pedals_active = dg.pedals.active;
+  md.pedals_reason = core::to_string(dg.pedals.reason);
+  md.shift_active = dg.shift.active;
+  md.shift_reason = core::to_string(dg.shift.reason);
+  md.tracking = core::to_string(dg.mode);
+  md.loose_reason = core::to_string(dg.loose_reason);
+  md.command_timed_out = dg.command_timed_out;
+  md.config_timed_out = dg.config_timed_out;
+  md.override_latched = dg.override_latched;
+  md.clear_forwarded = dg.clear_forwarded;
+  md.steering_preempted = dg.steering_preempted;
+  md.pedals_preempted = dg.pedals_preempted;
+  md.gear_target = gear_name(dg.gear_target);
+
+  auto& d = m.diagnostics;
+  const core::Counters& k = dg.counters;
+  d.dt_s = dg.dt_s;
+  d.time_step = core::to_string(dg.time_step);
+  for (std::size_t i = 0; i < core::kLimitCount; ++i) {
+    d.limit_acted[i] = dg.limits.acted[i];
+    d.limit_cycles[i] = static_cast<std::int64_t>(k.limits[i]);
+  }
+  d.command_timeouts = k.command_timeouts;
+  d.config_timeouts = k.config_timeouts;
+  d.overrides_latched = k.overrides_latched;
+  d.overrides_cleared = k.overrides_cleared;
+  d.steering_preemptions = k.steering_preemptions;
+  d.pedal_preemptions = k.pedal_preemptions;
+  d.loose_entries = k.loose_entries;
+  d.module_faults = k.module_faults;
+  d.stale_reports = k.stale_reports;
+  d.invalid_inputs = k.invalid_inputs;
+  d.time_anomalies = k.time_anomalies;
+  d.shifts_requested = k.shifts_requested;
+  d.shifts_completed = k.shifts_completed;
+  d.shifts_timed_out = k.shifts_timed_out;
+
+  auto& t = m.timing;
+  t.period_ns = timing.period_ns;
+  t.lateness_ns = timing.lateness_ns;
+  t.step_ns = timing.step_ns;
+  t.cycle_ns = timing.cycle_ns;
+  t.overruns = timing.overruns;
+
+  auto& b = m.bus;
+  b.frames_received = static_cast<std::int64_t>(bus.frames_received);
+  b.frames_used = static_cast<std::int64_t>(bus.frames_used);
+  b.frames_rejected = static_cast<std::int64_t>(bus.frames_rejected);
+  b.frames_sent = static_cast<std::int64_t>(bus.frames_sent);
+  b.tx_queue_full = static_cast<std::int64_t>(bus.tx_queue_full);
+  b.tx_failed = static_cast<std::int64_t>(bus.tx_failed);
+  b.rx_dropped = static_cast<std::int64_t>(bus.rx_dropped);
+  b.error_frames = static_cast<std::int64_t>(bus.error_frames);
+  return m;
+}
+
+}  // namespace ulc::node

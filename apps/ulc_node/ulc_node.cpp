@@ -1,0 +1,67 @@
+#include "apps/ulc_node/ulc_node.hpp"
+
+#include "apps/ulc_node/deadline_loop.hpp"
+
+namespace ulc::node {
+
+UlcNode::UlcNode(can_io::Transport& bus, core::LatLonController& controller,
+                 FrameRecorder* recorder, telemetry::TelemetryPublisher* telemetry)
+    : bus_(bus), controller_(controller), recorder_(recorder), telemetry_(telemetry) {}
+
+std::size_t UlcNode::drain() noexcept {
+  std::size_t total = 0;
+  for (;;) {
+    const std::size_t n = bus_.receive(rx_.data(), rx_.size());
+    for (std::size_t i = 0; i < n; ++i) {
+      if (recorder_ != nullptr) recorder_->received(rx_[i]);
+      assembler_.accept(rx_[i]);
+    }
+    total += n;
+    if (n < rx_.size()) return total;
+  }
+}
+
+void UlcNode::send(const bridge::CycleFrames& frames, std::int64_t now_ns) noexcept {
+  for (const CanFrame& f : frames) {
+    if (bus_.send(f) == can_io::SendResult::sent && recorder_ != nullptr) {
+      recorder_->sent(TimedFrame{now_ns, f});
+    }
+  }
+}
+
+void UlcNode::cycle(std::int64_t now_ns, LoopTiming& timing, bool letting_go) noexcept {
+  inputs_ = assembler_.inputs(now_ns);
+  if (letting_go) {
+    dbw::UlcCmd& c = inputs_.command.msg;
+    c.steer = c.pedals = c.shift = c.park = c.clear = false;
+  }
+  const std::int64_t step_start = monotonic_now_ns();
+  outputs_ = controller_.step(inputs_, now_ns);
+  timing.step_took(monotonic_now_ns() - step_start);
+
+  send(encoder_.encode(outputs_), now_ns);
+  if (telemetry_ != nullptr) {
+    telemetry_->publish(telemetry_builder_.build(now_ns, cycles_, inputs_, outputs_,
+                                                 timing.current(), bus_counts()));
+  }
+  ++cycles_;
+}
+
+void UlcNode::release(std::int64_t now_ns) noexcept { send(encoder_.release(), now_ns); }
+
+BusCounts UlcNode::bus_counts() const noexcept {
+  const can_io::TransportCounters& t = bus_.counters();
+  const bridge::AssemblerCounters& a = assembler_.counters();
+  BusCounts b;
+  b.frames_received = t.rx_frames;
+  b.frames_used = a.used;
+  b.frames_rejected = a.rejected;
+  b.frames_sent = t.tx_frames;
+  b.tx_queue_full = t.tx_queue_full;
+  b.tx_failed = t.tx_failed + t.tx_invalid;
+  b.rx_dropped = t.rx_dropped;
+  b.error_frames = t.error_frames;
+  return b;
+}
+
+}  // namespace ulc::node
