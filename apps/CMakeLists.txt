@@ -1,2 +1,3 @@
 # Filled in by its issue.
 add_subdirectory(ulc_node)
+add_subdirectory(ulc_scenarios)

@@ -1,7 +1,8 @@
 # Driver override mid-curve: at 15 m/s in a 100 m radius curve the driver grabs the wheel with
 # 5 N-m (above the 3.5 N-m threshold) for a second. The steering module latches OVERRIDE and
-# disables; the ULC must stop steering and report OVERRIDE. The stack then sends CLEAR and
-# the ULC takes the curve again.
+# disables; the ULC must stop steering and report OVERRIDE. The unintended disengage raises the
+# watchdog alert (spec 7.1), which the driver clears with the OK button; the stack then sends
+# CLEAR and the ULC takes the curve again.
 scenario:
   description: "Driver override mid-curve, then CLEAR"
   duration_s: 45
@@ -16,5 +17,6 @@ scenario:
     - {t_s: 0, lin_accel_mps2: 2.0, lin_decel_mps2: 2.0, lat_accel_mps2: 4.0, ang_accel_radps2: 1.0}
   events:
     - {t_s: 24, type: driver_steer, torque_nm: 5.0, duration_s: 1.0}
+    - {t_s: 29, type: ok_button}
   checks:
     override_release_time_s: {max: 0.1}

@@ -1,1 +1,10 @@
 ulc_add_test(NAME test_scenario SOURCES test_load.cpp test_player.cpp test_score.cpp LIBS ulc::scenario LABELS scenario)
+ulc_add_test(NAME test_scenario_runner SOURCES test_closed_loop.cpp
+  LIBS ulc_scenario_runner ulc::baseline LABELS scenario)
+
+# The suite's goal (issue 6): on every scenario the ULC has at most half the baseline's RMS speed
+# and yaw-rate errors (where they apply), zero limit violations, and passes the scenario's checks.
+add_test(NAME scenario_suite_goal
+  COMMAND ulc_scenarios --goal --quiet --json ${PROJECT_BINARY_DIR}/scenario_results.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900)

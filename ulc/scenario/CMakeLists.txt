@@ -9,3 +9,10 @@ add_library(ulc_scenario
 add_library(ulc::scenario ALIAS ulc_scenario)
 ulc_project_options(ulc_scenario)
 target_link_libraries(ulc_scenario PUBLIC ulc::dbw ulc::params)
+
+# ulc::scenario_sim: a scenario's events carried out by the virtual Pacifica (shared by the
+# scenario runner and ulc_node --sim).
+add_library(ulc_scenario_sim sim_program.cpp)
+add_library(ulc::scenario_sim ALIAS ulc_scenario_sim)
+ulc_project_options(ulc_scenario_sim)
+target_link_libraries(ulc_scenario_sim PUBLIC ulc::scenario ulc::sim)

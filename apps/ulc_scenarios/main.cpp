@@ -1,0 +1,174 @@
+// ulc_scenarios: plays scenarios through a controller (the ULC and the twist-controller
+// baseline) and the virtual Pacifica in simulated time, scores them from the simulator's truth
+// and writes JSON, a markdown table and per-cycle CSV traces. docs/scenarios.md explains the
+// scores; docs/results.md shows them.
+
+#include <CLI/CLI.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "apps/ulc_scenarios/closed_loop.hpp"
+#include "apps/ulc_scenarios/results.hpp"
+#include "ulc/baseline/twist_controller.hpp"
+#include "ulc/core/controller.hpp"
+#include "ulc/params/load.hpp"
+#include "ulc/scenario/load.hpp"
+
+namespace {
+
+struct Options {
+  std::vector<std::string> scenarios;
+  std::string scenarios_dir = "params/scenarios";
+  std::string vehicle_file = "params/pacifica.yaml";
+  std::string controller_file = "params/controller.yaml";
+  std::vector<std::string> controllers = {"ulc", "baseline"};
+  std::uint64_t seed = 1;
+  std::string json_file;
+  std::string results_md;
+  std::string trace_dir;
+  bool goal = false;
+  bool list = false;
+  bool quiet = false;
+};
+
+std::unique_ptr<ulc::core::LatLonController> make_controller(const std::string& name,
+                                                            const ulc::params::VehicleParams& vehicle,
+                                                            const ulc::params::ControllerParams& params) {
+  if (name == "ulc") return std::make_unique<ulc::core::Controller>(vehicle, params);
+  if (name == "baseline") return std::make_unique<ulc::baseline::TwistController>(vehicle);
+  throw std::invalid_argument("unknown controller '" + name + "' (known: ulc, baseline)");
+}
+
+int run(const Options& o) {
+  namespace sc = ulc::scenario;
+  std::vector<std::string> names = o.scenarios;
+  if (names.empty()) names = sc::list_scenarios(o.scenarios_dir);
+  if (names.empty()) throw std::runtime_error("no scenarios in " + o.scenarios_dir);
+  std::vector<sc::Scenario> scenarios;
+  for (const std::string& n : names) {
+    scenarios.push_back(sc::load_scenario_file(sc::resolve_scenario_path(n, o.scenarios_dir)));
+  }
+  if (o.list) {
+    for (const sc::Scenario& s : scenarios) {
+      std::cout << s.name << "  " << static_cast<double>(s.duration_ns) * 1e-9 << " s  " << s.description << "\n";
+    }
+    return 0;
+  }
+
+  ulc::runner::RunSetup setup;
+  setup.vehicle = ulc::params::load_vehicle_file(o.vehicle_file);
+  setup.sim = ulc::params::load_sim_file(o.vehicle_file);
+  const ulc::params::ControllerParams controller_params = ulc::params::load_controller_file(o.controller_file);
+  setup.score.lin_accel_table = controller_params.defaults.lin_accel;
+  setup.seed = o.seed;
+  setup.keep_trace = !o.trace_dir.empty();
+
+  std::vector<std::unique_ptr<ulc::core::LatLonController>> controllers;
+  for (const std::string& c : o.controllers) {
+    controllers.push_back(make_controller(c, setup.vehicle, controller_params));
+  }
+  if (!o.trace_dir.empty()) std::filesystem::create_directories(o.trace_dir);
+
+  std::vector<ulc::runner::RunResult> runs;
+  std::vector<ulc::runner::GoalResult> goal;
+  for (const sc::Scenario& s : scenarios) {
+    const ulc::runner::RunResult* ulc_run = nullptr;
+    const ulc::runner::RunResult* baseline_run = nullptr;
+    const std::size_t first = runs.size();
+    for (auto& c : controllers) {
+      runs.push_back(ulc::runner::run_closed_loop(s, *c, setup));
+      ulc::runner::RunResult& r = runs.back();
+      if (!o.quiet) std::cout << ulc::runner::summary_line(r) << std::endl;
+      if (!o.trace_dir.empty()) {
+        std::ofstream csv(o.trace_dir + "/" + r.scenario + "." + r.controller + ".csv");
+        ulc::runner::write_trace_csv(csv, r);
+        if (!csv) throw std::runtime_error("cannot write the trace of " + r.scenario + " to " + o.trace_dir);
+        r.trace.clear();
+        r.trace.shrink_to_fit();
+      }
+    }
+    for (std::size_t i = first; i < runs.size(); ++i) {
+      if (runs[i].controller == "ulc") ulc_run = &runs[i];
+      if (runs[i].controller == "baseline") baseline_run = &runs[i];
+    }
+    if (ulc_run != nullptr && baseline_run != nullptr) {
+      goal.push_back(ulc::runner::evaluate_goal(*ulc_run, *baseline_run));
+    }
+  }
+
+  if (!o.json_file.empty()) {
+    std::ofstream js(o.json_file);
+    ulc::runner::write_json(js, runs, goal);
+    if (!js) throw std::runtime_error("cannot write " + o.json_file);
+  }
+  if (!o.results_md.empty()) {
+    ulc::runner::replace_marked_section(o.results_md, ulc::runner::markdown_tables(runs, goal));
+  }
+
+  bool met = true;
+  for (const ulc::runner::GoalResult& g : goal) {
+    if (g.ok()) continue;
+    met = false;
+    std::cout << "goal missed on " << g.scenario << ":";
+    if (!g.speed_ok) std::cout << " speed RMS ratio " << g.speed_ratio << " > 0.5;";
+    if (!g.yaw_ok) std::cout << " yaw-rate RMS ratio " << g.yaw_ratio << " > 0.5;";
+    if (g.violations) std::cout << " " << g.violations << " limit violations;";
+    if (!g.checks_ok) std::cout << " failed checks: " << g.failed_checks << ";";
+    std::cout << "\n";
+  }
+  if (o.goal) {
+    if (goal.size() != scenarios.size()) {
+      std::cerr << "ulc_scenarios: --goal needs both controllers (ulc and baseline)\n";
+      return 2;
+    }
+    std::cout << (met ? "goal met on every scenario" : "goal missed") << " (" << goal.size() << " scenarios)\n";
+    return met ? 0 : 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options o;
+  CLI::App app{
+      "Plays ULC scenarios through the ULC and the twist-controller baseline on the virtual\n"
+      "Pacifica in simulated time and scores every run from the simulator's truth\n"
+      "(docs/scenarios.md, \"Scores\"). Prints one line per run; --json, --results-md and\n"
+      "--trace-dir write the results. Exit status: 0 done (with --goal: goal met), 1 goal\n"
+      "missed (--goal), 2 bad input."};
+  app.add_option("scenarios", o.scenarios,
+                 "Scenario names (looked up in --scenarios-dir) or files; default: every *.yaml there");
+  app.add_option("--scenarios-dir", o.scenarios_dir, "Directory of scenario files")->capture_default_str();
+  app.add_option("--vehicle", o.vehicle_file, "Vehicle file: its vehicle: and sim: sections")
+      ->capture_default_str();
+  app.add_option("--controller-params", o.controller_file,
+                 "ULC tuning (also gives the LIN_ACCEL default table the ideal reference uses)")
+      ->capture_default_str();
+  app.add_option("--controllers", o.controllers, "Controllers to run, in order: ulc, baseline")
+      ->delimiter(',')
+      ->capture_default_str();
+  app.add_option("--seed", o.seed, "Simulator seed (sensor noise)")->capture_default_str();
+  app.add_option("--json", o.json_file, "Write every run's scores and the goal table as JSON");
+  app.add_option("--results-md", o.results_md,
+                 "Replace the section between <!-- results:begin --> and <!-- results:end --> of "
+                 "this markdown file with the results tables (e.g. docs/results.md)");
+  app.add_option("--trace-dir", o.trace_dir,
+                 "Write one CSV per run, <dir>/<scenario>.<controller>.csv, one row per 20 ms cycle");
+  app.add_flag("--goal", o.goal,
+               "Exit 1 unless, on every scenario, the ULC has at most half the baseline's RMS speed "
+               "and yaw-rate errors (where they apply), no limit violations and passes its checks");
+  app.add_flag("--list", o.list, "List the scenarios (name, duration, description) and exit");
+  app.add_flag("--quiet", o.quiet, "No per-run lines");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    return run(o);
+  } catch (const std::exception& e) {
+    std::cerr << "ulc_scenarios: " << e.what() << "\n";
+    return 2;
+  }
+}

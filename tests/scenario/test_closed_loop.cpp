@@ -1,0 +1,151 @@
+// The runner's closed loop and its outputs, driven by the baseline (which needs no tuning).
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "apps/ulc_scenarios/closed_loop.hpp"
+#include "apps/ulc_scenarios/results.hpp"
+#include "ulc/baseline/twist_controller.hpp"
+#include "ulc/params/load.hpp"
+#include "ulc/scenario/load.hpp"
+
+namespace ulc::runner {
+namespace {
+
+const std::string kRoot = ULC_SOURCE_DIR;
+
+RunSetup pacifica_setup() {
+  RunSetup s;
+  s.vehicle = params::load_vehicle_file(kRoot + "/params/pacifica.yaml");
+  s.sim = params::load_sim_file(kRoot + "/params/pacifica.yaml");
+  s.score.lin_accel_table = params::load_controller_file(kRoot + "/params/controller.yaml").defaults.lin_accel;
+  return s;
+}
+
+scenario::Scenario shipped(const std::string& name) {
+  return scenario::load_scenario_file(kRoot + "/params/scenarios/" + name + ".yaml");
+}
+
+TEST(ClosedLoop, BaselineDrivesTheSpeedStepsAndStopsWithCleanPlumbing) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  const scenario::Scenario sc = shipped("speed_steps");
+  const RunResult r = run_closed_loop(sc, ctl, setup);
+  EXPECT_EQ(r.controller, "baseline");
+  ASSERT_EQ(r.trace.size(), static_cast<std::size_t>(sc.duration_ns / kCycleNs));
+  EXPECT_EQ(r.frames_rejected_by_car, 0u);
+  EXPECT_EQ(r.frames_rejected_by_controller, 0u);
+  EXPECT_EQ(r.frames_refused_by_encoder, 0u);
+  EXPECT_EQ(r.player_encode_errors, 0u);
+  // It left park, reached 25 m/s and stopped again (25 m/s for a moment at ~30 s).
+  double peak = 0.0;
+  for (const TraceRow& row : r.trace) peak = std::max(peak, row.sample.speed_mps);
+  EXPECT_GT(peak, 24.0);
+  EXPECT_LT(r.scores.final_speed_mps, 0.05);
+  EXPECT_TRUE(r.scores.speed_compared);
+  EXPECT_FALSE(r.scores.yaw_compared);  // a straight line: scored, not compared
+}
+
+TEST(ClosedLoop, SameSeedSameScores) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  const scenario::Scenario sc = shipped("double_lane_change");
+  const RunResult a = run_closed_loop(sc, ctl, setup);
+  const RunResult b = run_closed_loop(sc, ctl, setup);
+  EXPECT_EQ(a.scores.speed_rms_error_mps, b.scores.speed_rms_error_mps);
+  EXPECT_EQ(a.scores.yaw_rate_rms_error_radps, b.scores.yaw_rate_rms_error_radps);
+  EXPECT_EQ(a.scores.steer_rate_max_degps, b.scores.steer_rate_max_degps);
+}
+
+TEST(ClosedLoop, BaselineHasNoLateralLimitSoTightLimitsCatchIt) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  const RunResult r = run_closed_loop(shipped("tight_limits"), ctl, setup);
+  EXPECT_GT(r.scores.lat_accel_max_mps2, 3.0);  // asked 0.3 rad/s at 15 m/s: 4.5 m/s^2
+  EXPECT_GT(r.scores.lat_accel_violations, 0u);
+}
+
+TEST(ClosedLoop, BaselineNeverLetsGoOnAnOverride) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  const RunResult r = run_closed_loop(shipped("driver_override_curve"), ctl, setup);
+  EXPECT_EQ(r.scores.override_release.state, scenario::ReleaseTime::State::kNever);
+  EXPECT_FALSE(r.checks_pass());
+}
+
+RunResult fake(const std::string& controller, double speed_rms, double yaw_rms, bool yaw_compared) {
+  RunResult r;
+  r.scenario = "s";
+  r.controller = controller;
+  r.scores.speed_compared = true;
+  r.scores.speed_rms_error_mps = speed_rms;
+  r.scores.yaw_compared = yaw_compared;
+  r.scores.yaw_skip_reason = yaw_compared ? "" : "YAW_CMD is 0 throughout";
+  r.scores.yaw_rate_rms_error_radps = yaw_rms;
+  return r;
+}
+
+TEST(Goal, HalfTheBaselinesErrorIsTheBar) {
+  EXPECT_TRUE(evaluate_goal(fake("ulc", 0.5, 0.01, true), fake("baseline", 1.0, 0.02, true)).ok());
+  const GoalResult g = evaluate_goal(fake("ulc", 0.51, 0.01, true), fake("baseline", 1.0, 0.02, true));
+  EXPECT_FALSE(g.ok());
+  EXPECT_FALSE(g.speed_ok);
+  EXPECT_NEAR(g.speed_ratio, 0.51, 1e-12);
+  EXPECT_TRUE(g.yaw_ok);
+}
+
+TEST(Goal, ComparisonThatDoesNotApplyIsSkippedAndSaysWhy) {
+  const GoalResult g = evaluate_goal(fake("ulc", 0.1, 0.5, false), fake("baseline", 1.0, 0.0, false));
+  EXPECT_FALSE(g.yaw_applies);
+  EXPECT_TRUE(g.yaw_ok);
+  EXPECT_EQ(g.yaw_skip_reason, "YAW_CMD is 0 throughout");
+  EXPECT_TRUE(g.ok());
+}
+
+TEST(Goal, ViolationsAndFailedChecksMissTheGoal) {
+  RunResult u = fake("ulc", 0.1, 0.001, true);
+  u.scores.lat_accel_violations = 1;
+  EXPECT_FALSE(evaluate_goal(u, fake("baseline", 1.0, 0.02, true)).ok());
+  RunResult c = fake("ulc", 0.1, 0.001, true);
+  scenario::CheckResult failed;
+  failed.check.metric = "rollback_m";
+  failed.check.has_max = true;
+  failed.check.max = 0.1;
+  failed.has_value = true;
+  failed.value = 0.3;
+  c.checks.push_back(failed);
+  const GoalResult g = evaluate_goal(c, fake("baseline", 1.0, 0.02, true));
+  EXPECT_FALSE(g.ok());
+  EXPECT_EQ(g.failed_checks, "rollback_m = 0.3 (max 0.1)");
+}
+
+TEST(Results, JsonHasTheRequiredFieldsPerRun) {
+  std::ostringstream os;
+  write_json(os, {fake("ulc", 0.1, 0.01, true)}, {});
+  const std::string j = os.str();
+  for (const char* key : {"\"scenario\"", "\"controller\"", "\"speed_rms_error_mps\"", "\"speed_max_error_mps\"",
+                          "\"yaw_rate_rms_error_radps\"", "\"lat_accel_max_mps2\"", "\"lat_jerk_max_mps3\"",
+                          "\"steer_rate_max_degps\"", "\"limit_violations\""}) {
+    EXPECT_NE(j.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(Results, MarkedSectionIsReplacedAndTheRestKept) {
+  const std::string path = ::testing::TempDir() + "/results_test.md";
+  {
+    std::ofstream f(path);
+    f << "# Title\n<!-- results:begin -->\nold\n<!-- results:end -->\ntail\n";
+  }
+  replace_marked_section(path, "new table\n");
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  EXPECT_EQ(s.str(), "# Title\n<!-- results:begin -->\nnew table\n<!-- results:end -->\ntail\n");
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace ulc::runner
