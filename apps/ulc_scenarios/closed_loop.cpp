@@ -121,6 +121,8 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
     s.brake_enabled = truth.brake.enabled;
     s.throttle_enabled = truth.throttle.enabled;
     s.override_latched = any_override(truth);
+    s.gear = truth.gear;
+    s.shifting = truth.shifting;
     s.sent_steering_en = out.send_steering && out.steering.en;
     s.sent_pedals_en = (out.send_brake && out.brake.en) || (out.send_throttle && out.throttle.en);
     const scenario::Reference ref = scorer.add(s);

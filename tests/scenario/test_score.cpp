@@ -71,7 +71,7 @@ scenario:
   configs: [{t_s: 0, lin_accel_mps2: 0.5, lin_decel_mps2: 1.0}]
 )");
   Feed f(sc);
-  f.run(8.0, [](Sample& s) { if (s.t_ns == 0) s.speed_mps = 2.0; });  // anchored at 2 m/s
+  f.run(8.0, [](Sample& s) { s.speed_mps = 2.0; });  // anchored at 2 m/s, moving throughout
   EXPECT_NEAR(f.at(0.98).speed_ref_mps, 2.0, 1e-12);
   EXPECT_NEAR(f.at(2.98).speed_ref_mps, 0.0, 1e-9);   // 2 m/s at 1 m/s^2: zero 2 s later
   EXPECT_NEAR(f.at(3.98).speed_ref_mps, -0.5, 1e-9);  // then -1 at 0.5 m/s^2
@@ -125,6 +125,34 @@ scenario:
   EXPECT_TRUE(f.at(1.0).speed_scored);
   EXPECT_DOUBLE_EQ(f.at(1.0).speed_ref_mps, 7.0);
   EXPECT_NEAR(f.at(1.02).speed_ref_mps, 7.02, 1e-12);
+}
+
+TEST(ScoreWindows, SpeedIsNotScoredWhileTheDrivetrainCannotFollow) {
+  const Scenario sc = from_text(kSpeedStep);  // 10 m/s from 1 s
+  Feed f(sc);
+  f.run(3.0, [](Sample& s) {
+    const double t = static_cast<double>(s.t_ns) * 1e-9;
+    s.gear = t < 1.5 ? dbw::Gear::kPark : dbw::Gear::kDrive;  // leaves park at 1.5 s...
+    s.shifting = t >= 1.2 && t < 1.5;                          // ...after a 0.3 s shift
+  });
+  EXPECT_TRUE(f.at(0.98).speed_scored);   // target 0: holding in park is fine
+  EXPECT_FALSE(f.at(1.0).speed_scored);   // target 10, standing in park
+  EXPECT_FALSE(f.at(1.3).speed_scored);   // shifting
+  EXPECT_TRUE(f.at(1.5).speed_scored);    // in drive: the reference starts from the truth
+  EXPECT_DOUBLE_EQ(f.at(1.5).speed_ref_mps, 0.0);
+  EXPECT_NEAR(f.at(1.52).speed_ref_mps, 0.02, 1e-12);
+}
+
+TEST(ScoreWindows, DeceleratingInDriveTowardAReverseTargetIsScored) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 5
+  commands: [{t_s: 0, lin_vel_mps: -1, pedals: true}]
+)");
+  Feed f(sc);
+  f.run(1.0, [](Sample& s) { s.speed_mps = s.t_ns < 500'000'000 ? 2.0 : 0.0; });
+  EXPECT_TRUE(f.at(0.2).speed_scored);   // moving: the car can slow down in drive
+  EXPECT_FALSE(f.at(0.6).speed_scored);  // stopped in drive, target backwards: needs a shift
 }
 
 TEST(IdealYawReference, IsCappedAtLatAccelOverSpeedAndRampsAtAngAccel) {

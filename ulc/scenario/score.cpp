@@ -17,6 +17,7 @@ constexpr double kAngAccelDefault = 1.0, kAngAccelMin = 0.5, kAngAccelMax = 5.1;
 constexpr std::int64_t kConfigTimeoutNs = 1'000'000'000;
 constexpr double kLatLimitMinSpeedMps = 0.1;
 constexpr double kStoppedMps = 0.01;
+constexpr double kStandstillMps = 0.1;
 constexpr std::int64_t kNever = INT64_MAX;
 
 // What the receiver sees: the message after the wire's quantisation.
@@ -47,6 +48,15 @@ double table_at(const params::LinAccelTable& t, double speed_mps) {
 
 double or_default(double wire_value, double dflt, double lo, double hi) {
   return wire_value == 0.0 ? dflt : std::clamp(wire_value, lo, hi);
+}
+
+// False while no controller could make the car follow a reference toward `target`: a shift is
+// under way, or the car stands in a gear that cannot move it that way.
+bool drivetrain_ready(const Sample& s, double target) {
+  if (s.shifting) return false;
+  if (std::abs(s.speed_mps) >= kStandstillMps || target == 0.0) return true;
+  const bool forward = s.gear == dbw::Gear::kDrive || s.gear == dbw::Gear::kLow;
+  return target > 0.0 ? forward : s.gear == dbw::Gear::kReverse;
 }
 
 bool is_driver(Event::Type t) {
@@ -180,7 +190,8 @@ Reference Scorer::add(const Sample& s) noexcept {
   ref.lat_accel_mps2 = or_default(cfg.lat_accel_mps2, kLatAccelDefault, kLatAccelMin, kLatAccelMax);
   ref.ang_accel_radps2 = or_default(cfg.ang_accel_radps2, kAngAccelDefault, kAngAccelMin, kAngAccelMax);
 
-  const bool speed_scored = sent && cmd.pedals && !inside(speed_pause_, s.t_ns);
+  const bool speed_scored =
+      sent && cmd.pedals && !inside(speed_pause_, s.t_ns) && drivetrain_ready(s, target);
   const bool yaw_scored = sent && cmd.steer && !inside(yaw_pause_, s.t_ns);
   ref.speed_scored = speed_scored;
   ref.yaw_scored = yaw_scored;

@@ -15,7 +15,9 @@
 // Both references re-anchor to the true speed / yaw rate whenever scoring (re)starts.
 // A sample is scored for speed (yaw) while the stack sends commands with PEDALS (STEER) set and
 // no interruption is under way: driver actions until the first CLEAR after them, command loss,
-// foreign senders (until 0.1 s after they let go), bus and module faults.
+// foreign senders (until 0.1 s after they let go), bus and module faults. Speed is not scored
+// while the drivetrain cannot follow any reference: during a gear change, and at standstill in
+// a gear that cannot move the car toward v_cmd (park or neutral, or the other direction).
 //
 // Pure: no allocation in add(), no clock, no I/O.
 
@@ -45,6 +47,8 @@ struct Sample {
   bool brake_enabled = false;
   bool throttle_enabled = false;
   bool override_latched = false;  ///< any module's driver-override latch
+  dbw::Gear gear = dbw::Gear::kDrive;  ///< the true gear
+  bool shifting = false;               ///< a gear change is under way
   // The controller's frames this cycle.
   bool sent_steering_en = false;  ///< a 0x064 with EN set
   bool sent_pedals_en = false;    ///< a 0x060 or 0x062 with EN set
