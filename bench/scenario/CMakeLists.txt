@@ -1,0 +1,3 @@
+add_executable(bench_scenario bench_scenario.cpp)
+ulc_project_options(bench_scenario)
+target_link_libraries(bench_scenario PRIVATE ulc_scenario_runner ulc::baseline ulc::core benchmark::benchmark)
