@@ -76,6 +76,43 @@ TEST(ClosedLoop, BaselineNeverLetsGoOnAnOverride) {
   EXPECT_FALSE(r.checks_pass());
 }
 
+scenario::Scenario from_text(const std::string& yaml) {
+  return scenario::load_scenario(YAML::Load(yaml), "t.yaml");
+}
+
+TEST(ClosedLoopEvents, DroppedCommandsOnTheStackLinkTimeTheControllerOut) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  const RunResult r = run_closed_loop(from_text(R"(
+scenario:
+  duration_s: 4
+  commands: [{t_s: 0, lin_vel_mps: 0, steer: true, pedals: true}]
+  events: [{t_s: 1, type: drop, id: 0x076, duration_s: 1}]
+)"), ctl, setup);
+  // The baseline stops sending 10 periods after its last command (0.98 s): from 1.2 s on.
+  EXPECT_TRUE(r.trace[59].sample.sent_pedals_en);   // 1.18 s
+  EXPECT_FALSE(r.trace[60].sample.sent_pedals_en);  // 1.20 s
+  EXPECT_FALSE(r.trace[99].sample.sent_pedals_en);  // 1.98 s
+  EXPECT_TRUE(r.trace[100].sample.sent_pedals_en);  // 2.00 s: commands flow again
+  EXPECT_FALSE(r.trace[80].reference.speed_scored);  // a fault window is not scored
+}
+
+TEST(ClosedLoopEvents, GradeChangesWhenItFallsDue) {
+  const RunSetup setup = pacifica_setup();
+  baseline::TwistController ctl(setup.vehicle);
+  // In neutral, no brake, nobody commanding: the car stands still on the level road and rolls
+  // back once the road tilts up ahead.
+  const RunResult r = run_closed_loop(from_text(R"(
+scenario:
+  duration_s: 3
+  initial: {gear: neutral}
+  events: [{t_s: 1.01, type: grade, percent: 10}]
+)"), ctl, setup);
+  ASSERT_EQ(r.trace.size(), 150u);
+  EXPECT_DOUBLE_EQ(r.trace[50].sample.speed_mps, 0.0);  // 1.00 s
+  EXPECT_LT(r.trace[149].sample.speed_mps, -0.5);       // 2.98 s: rolling backwards
+}
+
 RunResult fake(const std::string& controller, double speed_rms, double yaw_rms, bool yaw_compared) {
   RunResult r;
   r.scenario = "s";
