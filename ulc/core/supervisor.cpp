@@ -7,6 +7,9 @@ namespace {
 
 bool fresh(double age_s, double limit_s) noexcept { return age_s >= 0.0 && age_s <= limit_s; }
 
+// Sums of 20 ms steps are not exact in binary: 10 steps are 0.2 s, not 0.19999999999999998.
+constexpr double kTimeEps_s = 1e-9;
+
 std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
 // Extends a preemption window when the latest foreign frame is enabled and fresh.
@@ -20,8 +23,16 @@ void track_foreign(const Stamped<Cmd>& f, double limit_s, std::int64_t now_ns, b
   }
 }
 
-bool steering_fault(const dbw::SteeringReport& r) noexcept {
-  return r.fltpwr || r.fltwdc || r.flt1 || r.flt2 || r.fltcal;
+// WDCSRC values (0x061/0x063) of a watchdog fault raised by the brake or the throttle: OTHER_BRAKE,
+// OTHER_THROTTLE, and BRAKE_* / THROTTLE_* (4..11) of the Dataspeed watchdog-source enum.
+bool pedal_watchdog_source(std::uint8_t wdcsrc) noexcept {
+  return wdcsrc == 1 || wdcsrc == 2 || (wdcsrc >= 4 && wdcsrc <= 11);
+}
+
+// Spec 7.2: "steering will continue to respond to commands if the fault is caused by the brake
+// or throttle", so FLTWDC on 0x065 counts only when no fresh pedal report names such a source.
+bool steering_fault(const dbw::SteeringReport& r, bool watchdog_from_pedals) noexcept {
+  return r.fltpwr || (r.fltwdc && !watchdog_from_pedals) || r.flt1 || r.flt2 || r.fltcal;
 }
 template <class PedalReport>
 bool pedal_fault(const PedalReport& r) noexcept {
@@ -124,10 +135,10 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     s_.brake_module_timeout = false;
     s_.throttle_module_timeout = false;
   }
-  if (steer_rep_recent && in.steering.msg.tmout && s_.steering_active_s >= t_.module_timeout_grace_s) {
+  if (steer_rep_recent && in.steering.msg.tmout && s_.steering_active_s + kTimeEps_s >= t_.module_timeout_grace_s) {
     s_.steering_module_timeout = true;
   }
-  if (s_.pedals_active_s >= t_.module_timeout_grace_s) {
+  if (s_.pedals_active_s + kTimeEps_s >= t_.module_timeout_grace_s) {
     if (brake_rep_fresh && in.brake.msg.tmout) s_.brake_module_timeout = true;
     if (throttle_rep_fresh && in.throttle.msg.tmout) s_.throttle_module_timeout = true;
   }
@@ -139,9 +150,12 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   st.check(!steer_requested, AxisReason::kNotRequested);
   st.check(s_.override_latched, AxisReason::kOverride);
   st.check(r.steering_preempted, AxisReason::kPreempted);
+  st.check(r.foreign_steering_present, AxisReason::kForeignSender);
   st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
   st.check(!steer_rep_finite, AxisReason::kInvalidVehicleReport);
-  st.check(steering_fault(in.steering.msg), AxisReason::kSteeringFault);
+  const bool watchdog_from_pedals = (brake_rep_fresh && pedal_watchdog_source(in.brake.msg.wdcsrc)) ||
+                                    (throttle_rep_fresh && pedal_watchdog_source(in.throttle.msg.wdcsrc));
+  st.check(steering_fault(in.steering.msg, watchdog_from_pedals), AxisReason::kSteeringFault);
   st.check(s_.steering_module_timeout, AxisReason::kSteeringModuleTimeout);
   r.steering = st.status();
 
@@ -152,6 +166,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   p.check(!pedals_requested, AxisReason::kNotRequested);
   p.check(s_.override_latched, AxisReason::kOverride);
   p.check(r.pedals_preempted, AxisReason::kPreempted);
+  p.check(r.foreign_brake_present || r.foreign_throttle_present, AxisReason::kForeignSender);
   p.check(!wheels_recent, AxisReason::kStaleWheelSpeed);
   p.check(!brake_info_recent, AxisReason::kStaleBrakeInfo);
   p.check(!throttle_info_recent, AxisReason::kStaleThrottleInfo);

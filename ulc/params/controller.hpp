@@ -76,6 +76,7 @@ struct StandstillParams {
   double hold_brake_torque_nm = 1600.0;  ///< brake torque held at standstill
   double hold_apply_rate_nmps = 4000.0;  ///< how fast the brake rises to the hold torque
   double launch_release_s = 0.6;         ///< the hold decays to 0 over this long at a launch
+  double rollback_speed_mps = 0.05;      ///< rolling against the gear faster: the hold returns
 };
 
 struct ShiftParams {
@@ -94,6 +95,9 @@ struct SteeringParams {
 
 struct SupervisorParams {
   double clear_grace_s = 0.2; ///< module OVERRIDE bits ignored this long after a CLEAR
+  /// Shutdown of a host that stops stepping the core (ulc_node): cycles of letting go, with
+  /// EN=0 frames, before it falls silent. The core itself never stops a started stream.
+  int release_cycles = 5;
 };
 
 struct ControllerParams {
