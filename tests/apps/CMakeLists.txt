@@ -1,6 +1,8 @@
 # ulc_node tests: loop plumbing, command line, telemetry (in-process on memq://, and across
 # processes inside a private network namespace so nothing leaves the machine).
 
+find_package(nlohmann_json 3 REQUIRED)
+
 ulc_add_test(NAME test_node_plumbing
   SOURCES test_deadline_loop.cpp test_loop_timing.cpp test_options.cpp test_realtime.cpp
           test_shutdown_signals.cpp
@@ -23,3 +25,22 @@ add_test(NAME telemetry_across_processes_in_private_netns
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry_netns_test.sh $<TARGET_FILE:telemetry_probe>)
 set_tests_properties(telemetry_across_processes_in_private_netns PROPERTIES
   LABELS "node;netns" TIMEOUT 60)
+
+# Checks a ulc_node --record log: every line a frame, every frame decodes, EN=0 last.
+add_executable(record_check record_check.cpp)
+ulc_project_options(record_check)
+target_link_libraries(record_check PRIVATE ulc::can_io ulc::dbw)
+
+ulc_add_test(NAME test_node
+  SOURCES test_node_cycle.cpp test_run_summary.cpp
+  LIBS ulc_node_lib nlohmann_json::nlohmann_json
+  LABELS node)
+ulc_lcm_target(test_node)
+
+foreach(case sim_fast sigterm bad_can unknown_scenario bad_params telemetry_netns)
+  add_test(NAME ulc_node_${case}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_e2e_test.sh ${case} $<TARGET_FILE:ulc_node>
+            $<TARGET_FILE:record_check> $<TARGET_FILE:telemetry_probe> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(ulc_node_${case} PROPERTIES LABELS "node;e2e" TIMEOUT 120)
+endforeach()
+set_tests_properties(ulc_node_telemetry_netns PROPERTIES LABELS "node;e2e;netns")

@@ -3,6 +3,8 @@
 //   telemetry_probe receive URL CHANNEL N READY      N messages, each checked against the sample
 //   telemetry_probe read-log FILE CHANNEL MIN        an lcm-logger log holds >= MIN good ones
 // A message is good when it re-encodes to exactly the bytes of sample_telemetry(its cycle).
+// With ULC_PROBE_NODE=1 in the environment the messages come from ulc_node instead: good means
+// its cycle number grows, its limit table is complete and its times are positive.
 // Exit status 0 on success, 1 with a message on stderr otherwise.
 
 #include <lcm/lcm-cpp.hpp>
@@ -30,7 +32,17 @@ std::vector<std::uint8_t> encoded(const ulc_lcm::telemetry_t& m) {
   return b;
 }
 
+bool from_node() {
+  const char* v = std::getenv("ULC_PROBE_NODE");
+  return v != nullptr && std::string(v) == "1";
+}
+
 bool is_sample(const ulc_lcm::telemetry_t& m) {
+  if (from_node()) {
+    return m.cycle >= 0 && m.utime >= 0 && m.diagnostics.n_limits > 0 &&
+           m.diagnostics.limit_name.size() == static_cast<std::size_t>(m.diagnostics.n_limits) &&
+           !m.modes.tracking.empty() && m.timing.step_ns > 0;
+  }
   return encoded(m) == encoded(ulc::test::sample_telemetry(m.cycle));
 }
 

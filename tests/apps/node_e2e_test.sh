@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# End-to-end tests of ulc_node, one per CASE (ctest runs each as its own test):
+#   sim_fast          --sim --fast on demo_drive: exit 0, sane summary JSON, the record decodes
+#   sigterm           real time, SIGTERM mid-run: exit 0, complete record ending in EN=0 commands
+#   bad_can           --can nonexistent0: exit 1 with a message naming the interface
+#   unknown_scenario  --scenario no_such: exit 1 listing the scenarios there are
+#   bad_params        a parameter file with a bad field: exit 1 naming the field
+#   telemetry_netns   telemetry received by a second process and logged by lcm-logger, inside a
+#                     private network namespace (nothing leaves the machine)
+# Usage: node_e2e_test.sh CASE ULC_NODE RECORD_CHECK TELEMETRY_PROBE SOURCE_DIR
+set -euo pipefail
+case_="$1"; node="$2"; check="$3"; probe="$4"; src="$5"
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# Every other test talks LCM only inside the process.
+lcm=(--lcm memq://)
+
+case "$case_" in
+sim_fast)
+  "$node" --sim --fast --scenario demo_drive "${lcm[@]}" --quiet \
+    --summary "$tmp/s.json" --record "$tmp/r.log" || fail "exit $?"
+  python3 - "$tmp/s.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+def need(cond, what):
+    if not cond: sys.exit("summary: " + what + ": " + json.dumps(s, indent=1))
+need(s["mode"] == "sim (fast)", "mode")
+need(s["end_reason"] == "scenario end", "end_reason")
+need(s["cycles"] >= 2500, "cycles")                      # 50 s at 50 Hz
+need(s["distance_m"] > 100, "distance")                  # it drove
+need(abs(s["final_speed_mps"]) < 0.05, "stopped at the end")
+need(s["frames"]["rejected"] == 0, "no rejected frames")
+need(s["frames"]["sent"] > 5 * 2000, "sent frames")
+need(s["frames"]["received"] > 10 * 2000, "received frames")
+need(s["loop"]["overruns"] == 0, "overruns")
+need(s["telemetry"]["published"] == s["cycles"], "one telemetry message per cycle")
+need(s["record"]["frames"] == s["frames"]["sent"] + s["frames"]["received"], "record complete")
+print("summary ok")
+PY
+  "$check" "$tmp/r.log" --released
+  ;;
+sigterm)
+  "$node" --sim --scenario demo_drive "${lcm[@]}" --quiet --record "$tmp/r.log" \
+    --summary "$tmp/s.json" &
+  pid=$!
+  sleep 1.5
+  kill -TERM "$pid"
+  status=0; wait "$pid" || status=$?
+  [ "$status" -eq 0 ] || fail "exit $status after SIGTERM"
+  python3 -c "import json,sys; s=json.load(open(sys.argv[1])); assert s['end_reason']=='SIGTERM', s['end_reason']" "$tmp/s.json"
+  "$check" "$tmp/r.log" --released
+  ;;
+bad_can)
+  status=0; "$node" --can nonexistent0 "${lcm[@]}" 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "exit $status, want 1"
+  grep -q "nonexistent0" "$tmp/err" || fail "the message does not name the interface"
+  ;;
+unknown_scenario)
+  status=0; "$node" --sim --fast --scenario no_such "${lcm[@]}" 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "exit $status, want 1"
+  grep -q "no_such" "$tmp/err" || fail "the message does not name the scenario"
+  grep -q "demo_drive" "$tmp/err" || fail "the message does not list the scenarios"
+  ;;
+bad_params)
+  cat "$src/params/pacifica.yaml" "$src/params/controller.yaml" \
+    | sed 's/^\(  wheelbase_m:\).*/\1 -3.0/' > "$tmp/all.yaml"
+  mkdir "$tmp/scenarios"
+  status=0; "$node" --sim --fast --params "$tmp/all.yaml" "${lcm[@]}" 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "exit $status, want 1"
+  grep -q "vehicle.wheelbase_m" "$tmp/err" || fail "the message does not name the field"
+  ;;
+telemetry_netns)
+  if [ "${ULC_IN_NETNS:-}" != 1 ]; then
+    exec env ULC_IN_NETNS=1 unshare -n -- "$0" "$@"
+  fi
+  ip link set lo up
+  ip route add 224.0.0.0/4 dev lo
+  url='udpm://239.255.76.67:7667?ttl=0'
+  lcm-logger -q --lcm-url="$url" -c ULC_TELEMETRY --flush-interval=10 "$tmp/t.lcmlog" &
+  logger=$!
+  ULC_PROBE_NODE=1 "$probe" receive "$url" ULC_TELEMETRY 100 "$tmp/ready" &
+  receiver=$!
+  for _ in $(seq 100); do [ -e "$tmp/ready" ] && break; sleep 0.05; done
+  sleep 0.2   # lcm-logger has been starting meanwhile
+  "$node" --sim --scenario demo_drive --duration 3 --lcm "$url" --quiet || fail "node exit $?"
+  wait "$receiver" || fail "the second process did not receive 100 good messages"
+  kill -INT "$logger"; wait "$logger" || true
+  ULC_PROBE_NODE=1 "$probe" read-log "$tmp/t.lcmlog" ULC_TELEMETRY 100
+  ;;
+*)
+  fail "unknown case $case_"
+  ;;
+esac
+echo "ok: $case_"

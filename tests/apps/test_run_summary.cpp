@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "apps/ulc_node/run_summary.hpp"
+
+namespace ulc::node {
+namespace {
+
+TEST(ErrorStats, RmsAndLargestMagnitude) {
+  ErrorStats e;
+  e.add(3.0);
+  e.add(-4.0);
+  EXPECT_EQ(e.samples(), 2);
+  EXPECT_DOUBLE_EQ(e.rms(), std::sqrt(12.5));
+  EXPECT_DOUBLE_EQ(e.max_abs(), 4.0);
+}
+
+TEST(ErrorStats, NoSamplesIsZero) {
+  EXPECT_EQ(ErrorStats{}.rms(), 0.0);
+}
+
+RunSummary sample() {
+  RunSummary s;
+  s.mode = "sim (fast)";
+  s.source = "demo_drive";
+  s.end_reason = "scenario end";
+  s.duration_s = 50.0;
+  s.cycles = 2505;
+  s.have_truth = true;
+  s.distance_m = 512.5;
+  s.speed_error_mps.add(0.1);
+  s.limit_cycles = {{"SPEED_REF LIN_ACCEL limit", 400}};
+  s.bus.frames_received = 25000;
+  s.bus.frames_rejected = 2;
+  s.timing.step.p99_ns = 12'000;
+  s.timing_simulated = true;
+  return s;
+}
+
+TEST(RunSummary, JsonCarriesEveryNumberOfTheTable) {
+  const nlohmann::json j = nlohmann::json::parse(summary_json(sample()));
+  EXPECT_EQ(j["source"], "demo_drive");
+  EXPECT_EQ(j["cycles"], 2505);
+  EXPECT_DOUBLE_EQ(j["distance_m"].get<double>(), 512.5);
+  EXPECT_DOUBLE_EQ(j["speed_error_mps"]["rms"].get<double>(), 0.1);
+  EXPECT_EQ(j["limit_cycles"]["SPEED_REF LIN_ACCEL limit"], 400);
+  EXPECT_EQ(j["frames"]["rejected"], 2);
+  EXPECT_DOUBLE_EQ(j["loop"]["step"]["p99_us"].get<double>(), 12.0);
+  EXPECT_EQ(j["loop"]["simulated"], true);
+  EXPECT_FALSE(j.contains("record"));
+}
+
+TEST(RunSummary, WithoutTruthThereAreNoTrackingErrors) {
+  RunSummary s = sample();
+  s.have_truth = false;
+  const nlohmann::json j = nlohmann::json::parse(summary_json(s));
+  EXPECT_FALSE(j.contains("speed_error_mps"));
+  EXPECT_FALSE(j.contains("distance_m"));
+}
+
+TEST(RunSummary, TableNamesTheRunAndTheFrames) {
+  std::ostringstream out;
+  print_summary_table(sample(), out);
+  const std::string t = out.str();
+  EXPECT_NE(t.find("sim (fast): demo_drive"), std::string::npos) << t;
+  EXPECT_NE(t.find("512.5 m"), std::string::npos) << t;
+  EXPECT_NE(t.find("25000 (0 used, 2 rejected"), std::string::npos) << t;
+  EXPECT_NE(t.find("SPEED_REF LIN_ACCEL limit: 400"), std::string::npos) << t;
+}
+
+}  // namespace
+}  // namespace ulc::node
