@@ -1,2 +1,3 @@
 # Google Benchmark programs, one directory per part. Not part of the test run.
 add_subdirectory(can_io)
+add_subdirectory(node)

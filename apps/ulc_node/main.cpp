@@ -98,7 +98,6 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
 
   LoopOptions loop;
   loop.fast = o.fast;
-  loop.release_cycles = params.controller.supervisor.release_cycles;
   const double duration_s = o.duration_s > 0 ? o.duration_s
                             : o.sim          ? static_cast<double>(sc->duration_ns) * 1e-9
                                              : 0.0;

@@ -41,7 +41,9 @@ struct LoopOptions {
   std::int64_t base_ns = 0;      ///< node time = CLOCK_MONOTONIC - base_ns (real time only)
   std::int64_t first_deadline_ns = 0;  ///< the first cycle, in node time
   std::int64_t duration_ns = 0;  ///< let go at first_deadline + duration; 0 = only on a signal
-  int release_cycles = 5;        ///< cycles of letting go before the release frames (>= 1)
+  /// Cycles of letting go before the release frames (>= 1): 5 = 100 ms, the modules' command
+  /// timeout, so every module has seen the controller's own EN=0 before the node stops.
+  int release_cycles = 5;
 };
 
 struct LoopOutcome {

@@ -7,7 +7,7 @@
 //            telemetry (one LCM message)
 //   release() the encoder's EN=0 frames for every axis the node has commanded (shutdown)
 //
-// Shutdown ("letting go"): for the controller's release_cycles cycles the node steps with the
+// Shutdown ("letting go"): for LoopOptions::release_cycles cycles the node steps with the
 // command's STEER, PEDALS, SHIFT, PARK and CLEAR bits cleared, so the core releases its axes
 // its own way (EN=0 frames, report STEER/PEDALS 0); then release() sends one more EN=0 frame per
 // axis ever commanded, so the ULC's last word on 0x064, 0x060 and 0x062 is always EN=0.
