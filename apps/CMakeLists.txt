@@ -1,2 +1,3 @@
-# Filled in by its issue.
-add_subdirectory(ulc_node)
+# Each program's build files go to <name>.dir so the program itself is build/<preset>/apps/<name>.
+add_subdirectory(ulc_decode ulc_decode.dir)
+add_subdirectory(ulc_node ulc_node.dir)

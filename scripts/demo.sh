@@ -25,6 +25,6 @@ for a in "$@"; do
   esac
   prev="$a"
 done
-./build/release/apps/ulc_node/ulc_node --sim "${speed[@]}" "${scenario[@]}" \
+./build/release/apps/ulc_node --sim "${speed[@]}" "${scenario[@]}" \
   --record "$out/$name.log" --summary "$out/$name.json" "${args[@]}"
 echo "demo: every frame in $out/$name.log (candump -L), the summary in $out/$name.json"
