@@ -40,7 +40,8 @@ ulc_lcm_target(test_node)
 foreach(case sim_fast sigterm bad_can unknown_scenario bad_params telemetry_netns)
   add_test(NAME ulc_node_${case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_e2e_test.sh ${case} $<TARGET_FILE:ulc_node>
-            $<TARGET_FILE:record_check> $<TARGET_FILE:telemetry_probe> ${PROJECT_SOURCE_DIR})
+            $<TARGET_FILE:record_check> $<TARGET_FILE:telemetry_probe> ${PROJECT_SOURCE_DIR}
+            $<TARGET_FILE:ulc_decode>)
   set_tests_properties(ulc_node_${case} PROPERTIES LABELS "node;e2e" TIMEOUT 120)
 endforeach()
 set_tests_properties(ulc_node_telemetry_netns PROPERTIES LABELS "node;e2e;netns")

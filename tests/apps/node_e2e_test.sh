@@ -1,15 +1,16 @@
 #!/usr/bin/env bash
 # End-to-end tests of ulc_node, one per CASE (ctest runs each as its own test):
 #   sim_fast          --sim --fast on demo_drive: exit 0, sane summary JSON, the record decodes
+#                     frame by frame (record_check) and with ulc_decode
 #   sigterm           real time, SIGTERM mid-run: exit 0, complete record ending in EN=0 commands
 #   bad_can           --can nonexistent0: exit 1 with a message naming the interface
 #   unknown_scenario  --scenario no_such: exit 1 listing the scenarios there are
 #   bad_params        a parameter file with a bad field: exit 1 naming the field
 #   telemetry_netns   telemetry received by a second process and logged by lcm-logger, inside a
 #                     private network namespace (nothing leaves the machine)
-# Usage: node_e2e_test.sh CASE ULC_NODE RECORD_CHECK TELEMETRY_PROBE SOURCE_DIR
+# Usage: node_e2e_test.sh CASE ULC_NODE RECORD_CHECK TELEMETRY_PROBE SOURCE_DIR ULC_DECODE
 set -euo pipefail
-case_="$1"; node="$2"; check="$3"; probe="$4"; src="$5"
+case_="$1"; node="$2"; check="$3"; probe="$4"; src="$5"; decode="$6"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -40,6 +41,7 @@ need(s["record"]["frames"] == s["frames"]["sent"] + s["frames"]["received"], "re
 print("summary ok")
 PY
   "$check" "$tmp/r.log" --released
+  "$decode" --summary-only "$tmp/r.log" || fail "ulc_decode refused the record"
   ;;
 sigterm)
   "$node" --sim --scenario demo_drive "${lcm[@]}" --quiet --record "$tmp/r.log" \
