@@ -52,8 +52,20 @@ std::int64_t realtime_minus_monotonic_ns() {
   return static_cast<std::int64_t>(rt.tv_sec) * 1'000'000'000 + rt.tv_nsec - mono;
 }
 
+/// Information: what the node is doing (not with --quiet).
 void note(const NodeOptions& o, const std::string& text) {
   if (!o.quiet) std::fprintf(stderr, "ulc_node: %s\n", text.c_str());
+}
+
+/// Something the user asked for that the node runs without (always shown).
+void warn(const std::string& text) { std::fprintf(stderr, "ulc_node: warning: %s\n", text.c_str()); }
+
+void report(const NodeOptions& o, const RealtimeResult& r) {
+  if (r.applied) {
+    note(o, r.message);
+  } else {
+    warn(r.message);
+  }
 }
 
 int run(const NodeOptions& o, ShutdownSignals& signals) {
@@ -82,7 +94,7 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
     telemetry = std::make_unique<telemetry::TelemetryPublisher>(o.lcm_url, o.channel);
   } catch (const telemetry::LcmOpenError& e) {
     if (o.lcm_url_given) throw;
-    note(o, std::string(e.what()) + "; running without telemetry");
+    warn(std::string(e.what()) + "; running without telemetry");
   }
 
   std::unique_ptr<FrameRecorder> recorder;
@@ -91,8 +103,8 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
                                                o.sim ? 0 : realtime_minus_monotonic_ns());
   }
 
-  if (o.lock_memory) note(o, lock_memory().message);
-  if (o.rt_priority > 0) note(o, set_fifo_priority(o.rt_priority).message);
+  if (o.lock_memory) report(o, lock_memory());
+  if (o.rt_priority > 0) report(o, set_fifo_priority(o.rt_priority));
 
   UlcNode node(*bus, controller, recorder.get(), telemetry.get());
 
@@ -158,7 +170,7 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
     s.record_path = recorder->path();
     s.record_frames = recorder->frames_written();
     if (!recorder->good()) {
-      std::fprintf(stderr, "ulc_node: writing the record %s failed\n", recorder->path().c_str());
+      warn("writing the record " + recorder->path() + " failed");
     }
   }
   s.timing = outcome.timing;

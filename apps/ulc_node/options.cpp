@@ -31,7 +31,8 @@ ParseResult parse_options(int argc, const char* const* argv, const std::string& 
 
   app.add_option("--params", o.params_path,
                  "Parameter directory (holding pacifica.yaml, controller.yaml and scenarios/) "
-                 "or a single YAML file with the vehicle: and controller: sections")
+                 "or a single YAML file with the vehicle:, controller: and (for --sim) sim: "
+                 "sections")
       ->type_name("DIR|FILE")
       ->check(CLI::ExistingPath)
       ->capture_default_str();
@@ -70,7 +71,8 @@ ParseResult parse_options(int argc, const char* const* argv, const std::string& 
       ->check(CLI::Range(1, 99));
   app.add_flag("--lock-memory", o.lock_memory,
                "Lock all memory in RAM (mlockall) when permitted; a clear message otherwise");
-  app.add_flag("--quiet", o.quiet, "No progress line and no summary table (errors still print)");
+  app.add_flag("--quiet", o.quiet,
+               "No progress line and no summary table (warnings and errors still print)");
 
   try {
     app.parse(argc, argv);
