@@ -2,4 +2,5 @@
 add_subdirectory(can_io)
 add_subdirectory(dbw)
 add_subdirectory(sim)
+add_subdirectory(core)
 add_subdirectory(node)

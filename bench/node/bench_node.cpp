@@ -181,6 +181,7 @@ void BM_LoadRun(benchmark::State& state) {
     LoopOptions options;
     options.first_deadline_ns = monotonic_now_ns() + kCyclePeriodNs;
     options.duration_ns = static_cast<std::int64_t>(seconds * 1e9);
+    options.release_cycles = p.controller.supervisor.release_cycles;
     const std::int64_t cpu0 = thread_cpu_ns();
     const LoopOutcome out = run_loop(node, signals, nullptr, nullptr, &latency, options);
     const std::int64_t cpu = thread_cpu_ns() - cpu0;
