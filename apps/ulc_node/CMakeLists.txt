@@ -30,5 +30,7 @@ add_executable(ulc_node main.cpp)
 ulc_project_options(ulc_node)
 ulc_lcm_target(ulc_node)
 target_link_libraries(ulc_node PRIVATE ulc_node_lib)
+# The program is build/<preset>/apps/ulc_node, as scripts/demo.sh runs it.
+set_target_properties(ulc_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)
 # --params defaults to this source tree's params/ (the demo and the tests run from anywhere).
 target_compile_definitions(ulc_node PRIVATE ULC_DEFAULT_PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
