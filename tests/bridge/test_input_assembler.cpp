@@ -154,6 +154,103 @@ TEST(InputAssembler, ResetForgetsEverything) {
   EXPECT_EQ(a.counters().frames, 0U);
 }
 
+TEST(InputAssembler, ResetKeepsTheCommandSource) {
+  InputAssembler a(CommandSource::kDirect);
+  a.reset();
+  EXPECT_EQ(a.command_source(), CommandSource::kDirect);
+}
+
+// A command given directly and the same command decoded from its 0x076 frame (each with the
+// source that takes it) reach the controller identically: the same message, count and age.
+TEST(InputAssembler, ADirectCommandIsSeenExactlyLikeItsDecodedFrame) {
+  dbw::UlcCmd cmd;
+  cmd.lin_vel_mps = 12.5;
+  cmd.yaw_cmd = -0.25;
+  cmd.steer = cmd.pedals = cmd.clear = true;
+  dbw::UlcCfg cfg;
+  cfg.lin_accel_mps2 = 1.5;
+  cfg.lat_accel_mps2 = 4.0;
+
+  InputAssembler bus;
+  ASSERT_EQ(bus.accept(encoded(kS, cmd)), FrameUse::kUsed);
+  ASSERT_EQ(bus.accept(encoded(kS + 3, cfg)), FrameUse::kUsed);
+  InputAssembler direct(CommandSource::kDirect);
+  ASSERT_EQ(direct.put_command(cmd, kS), FrameUse::kUsed);
+  ASSERT_EQ(direct.put_config(cfg, kS + 3), FrameUse::kUsed);
+
+  const std::int64_t now = kS + 90'000'000;
+  const core::Inputs b = bus.inputs(now);
+  const core::Inputs d = direct.inputs(now);
+  EXPECT_DOUBLE_EQ(d.command.msg.lin_vel_mps, b.command.msg.lin_vel_mps);
+  EXPECT_DOUBLE_EQ(d.command.msg.yaw_cmd, b.command.msg.yaw_cmd);
+  EXPECT_EQ(d.command.msg.steer, b.command.msg.steer);
+  EXPECT_EQ(d.command.msg.pedals, b.command.msg.pedals);
+  EXPECT_EQ(d.command.msg.clear, b.command.msg.clear);
+  EXPECT_EQ(d.command.msg.shift, b.command.msg.shift);
+  EXPECT_EQ(d.command.count, b.command.count);
+  EXPECT_DOUBLE_EQ(d.command.age_s, b.command.age_s);
+  EXPECT_DOUBLE_EQ(d.config.msg.lin_accel_mps2, b.config.msg.lin_accel_mps2);
+  EXPECT_DOUBLE_EQ(d.config.msg.lat_accel_mps2, b.config.msg.lat_accel_mps2);
+  EXPECT_DOUBLE_EQ(d.config.msg.lin_decel_mps2, 0.0);  // 0 = the default, as on the wire
+  EXPECT_DOUBLE_EQ(d.config.age_s, b.config.age_s);
+  EXPECT_EQ(direct.stats(Slot::kUlcCmd).used, 1U);
+}
+
+TEST(InputAssembler, WithTheDirectSourceBusCommandsAreCountedAndIgnored) {
+  InputAssembler a(CommandSource::kDirect);
+  dbw::UlcCmd direct;
+  direct.lin_vel_mps = 3.0;
+  a.put_command(direct, kS);
+  dbw::UlcCmd on_bus;
+  on_bus.lin_vel_mps = 20.0;
+  on_bus.steer = true;
+  EXPECT_EQ(a.accept(encoded(kS + 10'000'000, on_bus)), FrameUse::kOtherSource);
+  EXPECT_EQ(a.accept(encoded(kS + 10'000'000, dbw::UlcCfg{})), FrameUse::kOtherSource);
+  // Not even decoded: a malformed one is ignored the same way, not rejected.
+  EXPECT_EQ(a.accept(raw(kS, 0x076, {1, 2})), FrameUse::kOtherSource);
+  const core::Inputs in = a.inputs(kS + 20'000'000);
+  EXPECT_DOUBLE_EQ(in.command.msg.lin_vel_mps, 3.0);
+  EXPECT_FALSE(in.command.msg.steer);
+  EXPECT_EQ(in.command.count, 1U);
+  EXPECT_NEAR(in.command.age_s, 0.020, 1e-12);
+  EXPECT_EQ(in.config.count, 0U);
+  EXPECT_EQ(a.stats(Slot::kUlcCmd).other_source, 2U);
+  EXPECT_EQ(a.stats(Slot::kUlcCfg).other_source, 1U);
+  EXPECT_EQ(a.counters().other_source, 3U);
+  EXPECT_EQ(a.counters().rejected, 0U);
+  EXPECT_EQ(a.counters().frames, 3U);
+}
+
+TEST(InputAssembler, WithTheBusSourceDirectCommandsAreCountedAndIgnored) {
+  InputAssembler a;
+  dbw::UlcCmd on_bus;
+  on_bus.lin_vel_mps = 5.0;
+  a.accept(encoded(kS, on_bus));
+  dbw::UlcCmd direct;
+  direct.lin_vel_mps = 9.0;
+  EXPECT_EQ(a.put_command(direct, kS + 5), FrameUse::kOtherSource);
+  EXPECT_EQ(a.put_config(dbw::UlcCfg{}, kS + 5), FrameUse::kOtherSource);
+  const core::Inputs in = a.inputs(kS + 20'000'000);
+  EXPECT_DOUBLE_EQ(in.command.msg.lin_vel_mps, 5.0);
+  EXPECT_EQ(in.command.count, 1U);
+  EXPECT_NEAR(in.command.age_s, 0.020, 1e-12);
+  EXPECT_EQ(in.config.count, 0U);
+  EXPECT_EQ(a.stats(Slot::kUlcCmd).other_source, 1U);
+  EXPECT_EQ(a.stats(Slot::kUlcCfg).other_source, 1U);
+}
+
+TEST(InputAssembler, WithTheDirectSourceReportsStillComeFromTheBus) {
+  InputAssembler a(CommandSource::kDirect);
+  dbw::SteeringReport r;
+  r.angle_deg = 7.5;
+  EXPECT_EQ(a.accept(encoded(kS, r)), FrameUse::kUsed);
+  dbw::SteeringCmd foreign;
+  foreign.en = true;
+  EXPECT_EQ(a.accept(encoded(kS, foreign)), FrameUse::kUsed);
+  EXPECT_DOUBLE_EQ(a.inputs(kS).steering.msg.angle_deg, 7.5);
+  EXPECT_TRUE(a.inputs(kS).foreign.steering.msg.en);
+}
+
 // Random frames on every id the controller reads, valid or not: each frame is used exactly
 // when the codec decodes it, the kept value is always the last decodable one, and the counts
 // add up.

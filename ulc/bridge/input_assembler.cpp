@@ -41,6 +41,15 @@ std::uint32_t slot_id(Slot slot) noexcept { return kSlots[index(slot)].id; }
 const char* slot_name(Slot slot) noexcept { return kSlots[index(slot)].name; }
 
 template <class Msg>
+void InputAssembler::keep(const Msg& msg, std::int64_t received_ns, Slot slot,
+                          core::Stamped<Msg>& latest) noexcept {
+  latest.msg = msg;
+  ++latest.count;
+  received_ns_[index(slot)] = received_ns;
+  ++stats_[index(slot)].used;
+}
+
+template <class Msg>
 FrameUse InputAssembler::take(const TimedFrame& frame, Slot slot,
                               core::Stamped<Msg>& latest) noexcept {
   SlotStats& st = stats_[index(slot)];
@@ -53,13 +62,39 @@ FrameUse InputAssembler::take(const TimedFrame& frame, Slot slot,
     ++counters_.rejected;
     return FrameUse::kRejected;
   }
-  latest.msg = decoded;
-  ++latest.count;
-  received_ns_[index(slot)] = frame.t_ns;
-  ++st.used;
+  keep(decoded, frame.t_ns, slot, latest);
   if (status.reserved_set()) ++st.reserved_bits;
   ++counters_.used;
   return FrameUse::kUsed;
+}
+
+template <class Msg>
+FrameUse InputAssembler::take_command(const TimedFrame& frame, Slot slot,
+                                      core::Stamped<Msg>& latest) noexcept {
+  if (source_ == CommandSource::kBus) return take(frame, slot, latest);
+  ++stats_[index(slot)].other_source;
+  ++counters_.other_source;
+  return FrameUse::kOtherSource;
+}
+
+template <class Msg>
+FrameUse InputAssembler::put(const Msg& msg, std::int64_t received_ns, Slot slot,
+                             core::Stamped<Msg>& latest) noexcept {
+  if (source_ != CommandSource::kDirect) {
+    ++stats_[index(slot)].other_source;
+    return FrameUse::kOtherSource;
+  }
+  keep(msg, received_ns, slot, latest);
+  return FrameUse::kUsed;
+}
+
+FrameUse InputAssembler::put_command(const dbw::UlcCmd& command,
+                                     std::int64_t received_ns) noexcept {
+  return put(command, received_ns, Slot::kUlcCmd, latest_.command);
+}
+
+FrameUse InputAssembler::put_config(const dbw::UlcCfg& config, std::int64_t received_ns) noexcept {
+  return put(config, received_ns, Slot::kUlcCfg, latest_.config);
 }
 
 FrameUse InputAssembler::accept(const TimedFrame& frame) noexcept {
@@ -72,8 +107,8 @@ FrameUse InputAssembler::accept(const TimedFrame& frame) noexcept {
   }
   core::Inputs& in = latest_;
   switch (frame.frame.id) {
-    case dbw::id::kUlcCmd: return take(frame, Slot::kUlcCmd, in.command);
-    case dbw::id::kUlcCfg: return take(frame, Slot::kUlcCfg, in.config);
+    case dbw::id::kUlcCmd: return take_command(frame, Slot::kUlcCmd, in.command);
+    case dbw::id::kUlcCfg: return take_command(frame, Slot::kUlcCfg, in.config);
     case dbw::id::kSteeringReport: return take(frame, Slot::kSteeringReport, in.steering);
     case dbw::id::kWheelSpeedReport: return take(frame, Slot::kWheelSpeed, in.wheel_speed);
     case dbw::id::kBrakeInfoReport: return take(frame, Slot::kBrakeInfo, in.brake_info);

@@ -11,6 +11,19 @@
 // not receive its own frames; the virtual bus behaves the same), so every 0x064, 0x060 and 0x062
 // that arrives is another sender's and goes to Inputs::foreign, where the core sees preemption.
 //
+// Command source. The autonomy stack's command 0x076 and config 0x077 come from exactly one
+// source, chosen at construction, so two sources never fight over the controller:
+//   CommandSource::kBus     0x076 / 0x077 frames through accept() (the default);
+//                           put_command() / put_config() are ignored and counted
+//   CommandSource::kDirect  put_command() / put_config(): messages already in engineering units
+//                           (ulc_node's LCM input); 0x076 / 0x077 frames on the bus are ignored
+//                           (not decoded) and counted
+// Either way the message lands in the same slot with its receive time, so the controller sees
+// it exactly as it would a decoded frame: the same saturation, the same ages, the same command
+// and config timeouts. put_*() take the values as given: a caller that can receive non-finite
+// numbers checks them first (ulc_node's LCM input rejects them); one that slips through reaches
+// the core, which treats it as an invalid command and drops its axes.
+//
 // Pure and real-time safe: no allocation, no exceptions, no clock reads, no I/O.
 
 #include <array>
@@ -28,6 +41,14 @@ enum class FrameUse : std::uint8_t {
   kUsed,      ///< decoded; now the latest of its message
   kRejected,  ///< one of the controller's ids, but it failed to decode: counted, not used
   kIgnored,   ///< an id (or format) the controller does not read
+  /// a ULC command or config from the source not chosen (see CommandSource): counted, not used
+  kOtherSource,
+};
+
+/// Where the ULC command 0x076 and config 0x077 come from (see the header comment).
+enum class CommandSource : std::uint8_t {
+  kBus,     ///< frames 0x076 / 0x077 through accept()
+  kDirect,  ///< put_command() / put_config()
 };
 
 /// The messages the controller reads, one slot each.
@@ -58,27 +79,41 @@ struct SlotStats {
   std::uint64_t used = 0;            ///< frames decoded and kept
   std::uint64_t rejected = 0;        ///< frames that failed to decode
   std::uint64_t reserved_bits = 0;   ///< used frames with reserved bits set (accepted by policy)
+  std::uint64_t other_source = 0;    ///< ULC command/config from the source not chosen: ignored
   dbw::DecodeError last_error = dbw::DecodeError::kNone;  ///< why the last rejected one was
   const char* last_error_field = nullptr;                 ///< and which field, if one
 };
 
+/// What accept() did with the frames offered to it (put_command()/put_config() are counted in
+/// the slots' SlotStats only).
 struct AssemblerCounters {
   std::uint64_t frames = 0;    ///< frames offered to accept()
   std::uint64_t used = 0;
   std::uint64_t rejected = 0;
   std::uint64_t ignored = 0;
+  std::uint64_t other_source = 0;  ///< 0x076 / 0x077 frames ignored: the source is kDirect
 };
 
 class InputAssembler {
  public:
+  explicit InputAssembler(CommandSource source = CommandSource::kBus) noexcept
+      : source_(source) {}
+
   FrameUse accept(const TimedFrame& frame) noexcept;
+
+  /// A ULC command received at received_ns from the direct source: kUsed (now the latest
+  /// command) with CommandSource::kDirect, kOtherSource (counted, not used) with kBus.
+  FrameUse put_command(const dbw::UlcCmd& command, std::int64_t received_ns) noexcept;
+  /// The same for a ULC config.
+  FrameUse put_config(const dbw::UlcCfg& config, std::int64_t received_ns) noexcept;
 
   /// The latest of every message with its age at now_ns (0 if it arrived after now_ns).
   core::Inputs inputs(std::int64_t now_ns) const noexcept;
 
-  /// Forgets every message and count.
-  void reset() noexcept { *this = InputAssembler{}; }
+  /// Forgets every message and count; the command source stays.
+  void reset() noexcept { *this = InputAssembler{source_}; }
 
+  CommandSource command_source() const noexcept { return source_; }
   const AssemblerCounters& counters() const noexcept { return counters_; }
   const SlotStats& stats(Slot slot) const noexcept {
     return stats_[static_cast<std::size_t>(slot)];
@@ -87,7 +122,16 @@ class InputAssembler {
  private:
   template <class Msg>
   FrameUse take(const TimedFrame& frame, Slot slot, core::Stamped<Msg>& latest) noexcept;
+  template <class Msg>
+  FrameUse take_command(const TimedFrame& frame, Slot slot, core::Stamped<Msg>& latest) noexcept;
+  template <class Msg>
+  FrameUse put(const Msg& msg, std::int64_t received_ns, Slot slot,
+               core::Stamped<Msg>& latest) noexcept;
+  template <class Msg>
+  void keep(const Msg& msg, std::int64_t received_ns, Slot slot,
+            core::Stamped<Msg>& latest) noexcept;
 
+  CommandSource source_;
   core::Inputs latest_{};  // messages and counts; ages filled by inputs()
   std::array<std::int64_t, kSlotCount> received_ns_{};
   std::array<SlotStats, kSlotCount> stats_{};
