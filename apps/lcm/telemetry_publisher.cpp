@@ -1,27 +1,17 @@
 #include "apps/lcm/telemetry_publisher.hpp"
 
+#include <lcm/lcm-cpp.hpp>
+
 #include <utility>
 
-namespace ulc::telemetry {
+namespace ulc::lcm_io {
 
 namespace {
 constexpr std::size_t kReservedBytes = 4096;  // a telemetry_t with every limit named is ~1.5 kB
 }
 
-TelemetryPublisher::TelemetryPublisher(const std::string& url, std::string channel)
-    : url_(url), channel_(std::move(channel)), buffer_(kReservedBytes) {
-  lcm_ = lcm_create(url_.empty() ? nullptr : url_.c_str());
-  if (lcm_ == nullptr) {
-    throw LcmOpenError("LCM cannot open " +
-                       (url_.empty() ? std::string("its default URL (udpm multicast; is there a "
-                                                   "multicast route?)")
-                                     : "'" + url_ + "'") +
-                       "; give another with --lcm URL, e.g. --lcm memq:// for none outside the "
-                       "process");
-  }
-}
-
-TelemetryPublisher::~TelemetryPublisher() { lcm_destroy(lcm_); }
+TelemetryPublisher::TelemetryPublisher(lcm::LCM& lcm, std::string channel)
+    : lcm_(lcm), channel_(std::move(channel)), buffer_(kReservedBytes) {}
 
 bool TelemetryPublisher::publish(const ulc_lcm::telemetry_t& msg) noexcept {
   const int size = msg.getEncodedSize();
@@ -38,7 +28,7 @@ bool TelemetryPublisher::publish(const ulc_lcm::telemetry_t& msg) noexcept {
     }
   }
   if (msg.encode(buffer_.data(), 0, size) != size ||
-      lcm_publish(lcm_, channel_.c_str(), buffer_.data(), static_cast<unsigned>(size)) != 0) {
+      lcm_.publish(channel_, buffer_.data(), static_cast<unsigned>(size)) != 0) {
     ++failed_;
     return false;
   }
@@ -46,4 +36,4 @@ bool TelemetryPublisher::publish(const ulc_lcm::telemetry_t& msg) noexcept {
   return true;
 }
 
-}  // namespace ulc::telemetry
+}  // namespace ulc::lcm_io

@@ -1,6 +1,8 @@
-# ulc_node: the ULC on a CAN bus (SocketCAN or the virtual Pacifica), with LCM telemetry.
+# ulc_node: the ULC on a CAN bus (SocketCAN or the virtual Pacifica), with LCM telemetry and
+# LCM command input.
 
-# The telemetry types and publisher (apps/lcm) are built from here, the only user.
+# The LCM types, telemetry publisher and command input (apps/lcm) are built from here, the only
+# user.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../lcm ${CMAKE_CURRENT_BINARY_DIR}/../lcm)
 
 find_package(nlohmann_json 3 REQUIRED)
@@ -23,7 +25,7 @@ add_library(ulc_node_lib STATIC
 ulc_project_options(ulc_node_lib)
 ulc_lcm_target(ulc_node_lib)
 target_link_libraries(ulc_node_lib PUBLIC
-  ulc::telemetry ulc::bridge ulc::core ulc::sim ulc::scenario ulc::can_io ulc::params
+  ulc::lcm_io ulc::bridge ulc::core ulc::sim ulc::scenario ulc::can_io ulc::params
   CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ulc_node main.cpp)

@@ -1,8 +1,9 @@
 // ulc_node: the Universal Lat/Lon Controller on a CAN bus. See docs/node.md and --help.
 //
 // Exit status: 0 after a normal end (duration, scenario end, SIGINT, SIGTERM); 1 when setup
-// fails (bad parameters, unknown scenario, CAN interface missing or down, LCM URL refused,
-// record file not writable); 2 for a command-line error.
+// fails (bad parameters, unknown scenario, CAN interface missing or down, LCM URL refused or
+// LCM unable to receive when --command-source lcm needs it, record file not writable); 2 for a
+// command-line error.
 
 #include <csignal>
 #include <cstdio>
@@ -13,6 +14,10 @@
 #include <optional>
 #include <string>
 
+#include <lcm/lcm-cpp.hpp>
+
+#include "apps/lcm/command_input.hpp"
+#include "apps/lcm/lcm_open.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
 #include "apps/ulc_node/deadline_loop.hpp"
 #include "apps/ulc_node/frame_recorder.hpp"
@@ -35,15 +40,6 @@ using namespace ulc;
 using namespace ulc::node;
 
 constexpr std::uint64_t kSimSeed = 1;  // one seed: every --sim run of a scenario is identical
-
-/// The ids the controller reads: the kernel (or the virtual bus) drops everything else.
-can_io::IdFilter controller_filter() {
-  std::vector<can_io::CanId> ids;
-  for (std::size_t i = 0; i < bridge::kSlotCount; ++i) {
-    ids.push_back({bridge::slot_id(static_cast<bridge::Slot>(i)), false});
-  }
-  return can_io::IdFilter(ids);
-}
 
 std::int64_t realtime_minus_monotonic_ns() {
   timespec rt{};
@@ -68,9 +64,56 @@ void report(const NodeOptions& o, const RealtimeResult& r) {
   }
 }
 
+/// LCM and what uses it: the telemetry publisher and the command input (each null when off).
+struct LcmSide {
+  std::unique_ptr<lcm::LCM> lcm;
+  std::unique_ptr<lcm_io::TelemetryPublisher> telemetry;
+  std::unique_ptr<lcm_io::LcmCommandInput> commands;
+};
+
+/// Joins LCM only when telemetry or LCM commands need it. The default URL failing costs only
+/// telemetry and the counting of ignored LCM commands (a warning); it is an error when the URL
+/// was given, or when the commands come from LCM.
+LcmSide open_lcm_side(const NodeOptions& o) {
+  LcmSide side;
+  if (!o.needs_lcm()) return side;
+  const bool commands_from_lcm = o.command_source == CommandSource::kLcm;
+  try {
+    side.lcm = lcm_io::open_lcm(o.lcm_url);
+  } catch (const lcm_io::LcmOpenError& e) {
+    if (commands_from_lcm) {
+      throw lcm_io::LcmOpenError(
+          std::string(e.what()) +
+          ", and --command-source lcm needs it: give the URL the autonomy stack publishes on "
+          "with --lcm URL");
+    }
+    if (o.lcm_url_given) {
+      throw lcm_io::LcmOpenError(std::string(e.what()) +
+                                 "; give another with --lcm URL (memq:// keeps telemetry inside "
+                                 "the process), or --no-telemetry");
+    }
+    warn(std::string(e.what()) +
+         "; running without telemetry (--lcm URL picks another, --no-telemetry asks for none)");
+    return side;
+  }
+  if (o.telemetry) {
+    side.telemetry = std::make_unique<lcm_io::TelemetryPublisher>(*side.lcm, o.channel);
+  }
+  try {
+    side.commands = std::make_unique<lcm_io::LcmCommandInput>(*side.lcm, o.lcm_command_channel,
+                                                              o.lcm_config_channel);
+  } catch (const lcm_io::LcmOpenError& e) {
+    const std::string what = std::string(e.what()) + " at " + lcm_io::describe_url(o.lcm_url);
+    if (commands_from_lcm) throw lcm_io::LcmOpenError(what);
+    warn(what + "; LCM commands sent while the source is can are not counted");
+  }
+  return side;
+}
+
 int run(const NodeOptions& o, ShutdownSignals& signals) {
   const NodeParams params = load_node_params(o.params_path, o.sim);
   core::Controller controller(params.vehicle, params.controller);
+  const bool commands_from_lcm = o.command_source == CommandSource::kLcm;
 
   std::optional<scenario::Scenario> sc;
   std::unique_ptr<SimWorld> world;
@@ -79,23 +122,21 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   if (o.sim) {
     sc = scenario::load_scenario_file(
         scenario::resolve_scenario_path(o.scenario, params.scenario_dir));
+    // With LCM commands the LCM stack is the autonomy stack: the scenario's own commands stay
+    // off the bus; its driver, faults, grade and foreign senders still play.
     world = std::make_unique<SimWorld>(params.vehicle, params.sim, *sc, kSimSeed,
-                                       controller_filter());
+                                       controller_id_filter(),
+                                       /*play_commands=*/!commands_from_lcm);
     bus = &world->node_endpoint();
   } else {
     can_io::SocketCanOptions can_options;
-    can_options.filter = controller_filter();
+    can_options.filter = controller_id_filter();
     socketcan = can_io::SocketCanTransport::open(o.can_interface, can_options);
     bus = socketcan.get();
   }
 
-  std::unique_ptr<telemetry::TelemetryPublisher> telemetry;
-  try {
-    telemetry = std::make_unique<telemetry::TelemetryPublisher>(o.lcm_url, o.channel);
-  } catch (const telemetry::LcmOpenError& e) {
-    if (o.lcm_url_given) throw;
-    warn(std::string(e.what()) + "; running without telemetry");
-  }
+  // Before SCHED_FIFO (below), so that LCM's receive thread keeps normal scheduling.
+  const LcmSide lcm = open_lcm_side(o);
 
   std::unique_ptr<FrameRecorder> recorder;
   if (!o.record_path.empty()) {
@@ -106,7 +147,8 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   if (o.lock_memory) report(o, lock_memory());
   if (o.rt_priority > 0) report(o, set_fifo_priority(o.rt_priority));
 
-  UlcNode node(*bus, controller, recorder.get(), telemetry.get());
+  UlcNode node(*bus, controller, recorder.get(), lcm.telemetry.get(), lcm.commands.get(),
+               o.command_source);
 
   LoopOptions loop;
   loop.fast = o.fast;
@@ -129,6 +171,12 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
                 (o.fast ? ", as fast as the CPU allows" : ", real time") + ")");
   } else {
     note(o, "running on " + o.can_interface + "; SIGINT or SIGTERM to stop");
+  }
+  if (commands_from_lcm) {
+    note(o, "ULC commands from LCM " + o.lcm_command_channel + " and " + o.lcm_config_channel +
+                " at " + lcm_io::describe_url(o.lcm_url) +
+                (o.sim ? " (the scenario's own commands are not played)" : "") +
+                "; 0x076/0x077 on the bus are ignored");
   }
   RunObserver observer(world.get(), !o.quiet, duration_s);
   const LoopOutcome outcome = run_loop(node, signals, world.get(), recorder.get(), &observer, loop);
@@ -161,11 +209,20 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
     }
   }
   s.bus = node.bus_counts();
+  s.commands = node.command_counts();
+  if (const lcm_io::LcmCommandInput* in = node.lcm_commands()) {
+    s.lcm_input = true;
+    s.lcm_command_channel = in->command_channel();
+    s.lcm_config_channel = in->config_channel();
+    s.lcm_input_failed = in->failed();
+    s.lcm_last_rejection = in->last_rejection();
+    if (in->failed()) warn("LCM reported an error and the node stopped receiving LCM commands");
+  }
   s.encoder_refused = node.encoder().counters().refused;
   s.encoder_saturated = node.encoder().counters().saturated;
-  if (telemetry) {
-    s.telemetry_published = static_cast<std::uint64_t>(telemetry->published());
-    s.telemetry_failed = static_cast<std::uint64_t>(telemetry->failed());
+  if (lcm.telemetry) {
+    s.telemetry_published = static_cast<std::uint64_t>(lcm.telemetry->published());
+    s.telemetry_failed = static_cast<std::uint64_t>(lcm.telemetry->failed());
   }
   if (recorder) {
     s.record_path = recorder->path();

@@ -20,7 +20,10 @@ LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
 
   DeadlineSchedule schedule(options.first_deadline_ns, kCyclePeriodNs);
   LoopTiming timing(kCyclePeriodNs);
-  pollfd fds[2] = {{node.transport().poll_fd(), POLLIN, 0}, {signals.fd(), POLLIN, 0}};
+  // LCM's slot holds -1 (ignored by ppoll) without an LCM input, or once LCM has failed.
+  pollfd fds[3] = {{node.transport().poll_fd(), POLLIN, 0},
+                   {signals.fd(), POLLIN, 0},
+                   {node.lcm_fd(), POLLIN, 0}};
   const std::int64_t end_ns = options.duration_ns > 0
                                   ? options.first_deadline_ns + options.duration_ns
                                   : INT64_MAX;
@@ -35,13 +38,17 @@ LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
     const std::int64_t wake = world != nullptr ? std::min(deadline, world->next_tick_ns())
                                                : deadline;
     bool check_signals = false;
+    bool lcm_waiting = false;
     if (fast) {
       virtual_now = wake;
-      check_signals = wake == deadline;
+      check_signals = lcm_waiting = wake == deadline;
     } else {
-      fds[0].revents = fds[1].revents = 0;
-      wait_until(wake + options.base_ns, fds, 2);
+      fds[2].fd = node.lcm_fd();
+      fds[0].revents = fds[1].revents = fds[2].revents = 0;
+      wait_until(wake + options.base_ns, fds, 3);
       check_signals = (fds[1].revents & POLLIN) != 0;
+      // POLLHUP/POLLERR too: handling then finds LCM's error and the input stops polling it.
+      lcm_waiting = fds[2].revents != 0;
     }
     if (check_signals) {
       if (const int sig = signals.take(); sig != 0 && outcome.signal == 0 && !letting_go) {
@@ -52,6 +59,7 @@ LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
     const std::int64_t t = now();
     if (world != nullptr) world->advance_to(t);
     node.drain();
+    if (lcm_waiting) node.handle_lcm(t);
     if (t < deadline) continue;
 
     const std::int64_t work_start = monotonic_now_ns();

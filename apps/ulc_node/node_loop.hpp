@@ -6,10 +6,12 @@
 // run with --sim (simulated time 0 = start). With --fast there is no waiting at all: time jumps
 // from one piece of work to the next, and only the step and cycle durations are wall-clock.
 //
-// One wake-up (real time): one ppoll over the transport's descriptor and the signal descriptor,
-// until the next deadline or, with --sim, the next 1 ms world tick; then the world (if any) is
-// advanced to now, every waiting frame is drained into the node, and if the deadline has come the
-// node steps. A cycle that ends past the next deadline counts an overrun and the missed
+// One wake-up (real time): one ppoll over the transport's descriptor, the signal descriptor and
+// LCM's (when the node has an LCM input), until the next deadline or, with --sim, the next 1 ms
+// world tick; then the world (if any) is advanced to now, every waiting frame is drained into
+// the node, the LCM messages waiting (if LCM's descriptor was readable) are handled stamped now,
+// and if the deadline has come the node steps. With --fast, LCM is handled once per cycle, just
+// before the step. A cycle that ends past the next deadline counts an overrun and the missed
 // deadlines are skipped, never caught up in a burst.
 //
 // Shutdown. From the first cycle at or past the duration, or the first after a signal, the node

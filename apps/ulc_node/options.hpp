@@ -4,10 +4,15 @@
 
 #include <string>
 
+#include "apps/ulc_node/command_source.hpp"
+
 namespace ulc::node {
 
 /// Telemetry channel name used when --channel is not given.
 inline constexpr const char* kDefaultTelemetryChannel = "ULC_TELEMETRY";
+/// LCM command channels used when --lcm-command-channel / --lcm-config-channel are not given.
+inline constexpr const char* kDefaultCommandChannel = "ULC_COMMAND";
+inline constexpr const char* kDefaultConfigChannel = "ULC_CONFIG";
 /// Scenario played by --sim when --scenario is not given.
 inline constexpr const char* kDefaultScenario = "demo_drive";
 
@@ -15,9 +20,13 @@ struct NodeOptions {
   std::string can_interface;     ///< --can: SocketCAN interface (empty with --sim)
   bool sim = false;              ///< --sim: virtual Pacifica on an in-process bus
   std::string params_path;       ///< --params: directory or file
+  CommandSource command_source = CommandSource::kCan;  ///< --command-source
+  bool telemetry = true;         ///< false with --no-telemetry
   std::string lcm_url;           ///< --lcm: empty = LCM's default
   bool lcm_url_given = false;    ///< --lcm was on the command line
-  std::string channel = kDefaultTelemetryChannel;  ///< --channel
+  std::string channel = kDefaultTelemetryChannel;  ///< --channel: telemetry
+  std::string lcm_command_channel = kDefaultCommandChannel;  ///< --lcm-command-channel
+  std::string lcm_config_channel = kDefaultConfigChannel;    ///< --lcm-config-channel
   std::string record_path;       ///< --record: candump log, empty = none
   std::string scenario = kDefaultScenario;  ///< --scenario: NAME or FILE (with --sim)
   bool fast = false;             ///< --fast: simulated time as fast as the CPU allows
@@ -26,6 +35,9 @@ struct NodeOptions {
   int rt_priority = 0;           ///< --rt-priority: SCHED_FIFO priority, 0 = normal scheduling
   bool lock_memory = false;      ///< --lock-memory
   bool quiet = false;            ///< --quiet: no progress line and no summary table
+
+  /// The node joins LCM only when something needs it: telemetry, or commands from LCM.
+  bool needs_lcm() const { return telemetry || command_source == CommandSource::kLcm; }
 };
 
 /// What the command line asks for: run with `options`, or exit with `exit_code` after printing

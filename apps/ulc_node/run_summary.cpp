@@ -38,6 +38,16 @@ nlohmann::json errors(const ErrorStats& e) {
   return {{"rms", e.rms()}, {"max_abs", e.max_abs()}, {"samples", e.samples()}};
 }
 
+std::string lcm_counts(const lcm_io::LcmChannelCounts& c) {
+  return std::to_string(c.received) + " received (" + std::to_string(c.used) + " used, " +
+         std::to_string(c.rejected) + " rejected, " + std::to_string(c.ignored) + " ignored)";
+}
+
+nlohmann::json lcm_counts_json(const lcm_io::LcmChannelCounts& c) {
+  return {{"received", c.received}, {"used", c.used}, {"rejected", c.rejected},
+          {"ignored", c.ignored}};
+}
+
 }  // namespace
 
 void print_summary_table(const RunSummary& s, std::ostream& out) {
@@ -74,6 +84,28 @@ void print_summary_table(const RunSummary& s, std::ostream& out) {
       std::to_string(c.overrides_latched) + " / " + std::to_string(c.overrides_cleared));
   row("preemptions (steer/pedals)",
       std::to_string(c.steering_preemptions) + " / " + std::to_string(c.pedal_preemptions));
+  const CommandCounts& cc = s.commands;
+  if (cc.source == CommandSource::kLcm) {
+    row("command source", "lcm (" + s.lcm_command_channel + ", " + s.lcm_config_channel + ")");
+    row("LCM commands", lcm_counts(cc.lcm_cmd));
+    row("LCM configs", lcm_counts(cc.lcm_cfg));
+    row("CAN 0x076/0x077 ignored",
+        std::to_string(cc.can_cmd_ignored) + " / " + std::to_string(cc.can_cfg_ignored));
+  } else {
+    row("command source", "can (0x076, 0x077)");
+    if (s.lcm_input) {
+      row("LCM commands/configs ignored", std::to_string(cc.lcm_cmd.ignored) + " / " +
+                                              std::to_string(cc.lcm_cfg.ignored) + " (on " +
+                                              s.lcm_command_channel + ", " +
+                                              s.lcm_config_channel + ")");
+      if (cc.lcm_cmd.rejected + cc.lcm_cfg.rejected > 0) {
+        row("LCM commands/configs rejected", std::to_string(cc.lcm_cmd.rejected) + " / " +
+                                                 std::to_string(cc.lcm_cfg.rejected));
+      }
+    }
+  }
+  if (!s.lcm_last_rejection.empty()) row("last LCM rejection", s.lcm_last_rejection);
+  if (s.lcm_input_failed) row("LCM input", "failed: stopped receiving");
   row("frames received", std::to_string(s.bus.frames_received) + " (" +
                              std::to_string(s.bus.frames_used) + " used, " +
                              std::to_string(s.bus.frames_rejected) + " rejected, " +
@@ -140,6 +172,21 @@ std::string summary_json(const RunSummary& s) {
                  {"tx_failed", s.bus.tx_failed},      {"error_frames", s.bus.error_frames},
                  {"encoder_refused", s.encoder_refused},
                  {"encoder_saturated", s.encoder_saturated}};
+  const CommandCounts& cc = s.commands;
+  nlohmann::json commands = {
+      {"source", to_string(cc.source)},
+      {"can_ignored", {{"command", cc.can_cmd_ignored}, {"config", cc.can_cfg_ignored}}}};
+  if (s.lcm_input) {
+    commands["lcm"] = {{"command_channel", s.lcm_command_channel},
+                       {"config_channel", s.lcm_config_channel},
+                       {"command", lcm_counts_json(cc.lcm_cmd)},
+                       {"config", lcm_counts_json(cc.lcm_cfg)},
+                       {"last_rejection", s.lcm_last_rejection},
+                       {"failed", s.lcm_input_failed}};
+  } else {
+    commands["lcm"] = nullptr;  // LCM's command channels were not subscribed
+  }
+  j["commands"] = commands;
   j["loop"] = {{"simulated", s.timing_simulated},
                {"cycles", s.timing.cycles},
                {"overruns", s.timing.overruns},

@@ -53,6 +53,12 @@ struct RunSummary {
   core::Counters counters;
 
   BusCounts bus;
+  CommandCounts commands;       ///< the command source and the other source's counts
+  bool lcm_input = false;       ///< LCM's command channels were subscribed (LCM joined)
+  std::string lcm_command_channel;
+  std::string lcm_config_channel;
+  bool lcm_input_failed = false;  ///< LCM reported an error and the node stopped receiving
+  std::string lcm_last_rejection;  ///< the last LCM message rejected, and why ("" if none)
   std::uint64_t encoder_refused = 0;
   std::uint64_t encoder_saturated = 0;
   std::uint64_t telemetry_published = 0;

@@ -65,13 +65,14 @@ void program(const scenario::Scenario& sc, sim::VirtualPacifica& car) {
 
 SimWorld::SimWorld(const params::VehicleParams& vehicle, const params::SimParams& sim,
                    const scenario::Scenario& scenario, std::uint64_t seed,
-                   const can_io::IdFilter& node_filter)
+                   const can_io::IdFilter& node_filter, bool play_commands)
     : bus_([this] { return bus_now_ns_; }),
       car_ep_(&bus_.attach("car")),
       stack_ep_(&bus_.attach("stack")),
       node_(&bus_.attach("vcan0", can_io::VirtualEndpointOptions{1024, node_filter})),
       car_(vehicle, sim, seed),
-      player_(scenario) {
+      player_(scenario),
+      play_commands_(play_commands) {
   sim::InitialState initial;
   initial.speed_mps = scenario.initial.speed_mps;
   initial.gear = scenario.initial.gear;
@@ -98,6 +99,10 @@ void SimWorld::advance_to(std::int64_t t_ns) {
     while (player_.next_event(t, edge)) apply(edge);
     scenario::PlayedFrame played;
     while (player_.next_frame(t, played)) {
+      using Kind = scenario::PlayedFrame::Kind;
+      if (!play_commands_ && (played.kind == Kind::kUlcCmd || played.kind == Kind::kUlcCfg)) {
+        continue;
+      }
       bus_now_ns_ = played.t_ns;
       stack_ep_->send(played.frame);
     }

@@ -2,8 +2,9 @@
 // --sim: the world around the node on one in-process virtual bus.
 //
 //   endpoint "car"    the virtual Pacifica (ulc::sim): receives every command, sends its reports
-//   endpoint "stack"  the scenario player (ulc::scenario): the autonomy stack's 0x076/0x077 and
-//                     any foreign sender's 0x064/0x060/0x062
+//   endpoint "stack"  the scenario player (ulc::scenario): the autonomy stack's 0x076/0x077
+//                     (unless the stack is elsewhere: play_commands false, ulc_node
+//                     --command-source lcm) and any foreign sender's 0x064/0x060/0x062
 //   endpoint "vcan0"  the node (node_endpoint())
 //
 // advance_to(t) runs the world in 1 ms ticks (the simulator's step) up to t: at each tick the
@@ -30,11 +31,13 @@ class SimWorld final : sim::FrameSink {
  public:
   static constexpr std::int64_t kTickNs = sim::VirtualPacifica::kStepNs;
 
-  /// Places the car as the scenario's `initial:` says. Throws std::invalid_argument for a
-  /// scenario the simulator cannot play (e.g. a fault it does not model).
+  /// Places the car as the scenario's `initial:` says. play_commands false: the scenario's
+  /// 0x076 / 0x077 stay off the bus (its foreign senders, driver and faults still play). Throws
+  /// std::invalid_argument for a scenario the simulator cannot play (e.g. a fault it does not
+  /// model).
   SimWorld(const params::VehicleParams& vehicle, const params::SimParams& sim,
            const scenario::Scenario& scenario, std::uint64_t seed,
-           const can_io::IdFilter& node_filter);
+           const can_io::IdFilter& node_filter, bool play_commands = true);
 
   /// The node's endpoint on the bus.
   can_io::Transport& node_endpoint() { return *node_; }
@@ -59,6 +62,7 @@ class SimWorld final : sim::FrameSink {
   can_io::VirtualBus::Endpoint* node_;
   sim::VirtualPacifica car_;
   scenario::Player player_;
+  bool play_commands_;
   std::int64_t tick_ns_ = -kTickNs;  // the last tick run
   std::array<TimedFrame, 64> rx_{};
 };

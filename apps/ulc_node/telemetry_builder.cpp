@@ -33,10 +33,11 @@ TelemetryBuilder::TelemetryBuilder() {
   for (std::size_t i = 0; i < core::kLimitCount; ++i) {
     d.limit_name[i] = core::to_string(static_cast<core::Limit>(i));
   }
-  for (std::string* s : {&msg_.measurements.gear, &msg_.speed_control.lon_state,
-                         &msg_.outputs.gear_cmd, &msg_.modes.steering_reason,
-                         &msg_.modes.pedals_reason, &msg_.modes.shift_reason, &msg_.modes.tracking,
-                         &msg_.modes.loose_reason, &msg_.modes.gear_target, &d.time_step}) {
+  for (std::string* s : {&msg_.command.source, &msg_.measurements.gear,
+                         &msg_.speed_control.lon_state, &msg_.outputs.gear_cmd,
+                         &msg_.modes.steering_reason, &msg_.modes.pedals_reason,
+                         &msg_.modes.shift_reason, &msg_.modes.tracking, &msg_.modes.loose_reason,
+                         &msg_.modes.gear_target, &d.time_step}) {
     reserve(*s);
   }
 }
@@ -45,13 +46,15 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
                                                     const core::Inputs& in,
                                                     const core::Outputs& out,
                                                     const CycleTiming& timing,
-                                                    const BusCounts& bus) noexcept {
+                                                    const BusCounts& bus,
+                                                    const CommandCounts& commands) noexcept {
   const core::Diagnostics& dg = out.diag;
   ulc_lcm::telemetry_t& m = msg_;
   m.utime = now_ns / 1000;
   m.cycle = cycle;
 
   auto& c = m.command;
+  c.source = to_string(commands.source);
   c.cmd_age_s = in.command.age_s;
   c.cmd_frames = in.command.count;
   c.lin_vel_mps = in.command.msg.lin_vel_mps;
@@ -68,6 +71,14 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   c.cfg_lin_decel_mps2 = in.config.msg.lin_decel_mps2;
   c.cfg_lat_accel_mps2 = in.config.msg.lat_accel_mps2;
   c.cfg_ang_accel_radps2 = in.config.msg.ang_accel_radps2;
+  c.can_cmd_ignored = static_cast<std::int64_t>(commands.can_cmd_ignored);
+  c.can_cfg_ignored = static_cast<std::int64_t>(commands.can_cfg_ignored);
+  c.lcm_cmd_received = static_cast<std::int64_t>(commands.lcm_cmd.received);
+  c.lcm_cmd_rejected = static_cast<std::int64_t>(commands.lcm_cmd.rejected);
+  c.lcm_cmd_ignored = static_cast<std::int64_t>(commands.lcm_cmd.ignored);
+  c.lcm_cfg_received = static_cast<std::int64_t>(commands.lcm_cfg.received);
+  c.lcm_cfg_rejected = static_cast<std::int64_t>(commands.lcm_cfg.rejected);
+  c.lcm_cfg_ignored = static_cast<std::int64_t>(commands.lcm_cfg.ignored);
 
   auto& l = m.limits;
   l.lin_accel_mps2 = dg.lin_accel_mps2;

@@ -5,6 +5,8 @@
 
 #include <cstdint>
 
+#include "apps/lcm/command_input.hpp"
+#include "apps/ulc_node/command_source.hpp"
 #include "apps/ulc_node/loop_timing.hpp"
 #include "ulc/core/io.hpp"
 #include "ulc_lcm/telemetry_t.hpp"
@@ -23,6 +25,15 @@ struct BusCounts {
   std::uint64_t error_frames = 0;     ///< CAN error frames
 };
 
+/// Where the command comes from and what became of the other source's messages.
+struct CommandCounts {
+  CommandSource source = CommandSource::kCan;
+  std::uint64_t can_cmd_ignored = 0;  ///< 0x076 frames ignored: the source is LCM
+  std::uint64_t can_cfg_ignored = 0;  ///< 0x077 frames ignored: the source is LCM
+  lcm_io::LcmChannelCounts lcm_cmd;   ///< ulc_command_t messages (all 0 without LCM input)
+  lcm_io::LcmChannelCounts lcm_cfg;   ///< ulc_config_t messages
+};
+
 class TelemetryBuilder {
  public:
   TelemetryBuilder();
@@ -30,7 +41,8 @@ class TelemetryBuilder {
   /// The message for the cycle stepped at now_ns. Valid until the next call.
   const ulc_lcm::telemetry_t& build(std::int64_t now_ns, std::int64_t cycle,
                                     const core::Inputs& in, const core::Outputs& out,
-                                    const CycleTiming& timing, const BusCounts& bus) noexcept;
+                                    const CycleTiming& timing, const BusCounts& bus,
+                                    const CommandCounts& commands) noexcept;
 
  private:
   ulc_lcm::telemetry_t msg_;

@@ -1,12 +1,30 @@
 #include "apps/ulc_node/ulc_node.hpp"
 
+#include <vector>
+
 #include "apps/ulc_node/deadline_loop.hpp"
 
 namespace ulc::node {
 
+can_io::IdFilter controller_id_filter() {
+  std::vector<can_io::CanId> ids;
+  for (std::size_t i = 0; i < bridge::kSlotCount; ++i) {
+    ids.push_back({bridge::slot_id(static_cast<bridge::Slot>(i)), false});
+  }
+  return can_io::IdFilter(ids);
+}
+
 UlcNode::UlcNode(can_io::Transport& bus, core::LatLonController& controller,
-                 FrameRecorder* recorder, telemetry::TelemetryPublisher* telemetry)
-    : bus_(bus), controller_(controller), recorder_(recorder), telemetry_(telemetry) {}
+                 FrameRecorder* recorder, lcm_io::TelemetryPublisher* telemetry,
+                 lcm_io::LcmCommandInput* lcm_commands, CommandSource source)
+    : bus_(bus),
+      controller_(controller),
+      recorder_(recorder),
+      telemetry_(telemetry),
+      lcm_commands_(lcm_commands),
+      source_(source),
+      assembler_(source == CommandSource::kLcm ? bridge::CommandSource::kDirect
+                                               : bridge::CommandSource::kBus) {}
 
 std::size_t UlcNode::drain() noexcept {
   std::size_t total = 0;
@@ -19,6 +37,10 @@ std::size_t UlcNode::drain() noexcept {
     total += n;
     if (n < rx_.size()) return total;
   }
+}
+
+std::size_t UlcNode::handle_lcm(std::int64_t now_ns) noexcept {
+  return lcm_commands_ != nullptr ? lcm_commands_->handle(now_ns, assembler_) : 0;
 }
 
 void UlcNode::send(const bridge::CycleFrames& frames, std::int64_t now_ns) noexcept {
@@ -42,7 +64,8 @@ void UlcNode::cycle(std::int64_t now_ns, LoopTiming& timing, bool letting_go) no
   send(encoder_.encode(outputs_), now_ns);
   if (telemetry_ != nullptr) {
     telemetry_->publish(telemetry_builder_.build(now_ns, cycles_, inputs_, outputs_,
-                                                 timing.current(), bus_counts()));
+                                                 timing.current(), bus_counts(),
+                                                 command_counts()));
   }
   ++cycles_;
 }
@@ -62,6 +85,20 @@ BusCounts UlcNode::bus_counts() const noexcept {
   b.rx_dropped = t.rx_dropped;
   b.error_frames = t.error_frames;
   return b;
+}
+
+CommandCounts UlcNode::command_counts() const noexcept {
+  CommandCounts c;
+  c.source = source_;
+  if (source_ == CommandSource::kLcm) {
+    c.can_cmd_ignored = assembler_.stats(bridge::Slot::kUlcCmd).other_source;
+    c.can_cfg_ignored = assembler_.stats(bridge::Slot::kUlcCfg).other_source;
+  }
+  if (lcm_commands_ != nullptr) {
+    c.lcm_cmd = lcm_commands_->command_counts();
+    c.lcm_cfg = lcm_commands_->config_counts();
+  }
+  return c;
 }
 
 }  // namespace ulc::node

@@ -9,17 +9,17 @@ ulc_add_test(NAME test_node_plumbing
   LIBS ulc_node_lib
   LABELS node)
 
-ulc_add_test(NAME test_telemetry
-  SOURCES test_telemetry.cpp
-  LIBS ulc::telemetry
+ulc_add_test(NAME test_lcm_io
+  SOURCES test_telemetry.cpp test_command_input.cpp
+  LIBS ulc::lcm_io
   LABELS node)
-ulc_lcm_target(test_telemetry)
+ulc_lcm_target(test_lcm_io)
 
 # Publishes, receives and reads back telemetry logs for the cross-process tests.
 add_executable(telemetry_probe telemetry_probe.cpp)
 ulc_project_options(telemetry_probe)
 ulc_lcm_target(telemetry_probe)
-target_link_libraries(telemetry_probe PRIVATE ulc::telemetry)
+target_link_libraries(telemetry_probe PRIVATE ulc::lcm_io)
 
 add_test(NAME telemetry_across_processes_in_private_netns
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/telemetry_netns_test.sh $<TARGET_FILE:telemetry_probe>)
@@ -32,7 +32,7 @@ ulc_project_options(record_check)
 target_link_libraries(record_check PRIVATE ulc::can_io ulc::dbw)
 
 ulc_add_test(NAME test_node
-  SOURCES test_node_cycle.cpp test_run_summary.cpp
+  SOURCES test_node_cycle.cpp test_lcm_drive.cpp test_run_summary.cpp
   LIBS ulc_node_lib nlohmann_json::nlohmann_json
   LABELS node)
 ulc_lcm_target(test_node)

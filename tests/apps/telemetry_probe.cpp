@@ -15,9 +15,11 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "apps/lcm/lcm_open.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
 #include "tests/apps/sample_telemetry.hpp"
 
@@ -55,7 +57,8 @@ double now_s() {
 int publish(const std::string& url, const std::string& channel, double max_s) {
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);
-  ulc::telemetry::TelemetryPublisher pub(url, channel);
+  const std::unique_ptr<lcm::LCM> lcm = ulc::lcm_io::open_lcm(url);
+  ulc::lcm_io::TelemetryPublisher pub(*lcm, channel);
   const double end = now_s() + max_s;
   for (std::int64_t cycle = 0; g_stop == 0 && now_s() < end; ++cycle) {
     if (!pub.publish(ulc::test::sample_telemetry(cycle))) {

@@ -1,10 +1,14 @@
 #include <gtest/gtest.h>
+#include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
 #include <fstream>
+#include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "apps/lcm/lcm_open.hpp"
 #include "apps/ulc_node/ulc_node.hpp"
 #include "can_io/candump.hpp"
 #include "can_io/virtual_bus.hpp"
@@ -152,6 +156,98 @@ TEST(UlcNode, TheRecordHoldsEveryFrameSentAndReceivedWithItsDirection) {
   EXPECT_EQ(lines[1].back(), 'T');
   EXPECT_EQ(lines[2].substr(26, 3), "078");
   std::remove(path.c_str());
+}
+
+// LCM command input, in-process on memq://.
+struct LcmRig : Rig {
+  std::unique_ptr<lcm::LCM> lcm = lcm_io::open_lcm("memq://");
+  lcm_io::LcmCommandInput input{*lcm, "ULC_COMMAND", "ULC_CONFIG"};
+
+  void stack_sends(double lin_vel_mps, bool steer = true) {
+    ulc_lcm::ulc_command_t c{};
+    c.lin_vel_mps = lin_vel_mps;
+    c.steer = steer ? 1 : 0;
+    lcm->publish("ULC_COMMAND", &c);
+  }
+};
+
+TEST(UlcNode, AnLcmCommandReachesTheStepWithItsAgeLikeAFrame) {
+  LcmRig rig;
+  UlcNode node(rig.node_ep, rig.controller, nullptr, nullptr, &rig.input, CommandSource::kLcm);
+  EXPECT_EQ(node.lcm_fd(), rig.input.fd());
+  rig.stack_sends(10.0);
+  EXPECT_EQ(node.handle_lcm(5 * kMs), 1U);  // handled at 5 ms: its receive time
+  rig.cycle(node, 20 * kMs);
+  const core::Inputs& in = rig.controller.seen.at(0);
+  EXPECT_DOUBLE_EQ(in.command.msg.lin_vel_mps, 10.0);
+  EXPECT_TRUE(in.command.msg.steer);
+  EXPECT_NEAR(in.command.age_s, 0.015, 1e-12);  // as for the frame in DrainedFrames... above
+  EXPECT_EQ(in.command.count, 1U);
+  EXPECT_EQ(node.command_counts().lcm_cmd.used, 1U);
+  EXPECT_EQ(node.bus_counts().frames_used, 0U);  // not a frame
+}
+
+TEST(UlcNode, WithLcmCommandsA0x076OnTheBusIsIgnoredAndCounted) {
+  LcmRig rig;
+  UlcNode node(rig.node_ep, rig.controller, nullptr, nullptr, &rig.input, CommandSource::kLcm);
+  rig.stack_sends(4.0);
+  node.handle_lcm(0);
+  dbw::UlcCmd on_bus;
+  on_bus.lin_vel_mps = 30.0;
+  on_bus.steer = on_bus.pedals = true;
+  rig.car_sends(10 * kMs, on_bus);
+  rig.car_sends(10 * kMs, dbw::UlcCfg{});
+  node.drain();
+  rig.cycle(node, 20 * kMs);
+  const core::Inputs& in = rig.controller.seen.at(0);
+  EXPECT_DOUBLE_EQ(in.command.msg.lin_vel_mps, 4.0);
+  EXPECT_EQ(in.command.count, 1U);
+  EXPECT_EQ(in.config.count, 0U);
+  const CommandCounts c = node.command_counts();
+  EXPECT_EQ(c.can_cmd_ignored, 1U);
+  EXPECT_EQ(c.can_cfg_ignored, 1U);
+  EXPECT_EQ(node.bus_counts().frames_received, 2U);
+  EXPECT_EQ(node.bus_counts().frames_rejected, 0U);
+}
+
+TEST(UlcNode, WithCanCommandsLcmCommandsAreIgnoredAndCounted) {
+  LcmRig rig;
+  UlcNode node(rig.node_ep, rig.controller, nullptr, nullptr, &rig.input, CommandSource::kCan);
+  dbw::UlcCmd on_bus;
+  on_bus.lin_vel_mps = 8.0;
+  rig.car_sends(0, on_bus);
+  node.drain();
+  rig.stack_sends(2.0);
+  node.handle_lcm(5 * kMs);
+  rig.cycle(node, 20 * kMs);
+  EXPECT_DOUBLE_EQ(rig.controller.seen.at(0).command.msg.lin_vel_mps, 8.0);
+  EXPECT_NEAR(rig.controller.seen.at(0).command.age_s, 0.020, 1e-12);
+  EXPECT_EQ(node.command_counts().lcm_cmd.ignored, 1U);
+  EXPECT_EQ(node.command_counts().can_cmd_ignored, 0U);
+}
+
+TEST(UlcNode, ANaNLcmCommandIsRejectedAndThePreviousOneTimesOut) {
+  LcmRig rig;
+  UlcNode node(rig.node_ep, rig.controller, nullptr, nullptr, &rig.input, CommandSource::kLcm);
+  rig.stack_sends(5.0);
+  node.handle_lcm(0);
+  for (std::int64_t t = 20 * kMs; t <= 120 * kMs; t += 20 * kMs) {
+    rig.stack_sends(std::numeric_limits<double>::quiet_NaN());
+    node.handle_lcm(t);
+    rig.cycle(node, t);
+  }
+  const core::Inputs& last = rig.controller.seen.back();
+  EXPECT_DOUBLE_EQ(last.command.msg.lin_vel_mps, 5.0);  // never a NaN, never half a message
+  EXPECT_EQ(last.command.count, 1U);
+  EXPECT_NEAR(last.command.age_s, 0.120, 1e-12);  // past the 100 ms command timeout
+  EXPECT_EQ(node.command_counts().lcm_cmd.rejected, 6U);
+}
+
+TEST(UlcNode, WithoutAnLcmInputThereIsNoLcmDescriptor) {
+  Rig rig;
+  UlcNode node(rig.node_ep, rig.controller, nullptr, nullptr);
+  EXPECT_EQ(node.lcm_fd(), -1);
+  EXPECT_EQ(node.handle_lcm(0), 0U);
 }
 
 }  // namespace

@@ -27,6 +27,11 @@ TEST(NodeOptions, SimWithDefaults) {
   EXPECT_FALSE(r.options.fast);
   EXPECT_EQ(r.options.duration_s, 0.0);
   EXPECT_EQ(r.options.rt_priority, 0);
+  EXPECT_EQ(r.options.command_source, CommandSource::kCan);
+  EXPECT_TRUE(r.options.telemetry);
+  EXPECT_TRUE(r.options.needs_lcm());
+  EXPECT_EQ(r.options.lcm_command_channel, kDefaultCommandChannel);
+  EXPECT_EQ(r.options.lcm_config_channel, kDefaultConfigChannel);
 }
 
 TEST(NodeOptions, EveryOptionReachesItsField) {
@@ -47,6 +52,60 @@ TEST(NodeOptions, EveryOptionReachesItsField) {
   EXPECT_EQ(o.rt_priority, 80);
   EXPECT_TRUE(o.lock_memory);
   EXPECT_TRUE(o.quiet);
+}
+
+TEST(NodeOptions, LcmCommandInputAndItsChannels) {
+  const ParseResult r = parse({"--can", "can0", "--command-source", "lcm", "--no-telemetry",
+                               "--lcm-command-channel", "STACK/CMD", "--lcm-config-channel",
+                               "STACK/CFG"});
+  ASSERT_TRUE(r.run) << r.err;
+  EXPECT_EQ(r.options.command_source, CommandSource::kLcm);
+  EXPECT_FALSE(r.options.telemetry);
+  EXPECT_TRUE(r.options.needs_lcm());  // the commands need it
+  EXPECT_EQ(r.options.lcm_command_channel, "STACK/CMD");
+  EXPECT_EQ(r.options.lcm_config_channel, "STACK/CFG");
+}
+
+TEST(NodeOptions, WithoutTelemetryOrLcmCommandsTheNodeNeedsNoLcm) {
+  const ParseResult r = parse({"--sim", "--no-telemetry"});
+  ASSERT_TRUE(r.run) << r.err;
+  EXPECT_FALSE(r.options.needs_lcm());
+  // ...so an LCM option would do nothing: said, not silently ignored.
+  for (const char* opt : {"--lcm", "--lcm-command-channel", "--lcm-config-channel"}) {
+    const ParseResult bad = parse({"--sim", "--no-telemetry", opt, "X"});
+    EXPECT_EQ(bad.exit_code, 2) << opt;
+    EXPECT_NE(bad.err.find(std::string(opt) + " has no effect"), std::string::npos) << bad.err;
+  }
+  EXPECT_EQ(parse({"--sim", "--no-telemetry", "--channel", "T"}).exit_code, 2);
+}
+
+TEST(NodeOptions, AnUnknownCommandSourceIsRejected) {
+  const ParseResult r = parse({"--sim", "--command-source", "ros"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--command-source"), std::string::npos) << r.err;
+}
+
+TEST(NodeOptions, LcmCommandsCannotRunWithFastSimulatedTime) {
+  const ParseResult r = parse({"--sim", "--fast", "--command-source", "lcm"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--fast cannot run with --command-source lcm"), std::string::npos) << r.err;
+  EXPECT_TRUE(parse({"--sim", "--command-source", "lcm"}).run);  // real time is fine
+}
+
+TEST(NodeOptions, ChannelsMustBeDistinctAndSubscribable) {
+  const ParseResult same =
+      parse({"--sim", "--lcm-command-channel", "A", "--lcm-config-channel", "A"});
+  EXPECT_EQ(same.exit_code, 2);
+  EXPECT_NE(same.err.find("both 'A'"), std::string::npos) << same.err;
+  const ParseResult telemetry = parse({"--sim", "--channel", "ULC_COMMAND"});
+  EXPECT_EQ(telemetry.exit_code, 2);
+  EXPECT_NE(telemetry.err.find("'ULC_COMMAND' is also an LCM command channel"), std::string::npos)
+      << telemetry.err;
+  const ParseResult regex = parse({"--sim", "--lcm-command-channel", "ULC.*"});
+  EXPECT_EQ(regex.exit_code, 2);
+  EXPECT_NE(regex.err.find("regular expression"), std::string::npos) << regex.err;
+  EXPECT_EQ(parse({"--sim", "--lcm-config-channel", ""}).exit_code, 2);
+  EXPECT_EQ(parse({"--sim", "--channel", std::string(64, 'x').c_str()}).exit_code, 2);
 }
 
 TEST(NodeOptions, EmptyLcmUrlGivenExplicitlyIsStillRecordedAsGiven) {
@@ -94,9 +153,11 @@ TEST(NodeOptions, HelpListsEveryOptionAndExitsZero) {
   const ParseResult r = parse({"--help"});
   EXPECT_FALSE(r.run);
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* opt : {"--can", "--sim", "--params", "--lcm", "--channel", "--record",
-                          "--scenario", "--fast", "--duration", "--summary", "--rt-priority",
-                          "--lock-memory", "--quiet"}) {
+  for (const char* opt : {"--can", "--sim", "--params", "--command-source", "--lcm",
+                          "--no-telemetry", "--channel", "--lcm-command-channel",
+                          "--lcm-config-channel", "--record", "--scenario", "--fast",
+                          "--duration", "--summary", "--rt-priority", "--lock-memory",
+                          "--quiet"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt << " missing from\n" << r.out;
   }
 }

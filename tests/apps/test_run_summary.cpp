@@ -71,5 +71,37 @@ TEST(RunSummary, TableNamesTheRunAndTheFrames) {
   EXPECT_NE(t.find("SPEED_REF LIN_ACCEL limit: 400"), std::string::npos) << t;
 }
 
+TEST(RunSummary, LcmCommandsAndTheIgnoredBusFramesAreReported) {
+  RunSummary s = sample();
+  s.commands.source = CommandSource::kLcm;
+  s.commands.can_cmd_ignored = 12;
+  s.commands.lcm_cmd = {2500, 2498, 2, 0};
+  s.commands.lcm_cfg = {250, 250, 0, 0};
+  s.lcm_input = true;
+  s.lcm_command_channel = "ULC_COMMAND";
+  s.lcm_config_channel = "ULC_CONFIG";
+  s.lcm_last_rejection = "ULC_COMMAND: ulc_command_t.yaw_cmd = nan: must be a finite number";
+  const nlohmann::json j = nlohmann::json::parse(summary_json(s));
+  EXPECT_EQ(j["commands"]["source"], "lcm");
+  EXPECT_EQ(j["commands"]["can_ignored"]["command"], 12);
+  EXPECT_EQ(j["commands"]["lcm"]["command"]["used"], 2498);
+  EXPECT_EQ(j["commands"]["lcm"]["command"]["rejected"], 2);
+  EXPECT_EQ(j["commands"]["lcm"]["config_channel"], "ULC_CONFIG");
+  EXPECT_EQ(j["commands"]["lcm"]["last_rejection"], s.lcm_last_rejection);
+  std::ostringstream out;
+  print_summary_table(s, out);
+  const std::string t = out.str();
+  EXPECT_NE(t.find("lcm (ULC_COMMAND, ULC_CONFIG)"), std::string::npos) << t;
+  EXPECT_NE(t.find("2500 received (2498 used, 2 rejected, 0 ignored)"), std::string::npos) << t;
+  EXPECT_NE(t.find("12 / 0"), std::string::npos) << t;
+  EXPECT_NE(t.find("yaw_cmd = nan"), std::string::npos) << t;
+}
+
+TEST(RunSummary, WithoutLcmTheLcmPartIsNull) {
+  const nlohmann::json j = nlohmann::json::parse(summary_json(sample()));
+  EXPECT_EQ(j["commands"]["source"], "can");
+  EXPECT_TRUE(j["commands"]["lcm"].is_null());
+}
+
 }  // namespace
 }  // namespace ulc::node

@@ -2,12 +2,14 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cmath>
+#include <memory>
 #include <vector>
 
+#include "apps/lcm/lcm_open.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
 #include "tests/apps/sample_telemetry.hpp"
 
-namespace ulc::telemetry {
+namespace ulc::lcm_io {
 namespace {
 
 struct Collector {
@@ -18,8 +20,9 @@ struct Collector {
 };
 
 TEST(TelemetryPublisher, EveryFieldArrivesOnTheChannelInProcess) {
-  TelemetryPublisher pub("memq://", "ULC_TEST");
-  lcm::LCM lcm(pub.lcm());
+  const std::unique_ptr<lcm::LCM> link = open_lcm("memq://");
+  TelemetryPublisher pub(*link, "ULC_TEST");
+  lcm::LCM& lcm = *link;
   Collector c;
   lcm::Subscription* sub = lcm.subscribe("ULC_TEST", &Collector::on_message, &c);
 
@@ -51,9 +54,9 @@ TEST(TelemetryPublisher, EveryFieldArrivesOnTheChannelInProcess) {
   EXPECT_EQ(pub.failed(), 0);
 }
 
-TEST(TelemetryPublisher, AnUnknownProviderIsAClearError) {
+TEST(OpenLcm, AnUnknownProviderIsAClearError) {
   try {
-    TelemetryPublisher pub("bogus://nowhere");
+    open_lcm("bogus://nowhere");
     FAIL() << "no error";
   } catch (const LcmOpenError& e) {
     EXPECT_NE(std::string(e.what()).find("'bogus://nowhere'"), std::string::npos) << e.what();
@@ -61,4 +64,4 @@ TEST(TelemetryPublisher, AnUnknownProviderIsAClearError) {
 }
 
 }  // namespace
-}  // namespace ulc::telemetry
+}  // namespace ulc::lcm_io
