@@ -26,6 +26,12 @@ add_test(NAME telemetry_across_processes_in_private_netns
 set_tests_properties(telemetry_across_processes_in_private_netns PROPERTIES
   LABELS "node;netns" TIMEOUT 60)
 
+# An autonomy stack on LCM for the cross-process test of the LCM command input.
+add_executable(lcm_stack_probe lcm_stack_probe.cpp)
+ulc_project_options(lcm_stack_probe)
+ulc_lcm_target(lcm_stack_probe)
+target_link_libraries(lcm_stack_probe PRIVATE ulc::lcm_types)
+
 # Checks a ulc_node --record log: every line a frame, every frame decodes, EN=0 last.
 add_executable(record_check record_check.cpp)
 ulc_project_options(record_check)
@@ -37,11 +43,14 @@ ulc_add_test(NAME test_node
   LABELS node)
 ulc_lcm_target(test_node)
 
-foreach(case sim_fast sigterm bad_can unknown_scenario bad_params telemetry_netns)
+foreach(case sim_fast sigterm bad_can unknown_scenario bad_params no_lcm telemetry_netns
+             lcm_commands_netns lcm_unreachable_netns)
   add_test(NAME ulc_node_${case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_e2e_test.sh ${case} $<TARGET_FILE:ulc_node>
             $<TARGET_FILE:record_check> $<TARGET_FILE:telemetry_probe> ${PROJECT_SOURCE_DIR}
-            $<TARGET_FILE:ulc_decode>)
+            $<TARGET_FILE:ulc_decode> $<TARGET_FILE:lcm_stack_probe>)
   set_tests_properties(ulc_node_${case} PROPERTIES LABELS "node;e2e" TIMEOUT 120)
 endforeach()
-set_tests_properties(ulc_node_telemetry_netns PROPERTIES LABELS "node;e2e;netns")
+foreach(case telemetry_netns lcm_commands_netns lcm_unreachable_netns)
+  set_tests_properties(ulc_node_${case} PROPERTIES LABELS "node;e2e;netns")
+endforeach()

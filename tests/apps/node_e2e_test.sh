@@ -6,11 +6,18 @@
 #   bad_can           --can nonexistent0: exit 1 with a message naming the interface
 #   unknown_scenario  --scenario no_such: exit 1 listing the scenarios there are
 #   bad_params        a parameter file with a bad field: exit 1 naming the field
+#   no_lcm            --no-telemetry: the node runs without joining LCM at all
 #   telemetry_netns   telemetry received by a second process and logged by lcm-logger, inside a
 #                     private network namespace (nothing leaves the machine)
+#   lcm_commands_netns  --sim --command-source lcm in real time, driven by a second process
+#                     (lcm_stack_probe) over udpm inside a private network namespace: the car
+#                     drives off, the NaN command is rejected, the scenario's commands stay off
+#   lcm_unreachable_netns  no multicast route: the default URL failing costs telemetry only (a
+#                     warning), but --command-source lcm without LCM is an error naming it
 # Usage: node_e2e_test.sh CASE ULC_NODE RECORD_CHECK TELEMETRY_PROBE SOURCE_DIR ULC_DECODE
+#                         LCM_STACK_PROBE
 set -euo pipefail
-case_="$1"; node="$2"; check="$3"; probe="$4"; src="$5"; decode="$6"
+case_="$1"; node="$2"; check="$3"; probe="$4"; src="$5"; decode="$6"; stack="$7"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
@@ -93,6 +100,76 @@ telemetry_netns)
   wait "$receiver" || fail "the second process did not receive 100 good messages"
   kill -INT "$logger"; wait "$logger" || true
   ULC_PROBE_NODE=1 "$probe" read-log "$tmp/t.lcmlog" ULC_TELEMETRY 100
+  ;;
+no_lcm)
+  "$node" --sim --fast --no-telemetry --quiet --summary "$tmp/s.json" 2>"$tmp/err" \
+    || fail "exit $?"
+  cat "$tmp/err"
+  if grep -q LCM "$tmp/err"; then fail "LCM mentioned though not needed"; fi
+  python3 - "$tmp/s.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["telemetry"]["published"] == 0, s["telemetry"]
+assert s["commands"] == {"source": "can", "can_ignored": {"command": 0, "config": 0},
+                         "lcm": None}, s["commands"]
+assert s["distance_m"] > 100, s["distance_m"]
+print("summary ok")
+PY
+  ;;
+lcm_commands_netns)
+  if [ "${ULC_IN_NETNS:-}" != 1 ]; then
+    exec env ULC_IN_NETNS=1 unshare -n -- "$0" "$@"
+  fi
+  ip link set lo up
+  ip route add 224.0.0.0/4 dev lo
+  url='udpm://239.255.76.67:7667?ttl=0'
+  "$stack" "$url" 3.0 20 "$tmp/ready" &
+  stack_pid=$!
+  for _ in $(seq 100); do [ -e "$tmp/ready" ] && break; sleep 0.05; done
+  [ -e "$tmp/ready" ] || fail "the stack never got ready"
+  "$node" --sim --scenario demo_drive --duration 5 --command-source lcm --lcm "$url" --quiet \
+    --summary "$tmp/s.json" --record "$tmp/r.log" || fail "node exit $?"
+  kill -TERM "$stack_pid"
+  wait "$stack_pid" || fail "the stack did not see its commands echoed in the telemetry"
+  python3 - "$tmp/s.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+c = s["commands"]
+def need(cond, what):
+    if not cond: sys.exit("summary: " + what + ": " + json.dumps(c, indent=1))
+need(c["source"] == "lcm", "source")
+need(c["lcm"]["command"]["used"] > 150, "LCM commands used")           # 5 s at 50 Hz
+need(c["lcm"]["command"]["rejected"] == 1, "the NaN command rejected")
+need("lin_vel_mps = nan" in c["lcm"]["last_rejection"], "the rejection named")
+need(c["lcm"]["config"]["used"] > 15, "LCM configs used")
+need(c["can_ignored"] == {"command": 0, "config": 0}, "the scenario's commands stayed off")
+need(s["distance_m"] > 1.0, "the car drove off: %.2f m" % s["distance_m"])
+print("summary ok: %.1f m driven on LCM commands" % s["distance_m"])
+PY
+  if grep -qE ' 07[67]#' "$tmp/r.log"; then fail "0x076/0x077 on the bus"; fi
+  "$check" "$tmp/r.log" --released
+  ;;
+lcm_unreachable_netns)
+  if [ "${ULC_IN_NETNS:-}" != 1 ]; then
+    exec env ULC_IN_NETNS=1 unshare -n -- "$0" "$@"
+  fi
+  # Not even lo is up: LCM's default udpm URL has no route.
+  env -u LCM_DEFAULT_URL "$node" --sim --fast --quiet --summary "$tmp/s.json" 2>"$tmp/err" \
+    || fail "exit $? with telemetry only"
+  cat "$tmp/err"
+  grep -q "warning: LCM cannot open its default URL" "$tmp/err" || fail "no warning"
+  grep -q "running without telemetry" "$tmp/err" || fail "the warning does not say the cost"
+  python3 - "$tmp/s.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+assert s["telemetry"]["published"] == 0 and s["commands"]["lcm"] is None, s
+assert s["distance_m"] > 100, s["distance_m"]
+PY
+  status=0
+  env -u LCM_DEFAULT_URL "$node" --sim --command-source lcm --duration 1 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "exit $status, want 1"
+  grep -q "command-source lcm needs it" "$tmp/err" || fail "the error does not say why"
   ;;
 *)
   fail "unknown case $case_"
