@@ -88,6 +88,9 @@ LcmCommandInput::LcmCommandInput(lcm::LCM& lcm, std::string command_channel,
   config_sub_ = lcm_.subscribe(config_channel_, &LcmCommandInput::on_config, this);
   fd_ = lcm_.getFileno();
   if (command_sub_ == nullptr || config_sub_ == nullptr || fd_ < 0) {
+    // No handler may be left pointing at an object that never was.
+    if (command_sub_ != nullptr) lcm_.unsubscribe(command_sub_);
+    if (config_sub_ != nullptr) lcm_.unsubscribe(config_sub_);
     throw LcmOpenError("LCM cannot receive on " + command_channel_ + " and " + config_channel_ +
                        " (for udpm: no receive socket, no multicast membership, or its self "
                        "test failed)");
