@@ -60,6 +60,15 @@ def neg(values):
     return [-v for v in values]
 
 
+def symmetric_limit(values, bound, scored):
+    """A y range that shows the signal and, when it is within 3x the signal's peak, the
+    tightest reported bound (MAX_ANG, MAX_RATE) over the scored samples."""
+    peak = max([abs(v) for v in values] + [10.0])
+    bounds = [b for b, s in zip(bound, scored) if s and b > 0.0]
+    shown = max(peak, min(min(bounds), 3.0 * peak)) if bounds else peak
+    return 1.3 * shown
+
+
 def plot_column(axes, d, controller):
     t = d["t_s"]
     speed_scored = d["speed_scored"]
@@ -96,8 +105,9 @@ def plot_column(axes, d, controller):
     ax.plot(t, d["steering_cmd_deg"], color="tab:orange", lw=0.9, label="commanded SCMD")
     ax.plot(t, d["steering_wheel_angle_deg"], color="tab:blue", lw=1.2, label="measured (truth)")
     ax.set_ylabel("steering wheel (deg)")
-    peak = max([abs(v) for v in d["steering_wheel_angle_deg"] + d["steering_cmd_deg"]] + [10.0])
-    ax.set_ylim(-1.3 * peak, 1.3 * peak)
+    top = symmetric_limit(d["steering_wheel_angle_deg"] + d["steering_cmd_deg"],
+                          d["max_ang_deg"] * 2, yaw_scored * 2)
+    ax.set_ylim(-top, top)
 
     ax = axes[4]
     shade_unscored(ax, t, yaw_scored)
@@ -105,8 +115,8 @@ def plot_column(axes, d, controller):
     ax.plot(t, neg(d["max_rate_degps"]), color="tab:red", lw=0.8, ls=":")
     ax.plot(t, d["steering_wheel_rate_degps"], color="tab:blue", lw=1.0, label="measured (truth)")
     ax.set_ylabel("wheel rate (deg/s)")
-    peak = max([abs(v) for v in d["steering_wheel_rate_degps"]] + [10.0])
-    ax.set_ylim(-1.3 * peak, 1.3 * peak)
+    top = symmetric_limit(d["steering_wheel_rate_degps"], d["max_rate_degps"], yaw_scored)
+    ax.set_ylim(-top, top)
 
     ax = axes[5]
     for i, (key, _label) in enumerate(FLAGS):
