@@ -10,6 +10,8 @@ controller:
     command_s: 0.1              # 0x076, spec: 100 ms -> TMOUT
     config_s: 1.0               # 0x077, spec: 1000 ms -> defaults
     foreign_command_s: 0.1      # foreign 0x064/0x060/0x062 preempt this long after their last EN
+    foreign_release_s: 0.05     # after a foreign EN=0 frame the id is free once silent this long
+                                # (< the modules' 100 ms timeout: the ULC takes over in time)
     steering_report_s: 0.1      # 0x065 every 20 ms: 5 periods (spec 7.1 report timeout 100 ms)
     wheel_speed_s: 0.05         # 0x06A every 10 ms: 5 periods
     brake_info_s: 0.1           # 0x074 every 20 ms
@@ -31,24 +33,29 @@ controller:
     ang_accel_radps2: 1.0       # spec default
 
   speed_reference:
-    jerk_mps3: 3.0
+    jerk_mps3: 8.0
+    approach_jerk_mps3: 4.0
 
   tracking:
     loose_error_mps: 1.0
     tight_hold_s: 0.5
     saturation_s: 0.2
+    cut_error_mps: 0.1          # LIN_ACCEL/LIN_DECEL cut against a larger error: loose too
 
   speed_control:
-    kp_per_s: 2.0
-    feedforward_lead_s: 0.25
+    kp_per_s: 3.0
+    feedforward_lead_s: 0.08
+    powertrain_lag_s: 0.25
+    brake_lag_s: 0.1
+    torque_response_s: 0.03
     ki_per_s2: 0.6
     integral_limit_mps2: 1.0
     air_density_kgpm3: 1.225
     coast_band_n: 200.0
     roll_speed_mps: 0.1
     accel_filter_s: 0.1
-    grade_filter_s: 1.0
-    grade_min_speed_mps: 1.0
+    grade_filter_s: 0.3
+    grade_min_speed_mps: 0.1
     max_grade: 0.3
     wheel_speed_signed: true
 
@@ -56,7 +63,7 @@ controller:
     stop_speed_mps: 0.15
     hold_brake_torque_nm: 1600.0  # 2x the 799 N-m that holds 2242 kg on a 10 % grade
     hold_apply_rate_nmps: 4000.0
-    launch_release_s: 0.6
+    launch_release_s: 0.3
     rollback_speed_mps: 0.05
 
   shift:

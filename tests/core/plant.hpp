@@ -60,7 +60,8 @@ class Plant {
   double x = 0.0;        ///< m travelled along the heading
   double yaw_rate = 0.0; ///< rad/s
   double swa_deg = 0.0;  ///< steering-wheel angle
-  double axle_nm = 0.0;
+  double axle_nm = 0.0;         ///< actual axle torque (lagged)
+  double axle_demand_nm = 0.0;  ///< what the powertrain is asked for: AXLTRQ, "driver intended"
   double brake_nm = 0.0;
   dbw::Gear gear = dbw::Gear::kDrive;
   PlantParams& params() { return p_; }
@@ -94,6 +95,7 @@ class Plant {
     const double t_max = std::min(p_.max_drive_torque_nm, p_.max_drive_power_w * p_.wheel_radius_m / std::max(av, 1e-3));
     const double creep = p_.creep_torque_nm * std::max(0.0, 1.0 - av / p_.creep_fade_speed_mps);
     const double t_dem = std::fabs(d) * std::max(std::clamp(throttle, 0.0, 1.0) * t_max, creep);
+    axle_demand_nm = t_dem;
     axle_nm += (1.0 - std::exp(-kDt / p_.powertrain_lag_s)) * (t_dem - axle_nm);
     brake_nm += (1.0 - std::exp(-kDt / p_.brake_lag_s)) * (std::max(0.0, brake_cmd_nm) - brake_nm);
 
@@ -191,7 +193,7 @@ class Loop {
     in.brake_info.msg.brktrqa_nm = q(plant.brake_nm, 3.0);
     in.brake_info.msg.statnry = plant.v == 0.0;
     in.brake_info.age_s = 0.008;
-    in.throttle_info.msg.axltrq_nm = q(plant.axle_nm, 1.5625);
+    in.throttle_info.msg.axltrq_nm = q(plant.axle_demand_nm, 1.5625);  // spec: driver intended
     in.throttle_info.age_s = 0.004;
     in.brake.age_s = 0.01;
     in.throttle.age_s = 0.012;

@@ -120,7 +120,20 @@ TEST_F(ClosedLoop, LateralAccelerationStaysWithinLatAccel) {
   // above the plant's: the car first turns ~3 % tighter, until the yaw-rate feedback pulls the
   // curvature back to the bound.
   EXPECT_LT(a_lat_max, 2.0 * 1.05);
-  EXPECT_NEAR(loop.plant.yaw_rate * loop.plant.v, 2.0, 2.0 * 0.01);
+  // The feedback settles on the yaw rate the controller measures: from wheel speeds quantised
+  // to 0.01 rad/s, r_w (w_RR - w_RL) / track moves in steps of 0.365 * 0.01 / 1.73 =
+  // 0.0021 rad/s (1.6 % of this turn's 0.133 rad/s), so the true yaw rate may sit anywhere
+  // within one step of it. The measured lateral acceleration is what the law controls.
+  const double half_track = loop.plant.params().track_width_m / 2.0;
+  const double r_w = loop.plant.params().wheel_radius_m;
+  auto q = [](double value) { return std::round(value / 0.01) * 0.01; };
+  const double w_rl = q((loop.plant.v - loop.plant.yaw_rate * half_track) / r_w);
+  const double w_rr = q((loop.plant.v + loop.plant.yaw_rate * half_track) / r_w);
+  const double yaw_meas = r_w * (w_rr - w_rl) / (2.0 * half_track);
+  const double v_meas = r_w * (w_rl + w_rr) / 2.0;
+  EXPECT_NEAR(yaw_meas * v_meas, 2.0, 2.0 * 0.01);
+  const double yaw_lsb = r_w * 0.01 / (2.0 * half_track);
+  EXPECT_NEAR(loop.plant.yaw_rate * loop.plant.v, 2.0, 2.0 * 0.01 + yaw_lsb * loop.plant.v);
 }
 
 }  // namespace

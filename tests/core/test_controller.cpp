@@ -301,22 +301,48 @@ TEST_F(ControllerTest, ForeignSteeringPreemptsWithinOneCycleAndRecoversAfterSile
   EXPECT_TRUE(o.send_steering && o.steering.en);
 }
 
-TEST_F(ControllerTest, ForeignSenderThatDisablesEndsThePreemptionAfterTheTimeout) {
+TEST_F(ControllerTest, ForeignSenderThatDisablesEndsThePreemptionAtOnce) {
+  Inputs in = healthy(10.0, 10.0);
+  s.step(in);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.0;
+  EXPECT_TRUE(s.step(in).report.pre_st);
+  in.foreign.steering.msg.en = false;  // it lets go but keeps sending, every 20 ms
+  for (int i = 0; i < 10; ++i) {
+    const Outputs o = s.step(in);
+    EXPECT_FALSE(o.report.pre_st) << i;
+    EXPECT_FALSE(o.send_steering) << "silent while another sender is on 0x064";
+    EXPECT_EQ(o.diag.steering.reason, AxisReason::kForeignSender);
+  }
+}
+
+TEST_F(ControllerTest, AfterTheOtherSendersDisablingFrameTheIdIsFreeOnceSilentForTheReleaseTime) {
+  // foreign_release_s = 0.05: an EN=0 frame 0.04 s old may still be followed by another (the
+  // sender's period is 20 ms); at 0.06 s it has gone quiet and the ULC takes the id back, 40 ms
+  // before the module's 100 ms command timeout would latch FLTWDC (spec 7.1).
   Inputs in = healthy(10.0, 10.0);
   s.step(in);
   in.foreign.steering.msg.en = true;
   in.foreign.steering.age_s = 0.0;
   s.step(in);
-  in.foreign.steering.msg.en = false;  // it lets go but keeps sending
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(s.step(in).report.pre_st) << i;
-  Outputs o = s.step(in);  // 100 ms after its last EN = 1
-  EXPECT_FALSE(o.report.pre_st);
-  EXPECT_FALSE(o.send_steering) << "silent while another sender is on 0x064";
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kForeignSender);
-  in.foreign.steering.age_s = 0.101;  // it went quiet
-  o = s.step(in);
+  in.foreign.steering.msg.en = false;
+  in.foreign.steering.age_s = 0.04;
+  EXPECT_FALSE(s.step(in).send_steering);
+  in.foreign.steering.age_s = 0.06;
+  const Outputs o = s.step(in);
   EXPECT_TRUE(o.diag.steering.active);
   EXPECT_TRUE(o.send_steering && o.steering.en);
+}
+
+TEST_F(ControllerTest, AnEnabledForeignFrameStillPreemptsForTheFullCommandTimeout) {
+  // A sender that vanished while enabled did not say it let go: 0.1 s, as before.
+  Inputs in = healthy(10.0, 10.0);
+  s.step(in);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.06;
+  EXPECT_TRUE(s.step(in).report.pre_st);
+  in.foreign.steering.age_s = 0.099;
+  EXPECT_TRUE(s.step(in).report.pre_st);
 }
 
 TEST_F(ControllerTest, ForeignPedalsPreemptThePedals) {
@@ -353,17 +379,33 @@ TEST_F(ControllerTest, CountIncrementsByOnePerFramePerMessageAndWraps) {
   EXPECT_EQ(o.diag.counters.steering_frames, 300u);
 }
 
-TEST_F(ControllerTest, CountSkipsNothingAcrossAPreemption) {
+TEST_F(ControllerTest, CountContinuesTheOtherSendersCountAfterAPreemption) {
+  // The module checks one COUNT sequence per id (spec 7.1): after another sender's frames the
+  // ULC's first frame must continue theirs, or the module latches FLTWDC.
+  Inputs in = healthy(5.0, 5.0);
+  s.steps(in, 3);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.msg.count = 200;
+  in.foreign.steering.age_s = 0.0;
+  EXPECT_FALSE(s.step(in).send_steering);
+  in.foreign.steering.msg.en = false;  // its last frame, COUNT 201
+  in.foreign.steering.msg.count = 201;
+  Outputs back;
+  for (int i = 0; i < 10 && !back.send_steering; ++i) {
+    back = s.step(in);
+    in.foreign.steering.age_s += 0.02;
+  }
+  ASSERT_TRUE(back.send_steering);
+  EXPECT_EQ(back.steering.count, 202);
+  EXPECT_EQ(s.step(in).steering.count, 203);
+}
+
+TEST_F(ControllerTest, CountIgnoresAStaleForeignFrame) {
   Inputs in = healthy(5.0, 5.0);
   const Outputs first = s.step(in);
-  in.foreign.steering.msg.en = true;
-  in.foreign.steering.age_s = 0.0;
-  s.step(in);
-  in.foreign.steering.age_s = kNeverReceived;
-  Outputs back;
-  for (int i = 0; i < 10 && !back.send_steering; ++i) back = s.step(in);
-  ASSERT_TRUE(back.send_steering);
-  EXPECT_EQ(back.steering.count, static_cast<std::uint8_t>(first.steering.count + 1));
+  in.foreign.steering.msg.count = 99;
+  in.foreign.steering.age_s = 0.5;  // long gone: not another sender on the bus now
+  EXPECT_EQ(s.step(in).steering.count, static_cast<std::uint8_t>(first.steering.count + 1));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -107,6 +107,23 @@ TEST(SpeedEstimator, WithoutWheelSpeedsFallsBackToTheSteeringReport) {
 // ---------------------------------------------------------------------------------------------
 // Grade estimation.
 
+GradeEstimator::Input moving_at(double speed_mps, double accel_mps2, double axle_torque_nm) {
+  GradeEstimator::Input in;
+  in.speed_mps = speed_mps;
+  in.accel_meas_mps2 = accel_mps2;
+  in.axle_torque_nm = axle_torque_nm;
+  in.in_gear = true;
+  in.valid = true;
+  return in;
+}
+
+GradeEstimator::Input standing_with(double axle_torque_nm, double brake_torque_nm) {
+  GradeEstimator::Input in = moving_at(0.0, 0.0, axle_torque_nm);
+  in.brake_torque_nm = brake_torque_nm;
+  in.stationary = true;
+  return in;
+}
+
 TEST(GradeEstimator, ConvergesToTheResidualOfTheModel) {
   const params::VehicleParams v = test::pacifica();
   const params::SpeedControlParams p;
@@ -116,22 +133,89 @@ TEST(GradeEstimator, ConvergesToTheResidualOfTheModel) {
   // speed is (drag + roll + m 0.5) r.
   const double torque = (model.force_n(10.0) + v.mass_kg * 0.5) * v.wheel_radius_m;
   GradeEstimator::Result r;
-  for (int i = 0; i < 1000; ++i) r = g.update(10.0, 0.0, torque, 0.0, 1.0, true, kDt);
+  for (int i = 0; i < 1000; ++i) r = g.update(moving_at(10.0, 0.0, torque), kDt);
   EXPECT_NEAR(r.grade_accel_mps2, 0.5, 1e-6);
+  EXPECT_TRUE(r.known);
 }
 
-TEST(GradeEstimator, IsHeldAtStandstill) {
+TEST(GradeEstimator, IsKnownOnceItHasFilteredForItsTimeConstantWhileMoving) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.grade_filter_s = 0.3;
+  GradeEstimator g(v, p);
+  GradeEstimator::Result r;
+  for (int i = 0; i < 14; ++i) r = g.update(moving_at(5.0, 0.0, 0.0), kDt);  // 0.28 s
+  EXPECT_FALSE(r.known);
+  r = g.update(moving_at(5.0, 0.0, 0.0), kDt);  // 0.30 s
+  EXPECT_TRUE(r.known);
+  g.reset();
+  EXPECT_FALSE(g.update(standing_with(0.0, 1600.0), kDt).known);
+}
+
+TEST(GradeEstimator, IsHeldWhileTheBrakeHoldsTheCar) {
   const params::VehicleParams v = test::pacifica();
   GradeEstimator g(v, params::SpeedControlParams{});
-  for (int i = 0; i < 500; ++i) g.update(0.0, 0.0, 0.0, 1600.0, 1.0, true, kDt);
+  // The band |T r^-1 - m g sin| <= 1600 / r + F_roll contains 0: nothing to learn.
+  for (int i = 0; i < 500; ++i) g.update(standing_with(0.0, 1600.0), kDt);
   EXPECT_EQ(g.grade_accel_mps2(), 0.0);
+}
+
+TEST(GradeEstimator, StandingWithTheBrakeReleasedTheSlopeIsAtLeastTheDriveMinusFriction) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.0;  // the axle torque is its demand
+  GradeEstimator g(v, p);
+  // 1000 N-m holds the car still with no brake: g sin(theta) >= (1000 / 0.365 - 0.012 m g) / m
+  // = (2739.73 - 263.93) / 2242 = 1.10428 m/s^2. The band moves the estimate at 6 m/s^3,
+  // i.e. 0.12 per 20 ms step, starting one step late (STATNRY may lag a breakaway).
+  const double bound = (1000.0 / v.wheel_radius_m - v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
+  EXPECT_NEAR(bound, 1.10432, 1e-5);
+  g.update(standing_with(1000.0, 0.0), kDt);
+  EXPECT_EQ(g.grade_accel_mps2(), 0.0);
+  g.update(standing_with(1000.0, 0.0), kDt);
+  EXPECT_NEAR(g.grade_accel_mps2(), 0.12, 1e-12);
+  for (int i = 0; i < 20; ++i) g.update(standing_with(1000.0, 0.0), kDt);
+  EXPECT_NEAR(g.grade_accel_mps2(), bound, 1e-12);
+}
+
+TEST(GradeEstimator, TheStaticBandStaysOutOfAKnownSlope) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.0;
+  GradeEstimator g(v, p);
+  for (int i = 0; i < 200; ++i) g.update(moving_at(5.0, 0.0, 0.0), kDt);  // known: about flat
+  const double flat = g.grade_accel_mps2();
+  for (int i = 0; i < 50; ++i) g.update(standing_with(1000.0, 0.0), kDt);
+  EXPECT_EQ(g.grade_accel_mps2(), flat);
+}
+
+TEST(GradeEstimator, ComparesTheMeasuredAccelerationWithTheLaggedAxleTorque) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.25;
+  p.accel_filter_s = 0.0;
+  p.grade_filter_s = 0.05;
+  GradeEstimator g(v, p);
+  const ResistanceModel model(v, p);
+  const double cruise = model.force_n(10.0) * v.wheel_radius_m;
+  for (int i = 0; i < 500; ++i) g.update(moving_at(10.0, 0.0, cruise), kDt);
+  // A step of the demand by 100 N-m (inside the settled band of 150 N-m): the axle torque, and
+  // so the acceleration, follow it through the lag, x += (1 - exp(-dt / tau)) (u - x) per step. A car
+  // that shows exactly that acceleration is on a flat road.
+  double lagged = cruise;
+  for (int i = 0; i < 100; ++i) {
+    lagged += (1.0 - std::exp(-kDt / 0.25)) * (cruise + 100.0 - lagged);
+    const double accel = (lagged - cruise) / v.wheel_radius_m / v.mass_kg;
+    g.update(moving_at(10.0, accel, cruise + 100.0), kDt);
+  }
+  EXPECT_NEAR(g.grade_accel_mps2(), 0.0, 1e-9);
 }
 
 TEST(GradeEstimator, IsClampedToMaxGrade) {
   const params::VehicleParams v = test::pacifica();
   GradeEstimator g(v, params::SpeedControlParams{});
   GradeEstimator::Result r;
-  for (int i = 0; i < 2000; ++i) r = g.update(10.0, -5.0, 0.0, 0.0, 1.0, true, kDt);
+  for (int i = 0; i < 2000; ++i) r = g.update(moving_at(10.0, -5.0, 0.0), kDt);
   EXPECT_NEAR(r.grade_accel_mps2, 0.3 * kG, 1e-12);
   EXPECT_TRUE(r.clamped);
 }
@@ -150,13 +234,18 @@ SpeedControlInput driving(double v, double a_ref = 0.0) {
   return in;
 }
 
+// The lag compensation closes a share 1 - exp(-dt / torque_response_s) of the gap between the
+// modelled and the wanted torque per step: with the shipped 0.03 s, 0.487 per 20 ms step, so
+// after 60 steps the commands equal the wanted torques to 1e-17 of the first gap.
+constexpr int kSettle = 60;
+
 TEST(SpeedControl, CruiseThrottleIsDragPlusRollOverTmax) {
   // 20 m/s, no error: F = 0.5 * 1.225 * 0.93 * 400 + 0.012 * 2242 * g = 227.85 + 263.84 N,
   // T = F * 0.365 = 179.47 N-m, T_max(20) = 214000 * 0.365 / 20 = 3905.5 N-m.
   const params::VehicleParams v = test::pacifica();
   SpeedController c(v, test::shipped());
-  c.update(driving(20.0), kDt);  // engagement step
-  const SpeedControlOutput o = c.update(driving(20.0), kDt);
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(driving(20.0), kDt);
   const double force = 0.5 * 1.225 * 0.93 * 400.0 + 0.012 * 2242.0 * kG;
   EXPECT_NEAR(o.wheel_force_n, force, 1e-9);
   EXPECT_NEAR(o.drive_torque_max_nm, 3905.5, 1e-9);
@@ -171,8 +260,10 @@ TEST(SpeedControl, DecelerationBrakesWithTheInverseModel) {
   params::ControllerParams p = test::shipped();
   p.speed_control.feedforward_lead_s = 0.0;
   SpeedController c(v, p);
-  c.update(driving(10.0, -2.0), kDt);
-  const SpeedControlOutput o = c.update(driving(10.0, -2.0), kDt);
+  SpeedControlInput in = driving(10.0, -2.0);
+  in.lin_decel_mps2 = 2.0;
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
   const double force = -2.0 * 2242.0 + 0.5 * 1.225 * 0.93 * 100.0 + 0.012 * 2242.0 * kG;
   EXPECT_NEAR(o.brake_torque_nm, -force * 0.365, 1e-9);
   EXPECT_EQ(o.throttle_fraction, 0.0);
@@ -250,12 +341,34 @@ TEST(SpeedControl, LaunchReleasesTheHoldAsDriveBuilds) {
   EXPECT_LE(steps * kDt, p.standstill.launch_release_s + 2 * kDt);
 }
 
+TEST(SpeedControl, LaunchWithAKnownSlopeHoldsOnlyWhatTheSlopeNeeds) {
+  // Held, then a launch with the grade estimate known. The hold becomes 1.2 m g sin(theta) r:
+  // for g sin(theta) = 0.5, 1.2 * 0.5 * 2242 * 0.365 = 491.0 N-m, minus the modelled drive
+  // torque, the 350 N-m of creep held against so far: 141.0 N-m. On a known flat road: none.
+  const params::VehicleParams v = test::pacifica();
+  const params::ControllerParams p = test::shipped();
+  for (const double grade : {0.5, 0.0}) {
+    SpeedController c(v, p);
+    SpeedControlInput in = driving(0.0);
+    in.grade_accel_mps2 = grade;
+    in.grade_known = true;
+    c.update(in, kDt);  // holding
+    in.target_mps = 5.0;
+    in.accel_ref_mps2 = 0.5;  // the reference leaves 0
+    const SpeedControlOutput o = c.update(in, kDt);
+    EXPECT_EQ(o.state, LonState::kLaunching);
+    EXPECT_NEAR(o.brake_torque_nm, grade > 0.0 ? 1.2 * 0.5 * 2242.0 * 0.365 - 350.0 : 0.0, 1e-9) << grade;
+  }
+}
+
 TEST(SpeedControl, IntegratorHoldsWhileTheThrottleIsSaturated) {
+  // At 40 m/s T_max = 214000 * 0.365 / 40 = 1952.75 N-m, i.e. 5350 N; drag (911 N) and rolling
+  // resistance (264 N) leave 1.86 m/s^2 for the LIN_ACCEL of 3.0 asked for.
   const params::VehicleParams v = test::pacifica();
   SpeedController c(v, test::shipped());
-  SpeedControlInput in = driving(10.0, 3.0);
-  in.speed_ref_mps = 15.0;  // 5 m/s behind, 3 m/s^2 wanted: far above T_max
-  c.update(in, kDt);
+  SpeedControlInput in = driving(40.0, 3.0);
+  in.speed_ref_mps = 42.0;  // 2 m/s behind
+  in.lin_accel_mps2 = 3.0;
   SpeedControlOutput o;
   for (int i = 0; i < 50; ++i) o = c.update(in, kDt);
   EXPECT_TRUE(o.throttle_saturated);
@@ -263,6 +376,76 @@ TEST(SpeedControl, IntegratorHoldsWhileTheThrottleIsSaturated) {
   EXPECT_TRUE(o.saturated_against_error);
   EXPECT_EQ(o.integrator_mps2, 0.0);
   EXPECT_EQ(o.throttle_fraction, 1.0);
+}
+
+TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
+  // 1 m/s behind at 10 m/s with a_ref = 1.0: a_ref + kp e = 1 + 3 * 1 = 4 m/s^2, cut to LIN_ACCEL
+  // 1.5: F = 1.5 * 2242 + 56.96 + 263.84 = 3683.8 N, 1344.6 N-m once the torque has settled.
+  const params::VehicleParams v = test::pacifica();
+  params::ControllerParams p = test::shipped();
+  SpeedController c(v, p);
+  SpeedControlInput in = driving(10.0, 1.0);
+  in.speed_ref_mps = 11.0;
+  in.speed_mps = 10.0;
+  in.lin_accel_mps2 = 1.5;
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
+  const double force = 1.5 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
+  EXPECT_TRUE(o.accel_clamped);
+  EXPECT_NEAR(o.wheel_force_n, force, 1e-9);
+  EXPECT_EQ(o.integrator_mps2, 0.0) << "no windup against the cut";
+  EXPECT_TRUE(o.saturated_against_error) << "the car cannot make up the error: loose tracking";
+  // Slowing down, LIN_DECEL bounds it the same way: -1 - 3 * 1 = -4, cut to -2.
+  SpeedController d(v, p);
+  in = driving(10.0, -1.0);
+  in.speed_ref_mps = 9.0;
+  in.lin_decel_mps2 = 2.0;
+  for (int i = 0; i < kSettle; ++i) o = d.update(in, kDt);
+  EXPECT_TRUE(o.accel_clamped);
+  EXPECT_NEAR(o.wheel_force_n, -2.0 * 2242.0 + 0.5 * 1.225 * 0.93 * 81.0 + 0.012 * 2242.0 * kG, 1e-9);
+}
+
+TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
+  // R, v_ref = -3: |v| grows with a negative acceleration, so LIN_ACCEL (1.0) bounds a_cmd
+  // from below and LIN_DECEL (2.0) from above.
+  const params::VehicleParams v = test::pacifica();
+  SpeedController c(v, test::shipped());
+  SpeedControlInput in = driving(-3.0, -0.5);
+  in.speed_ref_mps = -4.0;  // 1 m/s behind (too slow backwards): -0.5 - 3 = -3.5
+  in.direction = -1.0;
+  in.lin_accel_mps2 = 1.0;
+  in.lin_decel_mps2 = 2.0;
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
+  EXPECT_TRUE(o.accel_clamped);
+  const ResistanceModel model(v, params::SpeedControlParams{});
+  EXPECT_NEAR(o.wheel_force_n, -1.0 * 2242.0 + model.force_n(-4.0), 1e-9);
+}
+
+TEST(SpeedControl, TheThrottleLeadsThePowertrainLagToTheResponseTime) {
+  // From a settled cruise, the wanted drive torque steps by W. The model of the axle torque,
+  // x += alpha (u - x) with alpha = 1 - exp(-0.02 / 0.25) = 0.076884, closes a share
+  // beta = 1 - exp(-0.02 / 0.03) = 0.486583 of the gap per step if the command is
+  // u = x + (beta / alpha) (W - x): the first command overshoots by beta / alpha = 6.3288.
+  const params::VehicleParams v = test::pacifica();
+  params::ControllerParams p = test::shipped();
+  p.speed_control.feedforward_lead_s = 0.0;
+  SpeedController c(v, p);
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(driving(20.0), kDt);
+  const double t_max = o.drive_torque_max_nm;
+  const double x0 = o.throttle_fraction * t_max;  // settled: the model equals the command
+  SpeedControlInput in = driving(20.0, 0.5);
+  o = c.update(in, kDt);  // a_ref 0.5 (no lead): W = x0 + 0.5 * 2242 * 0.365
+  const double want = x0 + 0.5 * 2242.0 * 0.365;
+  const double alpha = 1.0 - std::exp(-0.02 / 0.25);
+  const double beta = 1.0 - std::exp(-0.02 / 0.03);
+  EXPECT_NEAR(beta / alpha, 6.3288, 1e-4);
+  EXPECT_NEAR(o.throttle_fraction * t_max, x0 + beta / alpha * (want - x0), 1e-6);
+  // The modelled torque moved by beta (W - x0); the next command closes beta of what is left.
+  const double x1 = x0 + beta * (want - x0);
+  o = c.update(in, kDt);
+  EXPECT_NEAR(o.throttle_fraction * t_max, x1 + beta / alpha * (want - x1), 1e-6);
 }
 
 TEST(SpeedControl, NoThrottleWhenTheGearCannotDrive) {
@@ -280,8 +463,8 @@ TEST(SpeedControl, CreepIsHeldBackWithTheBrakeAtCrawlSpeed) {
   const params::VehicleParams v = test::pacifica();
   params::ControllerParams p = test::shipped();
   SpeedController c(v, p);
-  c.update(driving(0.5), kDt);
-  const SpeedControlOutput o = c.update(driving(0.5), kDt);
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(driving(0.5), kDt);
   const double force = 0.5 * 1.225 * 0.93 * 0.25 + 0.012 * 2242.0 * kG;
   EXPECT_TRUE(o.braking);
   EXPECT_NEAR(o.brake_torque_nm, 280.0 - force * 0.365, 1e-9);

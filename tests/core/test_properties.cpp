@@ -68,7 +68,9 @@ void run_properties(std::uint32_t seed, int cycles) {
   std::int64_t now_ns = 1'000'000'000;
   bool have_prev = false;
   Outputs prev;
-  int counts[3] = {-1, -1, -1};  // last COUNT of 0x064, 0x060, 0x062 (-1: none yet)
+  // The COUNT each of 0x064, 0x060, 0x062 must carry next: its last + 1, or, after a step in
+  // which it was silent with another sender's frame fresh on the id, that frame's COUNT + 1.
+  std::uint8_t next_count[3] = {0, 0, 0};
   double last_enabled_swa = 0.0;
   bool last_steer_enabled = false;
   int enabled_steps = 0;
@@ -133,6 +135,9 @@ void run_properties(std::uint32_t seed, int cycles) {
     in.foreign.steering.msg.en = r.chance(0.5);
     in.foreign.brake.msg.en = r.chance(0.5);
     in.foreign.throttle.msg.en = r.chance(0.5);
+    in.foreign.steering.msg.count = static_cast<std::uint8_t>(r.pick(256));
+    in.foreign.brake.msg.count = static_cast<std::uint8_t>(r.pick(256));
+    in.foreign.throttle.msg.count = static_cast<std::uint8_t>(r.pick(256));
 
     // --- Time: mostly 20 ms, sometimes jittered, repeated, backwards or a gap.
     const int tk = r.pick(1000);
@@ -217,15 +222,19 @@ void run_properties(std::uint32_t seed, int cycles) {
       ASSERT_EQ(d.lon_state, LonState::kHolding);
     }
 
-    // --- COUNT: +1 per frame sent, per message.
+    // --- COUNT: +1 per frame sent, per message, continuing another sender's sequence.
     const bool sent[3] = {o.send_steering, o.send_brake, o.send_throttle};
     const std::uint8_t count[3] = {o.steering.count, o.brake.count, o.throttle.count};
+    const Stamped<dbw::SteeringCmd>& fs = in.foreign.steering;
+    const double foreign_age[3] = {fs.age_s, in.foreign.brake.age_s, in.foreign.throttle.age_s};
+    const std::uint8_t foreign_count[3] = {fs.msg.count, in.foreign.brake.msg.count, in.foreign.throttle.msg.count};
     for (int m = 0; m < 3; ++m) {
-      if (!sent[m]) continue;
-      if (counts[m] >= 0) {
-        ASSERT_EQ(count[m], static_cast<std::uint8_t>(counts[m] + 1)) << "message " << m;
+      if (sent[m]) {
+        ASSERT_EQ(count[m], next_count[m]) << "message " << m;
+        next_count[m] = static_cast<std::uint8_t>(count[m] + 1);
+      } else if (foreign_age[m] >= 0.0 && foreign_age[m] <= t.foreign_command_s) {
+        next_count[m] = static_cast<std::uint8_t>(foreign_count[m] + 1);
       }
-      counts[m] = count[m];
     }
 
     enabled_steps += steer_on && pedals_on;

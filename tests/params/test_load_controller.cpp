@@ -38,7 +38,16 @@ TEST(LoadController, ShippedFileMatchesTheStructDefaults) {
   const ControllerParams f = load_controller_file(kControllerFile);
   const ControllerParams d;
   EXPECT_DOUBLE_EQ(f.speed_reference.jerk_mps3, d.speed_reference.jerk_mps3);
+  EXPECT_DOUBLE_EQ(f.speed_reference.approach_jerk_mps3, d.speed_reference.approach_jerk_mps3);
   EXPECT_DOUBLE_EQ(f.speed_control.kp_per_s, d.speed_control.kp_per_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.feedforward_lead_s, d.speed_control.feedforward_lead_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.powertrain_lag_s, d.speed_control.powertrain_lag_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.brake_lag_s, d.speed_control.brake_lag_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.torque_response_s, d.speed_control.torque_response_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.grade_filter_s, d.speed_control.grade_filter_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.grade_min_speed_mps, d.speed_control.grade_min_speed_mps);
+  EXPECT_DOUBLE_EQ(f.standstill.launch_release_s, d.standstill.launch_release_s);
+  EXPECT_DOUBLE_EQ(f.timeouts.foreign_release_s, d.timeouts.foreign_release_s);
   EXPECT_DOUBLE_EQ(f.speed_control.ki_per_s2, d.speed_control.ki_per_s2);
   EXPECT_DOUBLE_EQ(f.standstill.hold_brake_torque_nm, d.standstill.hold_brake_torque_nm);
   EXPECT_DOUBLE_EQ(f.steering.yaw_feedback_ki_per_s, d.steering.yaw_feedback_ki_per_s);

@@ -81,6 +81,7 @@ void validate(const params::VehicleParams& v, const params::ControllerParams& p)
           "is outside [0.5, 5.1] rad/s^2");
 
   require_positive("controller.speed_reference.jerk_mps3", p.speed_reference.jerk_mps3);
+  require_positive("controller.speed_reference.approach_jerk_mps3", p.speed_reference.approach_jerk_mps3);
   require_positive("controller.tracking.loose_error_mps", p.tracking.loose_error_mps);
   require_non_negative("controller.tracking.tight_hold_s", p.tracking.tight_hold_s);
   require_non_negative("controller.tracking.saturation_s", p.tracking.saturation_s);
@@ -246,9 +247,16 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   if (gm.completed) ++c.shifts_completed;
   if (gm.timed_out) ++c.shifts_timed_out;
   const double grade_before = grade_.grade_accel_mps2();
-  const GradeEstimator::Result grade = grade_.update(
-      v, meas.accel_mps2, in.throttle_info.msg.axltrq_nm, s_.last_brake_actual_nm, gm.direction,
-      meas.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh, dt);
+  GradeEstimator::Input gi;
+  gi.speed_mps = v;
+  gi.accel_meas_mps2 = meas.accel_mps2;
+  gi.axle_torque_nm = in.throttle_info.msg.axltrq_nm;
+  gi.brake_torque_nm = s_.last_brake_actual_nm;
+  gi.direction = gm.direction;
+  gi.in_gear = gm.drive_allowed;
+  gi.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
+  gi.valid = meas.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  const GradeEstimator::Result grade = grade_.update(gi, dt);
   lim.set(Limit::kGradeClamp, grade.clamped);
 
   // --- Tracking mode and speed reference.
@@ -264,7 +272,8 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   }
   if (sup.pedals.active) {
     const SpeedRefActed ra = reference_.update(
-        gm.target_mps, {cfg.lin_accel_mps2, cfg.lin_decel_mps2, params_.speed_reference.jerk_mps3},
+        gm.target_mps, {cfg.lin_accel_mps2, cfg.lin_decel_mps2, params_.speed_reference.jerk_mps3,
+                        params_.speed_reference.approach_jerk_mps3},
         dt);
     lim.set(Limit::kSpeedRefAccel, ra.accel);
     lim.set(Limit::kSpeedRefDecel, ra.decel);
@@ -279,12 +288,17 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   sci.speed_ref_mps = reference_.speed_mps();
   sci.accel_ref_mps2 = reference_.accel_mps2();
   sci.speed_mps = v;
+  sci.axle_torque_nm = in.throttle_info.msg.axltrq_nm;
   sci.grade_accel_mps2 = grade.grade_accel_mps2;
   sci.grade_change_mps2 = grade.grade_accel_mps2 - grade_before;
+  sci.grade_known = grade.known;
   sci.direction = gm.direction;
   sci.drive_allowed = gm.drive_allowed;
   sci.brake_actual_nm = s_.last_brake_actual_nm;
+  sci.lin_accel_mps2 = cfg.lin_accel_mps2;
+  sci.lin_decel_mps2 = cfg.lin_decel_mps2;
   const SpeedControlOutput sc = speed_.update(sci, dt);
+  lim.set(Limit::kAccelCommandClamp, sc.accel_clamped);
   lim.set(Limit::kThrottleSaturated, sc.throttle_saturated);
   lim.set(Limit::kBrakeSaturated, sc.brake_saturated);
   lim.set(Limit::kAntiWindup, sc.anti_windup);
@@ -326,6 +340,13 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
       sup.pedals.active, sup.pedals_preempted || sup.foreign_brake_present, clear);
   const CommandChannel::Decision td = throttle_channel_.decide(
       sup.pedals.active, sup.pedals_preempted || sup.foreign_throttle_present, clear);
+
+  // While silent on an id another sender uses, continue its COUNT (only fresh frames count).
+  const double foreign_s = params_.timeouts.foreign_command_s;
+  const auto fresh_foreign = [foreign_s](double age_s) { return age_s >= 0.0 && age_s <= foreign_s; };
+  if (!sd.send && fresh_foreign(in.foreign.steering.age_s)) steering_channel_.follow(in.foreign.steering.msg.count);
+  if (!bd.send && fresh_foreign(in.foreign.brake.age_s)) brake_channel_.follow(in.foreign.brake.msg.count);
+  if (!td.send && fresh_foreign(in.foreign.throttle.age_s)) throttle_channel_.follow(in.foreign.throttle.msg.count);
 
   if (sd.send) {
     dbw::SteeringCmd& m = out.steering;

@@ -25,25 +25,29 @@ namespace ulc::core {
 /// Intake: v_cmd = clamp(LIN_VEL, -7, 45) m/s; each 0x077 field clamped to its saturated range,
 /// 0 (or a config older than 1 s) replaced by its default (LIN_ACCEL: a table of |SPEED_REF|).
 ///
-/// Speed reference (jerk-limited ramp), with e = v_target - v_ref, J the jerk limit and
-/// A = LIN_ACCEL when |v_ref| grows, LIN_DECEL when it shrinks:
-///   a_des = sign(e) * min(A, a_stop),  a_stop the discrete form of sqrt(2 J |e|),
-///   a_ref += clamp(a_des - a_ref, -J dt, J dt),  |a_ref| <= A,
+/// Speed reference (jerk-limited ramp), with e = v_target - v_ref, J the onset jerk (|a_ref|
+/// grows), J_a the approach jerk (|a_ref| shrinks) and A = LIN_ACCEL when |v_ref| grows,
+/// LIN_DECEL when it shrinks:
+///   a_des = sign(e) * min(A, a_stop),  a_stop the discrete form of sqrt(2 J_a |e|),
+///   a_ref += clamp(a_des - a_ref, -J' dt, J' dt) (J' = J or J_a),  |a_ref| <= A,
 ///   v_ref += (a_ref_prev + a_ref) / 2 * dt  (settles on v_target; speed_reference.hpp).
 /// From rest toward a far target: v_ref(t) = J t^2 / 2 for t <= A/J, A t - A^2 / (2 J) after.
 ///
 /// Tracking mode: loose while any cause holds (pedals inactive or just engaged, launching,
-/// a pedal saturated against the error for saturation_s, |v_ref - v| > loose_error_mps) and for
+/// a pedal or the LIN_ACCEL / LIN_DECEL cut against the error for saturation_s,
+/// |v_ref - v| > loose_error_mps) and for
 /// tight_hold_s after; tight otherwise. In loose mode v_ref is re-anchored to the measured v
 /// before each ramp step, so the reference never runs away from the car.
 ///
 /// Speed control (feedforward + PI with anti-windup through an inverse longitudinal model):
-///   a_cmd = a_ref + t_lead d(a_ref)/dt + kp (v_ref - v) + ki * integral(v_ref - v),
-///   F = m (a_cmd + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll),
+///   a_des = clamp(a_ref + t_lead d(a_ref)/dt + kp (v_ref - v) + ki * integral(v_ref - v),
+///                 -LIN_DECEL, LIN_ACCEL)   (the car itself respects the limits),
+///   F = m (a_des + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll),
 ///   drive torque F r as throttle fraction of T_max(v) = min(T_drive_max, P_max r / |v|),
-///   brake torque (creep - F r), with a +-coast_band_n hysteresis band between the pedals;
-///   at standstill the brake holds hold_brake_torque_nm; a launch lets the hold decay over
-///   launch_release_s, less the drive torque already asked for (speed_controller.hpp).
+///   brake torque (creep - F r), with a +-coast_band_n hysteresis band between the pedals,
+///   each through the inverse of its actuator's assumed lag; at standstill the brake holds
+///   hold_brake_torque_nm; a launch holds what a known slope needs, or lets the hold decay over
+///   launch_release_s, less the drive torque already built (speed_controller.hpp).
 ///
 /// Steering: kappa = YAW_CMD / max(|v|, v_min) (yaw-rate mode) or YAW_CMD (curvature mode);
 ///   |kappa| <= LAT_ACCEL / v^2;  |d kappa / dt| <= ANG_ACCEL / max(|v|, v_min);
@@ -53,11 +57,14 @@ namespace ulc::core {
 ///
 /// Supervisor: TMOUT after 100 ms without a command releases both axes; a driver override on
 /// any module latches OVERRIDE and releases every axis until CLEAR in a fresh command; a fresh
-/// enabled foreign command preempts its axis (PRE_ST / PRE_PD) until it has been silent or
-/// disabled for 100 ms; stale reports and module faults disable the axis that needs them.
+/// enabled foreign command preempts its axis (PRE_ST / PRE_PD) until it has been silent for
+/// 100 ms or sends EN=0; after EN=0 the id is free once silent for foreign_release_s (50 ms,
+/// inside the modules' 100 ms watchdog); stale reports and module faults disable the axis that
+/// needs them.
 ///
 /// Frames: once an axis has been active its command stream never pauses (EN=0 while inactive,
-/// COUNT +1 per frame), except while another sender uses the id. docs/controller.md has it all.
+/// COUNT +1 per frame), except while another sender uses the id; after one, the stream
+/// continues that sender's COUNT (one sequence per id, spec 7.1). docs/controller.md has it all.
 ///
 /// Real-time: step() allocates nothing, throws nothing, reads no clock and does no I/O.
 class Controller final : public LatLonController {
@@ -86,8 +93,11 @@ class Controller final : public LatLonController {
       bool enable = false;
     };
     Decision decide(bool active, bool foreign, bool clear) noexcept;
-    /// COUNT for the next frame sent: 0, 1, 2, ... 255, 0, ...
+    /// COUNT for the next frame sent: 0, 1, 2, ... 255, 0, ..., continuing after follow().
     std::uint8_t next_count() noexcept { return count_++; }
+    /// Another sender's frame with this COUNT is on the id while we are silent: the module
+    /// checks one COUNT sequence per id (spec 7.1), so our next frame continues it.
+    void follow(std::uint8_t foreign_count) noexcept { count_ = static_cast<std::uint8_t>(foreign_count + 1); }
 
    private:
     bool started_ = false;

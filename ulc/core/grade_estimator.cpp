@@ -1,11 +1,17 @@
 #include "ulc/core/grade_estimator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ulc/core/bicycle_model.hpp"
 #include "ulc/core/limits.hpp"
 
 namespace ulc::core {
+namespace {
+constexpr double kReleasedNm = 50.0;      // brake torque that counts as released
+constexpr double kStandingRateMps3 = 6.0;
+constexpr double kSettledNm = 150.0;  // how fast the static band moves the estimate
+}  // namespace
 
 ResistanceModel::ResistanceModel(const params::VehicleParams& v,
                                  const params::SpeedControlParams& p) noexcept
@@ -19,6 +25,8 @@ double ResistanceModel::force_n(double speed_mps) const noexcept {
   return drag_coeff_kgpm * speed_mps * std::fabs(speed_mps) + roll;
 }
 
+double lag_step(double dt, double tau_s) noexcept { return tau_s > 0.0 ? 1.0 - std::exp(-dt / tau_s) : 1.0; }
+
 GradeEstimator::GradeEstimator(const params::VehicleParams& v,
                                const params::SpeedControlParams& p) noexcept
     : model_(v, p),
@@ -26,24 +34,38 @@ GradeEstimator::GradeEstimator(const params::VehicleParams& v,
       accel_filter_s_(p.accel_filter_s),
       grade_filter_s_(p.grade_filter_s),
       min_speed_mps_(p.grade_min_speed_mps),
-      max_grade_mps2_(p.max_grade * kGravity_mps2) {}
+      max_grade_mps2_(p.max_grade * kGravity_mps2),
+      powertrain_lag_s_(p.powertrain_lag_s) {}
 
 void GradeEstimator::reset() noexcept {
   have_model_ = false;
   model_accel_f_mps2_ = 0.0;
   grade_mps2_ = 0.0;
+  moving_s_ = 0.0;
+  for (Band& b : bands_) b = Band{};
+  band_next_ = 0;
+  standing_steps_ = 0;
 }
 
-GradeEstimator::Result GradeEstimator::update(double speed_mps, double accel_meas_mps2,
-                                              double axle_torque_nm, double brake_torque_nm,
-                                              double direction, bool valid, double dt) noexcept {
+GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexcept {
   Result r;
-  if (!valid) {
+  const double speed_mps = in.speed_mps;
+  const double accel_meas_mps2 = in.accel_meas_mps2;
+  const double axle_torque_nm = in.axle_torque_nm;
+  const double brake_torque_nm = in.brake_torque_nm;
+  const double direction = in.direction;
+  if (!in.valid) {
     have_model_ = false;  // the lag restarts with the data; the estimate itself is kept
     r.grade_accel_mps2 = grade_mps2_;
+    r.known = moving_s_ >= grade_filter_s_;
     return r;
   }
-  const double force_n = direction * axle_torque_nm / wheel_radius_m_ -
+  if (!have_model_) {
+    axle_torque_lagged_nm_ = axle_torque_nm;
+  } else if (dt > 0.0) {
+    axle_torque_lagged_nm_ += lag_step(dt, powertrain_lag_s_) * (axle_torque_nm - axle_torque_lagged_nm_);
+  }
+  const double force_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_ -
                          sign_of(speed_mps) * brake_torque_nm / wheel_radius_m_ -
                          model_.force_n(speed_mps);
   const double a_model = force_n / model_.mass_kg;
@@ -53,14 +75,42 @@ GradeEstimator::Result GradeEstimator::update(double speed_mps, double accel_mea
   } else if (dt > 0.0) {
     model_accel_f_mps2_ += dt / (accel_filter_s_ + dt) * (a_model - model_accel_f_mps2_);
   }
-  if (dt > 0.0 && std::fabs(speed_mps) >= min_speed_mps_) {
+  // While the axle torque is far from its demand the residual mostly measures the error of the
+  // assumed lag; the estimate waits until the torque has (nearly) settled.
+  const bool settled = std::fabs(axle_torque_nm - axle_torque_lagged_nm_) <= kSettledNm;
+  // Moving: fast enough for the wheel speeds' noise, or slower with the brake released (then
+  // the sign of the measured speed does not matter to the model).
+  const bool moving = !in.stationary && (std::fabs(speed_mps) >= min_speed_mps_ || brake_torque_nm <= kReleasedNm);
+  if (dt > 0.0 && moving && settled) {
     const double residual = model_accel_f_mps2_ - accel_meas_mps2;
     grade_mps2_ += dt / (grade_filter_s_ + dt) * (residual - grade_mps2_);
+    moving_s_ = std::min(moving_s_ + dt, grade_filter_s_);
+  }
+  // Standing in gear: static friction (brake and rolling resistance) balances the drive and the
+  // slope, |d T_axle / r - m g sin(theta)| <= T_brake / r + F_roll, so the slope lies in a band
+  // around the drive force. On a hill launch with the slope not yet known, the band's edge
+  // pushes the estimate up as the drive builds, until the car moves. The band of kBandDelay
+  // steps ago is used, and only while the car has stood ever since: STATNRY shows a breakaway
+  // up to a report period late, and a band from a moving car would be wrong.
+  const bool standing = in.in_gear && in.stationary;
+  standing_steps_ = standing && dt > 0.0 ? std::min(standing_steps_ + 1, kBandDelay + 1) : 0;
+  const double drive_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_;
+  const double friction_n = brake_torque_nm / wheel_radius_m_ + model_.roll_force_n;
+  const Band band{(drive_n - friction_n) / model_.mass_kg, (drive_n + friction_n) / model_.mass_kg};
+  if (standing_steps_ > kBandDelay && moving_s_ < grade_filter_s_) {
+    const Band& old = bands_[band_next_];  // kBandDelay steps ago
+    const double inside = clamp_to(grade_mps2_, old.lo, old.hi).value;
+    grade_mps2_ = step_toward(grade_mps2_, inside, kStandingRateMps3 * dt).value;
+  }
+  if (dt > 0.0) {
+    bands_[band_next_] = band;
+    band_next_ = (band_next_ + 1) % kBandDelay;
   }
   const Limited g = clamp_abs(grade_mps2_, max_grade_mps2_);
   grade_mps2_ = g.value;
   r.grade_accel_mps2 = g.value;
   r.clamped = g.acted;
+  r.known = moving_s_ >= grade_filter_s_;
   return r;
 }
 

@@ -1,16 +1,27 @@
 #pragma once
-// Road grade from the longitudinal model's residual.
+// Road grade from the longitudinal model's residual (a disturbance observer).
 //
-// Newton along the car, with the measured drive and brake torques:
+// Newton along the car, with the drive and brake torques:
 //   m a = d T_axle / r - sgn(v) T_brake / r - F_drag(v) - F_roll(v) - m g sin(theta)
 // so the acceleration the model predicts on flat ground, a_model, exceeds the measured one by
 //   g sin(theta) = a_model - a_meas.
+// T_axle: AXLTRQ of 0x075 is the powertrain's demand ("driver intended", spec), positive along
+// the gear's direction d (R: d = -1); the axle torque follows it through the assumed first-order
+// lag powertrain_lag_s, T += (1 - exp(-dt / tau_p)) (AXLTRQ - T). T_brake: BRKTRQA of 0x074
+// (held at its last valid value when the module flags it invalid).
 // a_model passes through the same first-order lag (accel_filter_s) as ACCEL_MEAS, so the two
-// are compared like with like; the difference is low-pass filtered (grade_filter_s) while
-// |v| >= grade_min_speed_mps (at standstill the brake's static friction makes it meaningless,
-// so the estimate is held), and clamped to g * max_grade.
-// T_axle: AXLTRQ of 0x075, positive along the gear's direction d (R: d = -1). T_brake: BRKTRQA
-// of 0x074 (held at its last valid value when the module flags it invalid).
+// are compared like with like; the difference is low-pass filtered (grade_filter_s) while the
+// car moves (STATNRY clear, and |v| >= grade_min_speed_mps or the brake released below 50 N-m)
+// and the axle torque has settled within 150 N-m of its demand (until then the residual mostly
+// measures the error of the assumed lag), and clamped to g * max_grade.
+// Standing in gear (STATNRY set) the residual says nothing, but static friction bounds the
+// slope: |d T_axle / r - m g sin(theta)| <= T_brake / r + F_roll, so g sin(theta) lies in
+//   [(d T_axle / r - T_brake / r - F_roll) / m, (d T_axle / r + T_brake / r + F_roll) / m].
+// While the slope is not yet known (below), the estimate moves into that band at up to
+// 6 m/s^3, using the band of the step before (STATNRY may show a breakaway a period late): on
+// a hill launch it rises with the drive torque until the car moves.
+// Known: the residual has been filtered while moving for grade_filter_s since reset(); the
+// launch then holds only what the estimated slope needs (speed_controller.hpp).
 
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
@@ -30,6 +41,11 @@ struct ResistanceModel {
   double force_n(double speed_mps) const noexcept;
 };
 
+/// The share of a first-order lag's gap that closes over dt with the input held:
+/// 1 - exp(-dt / tau) (1 for tau = 0). The actuator models of the estimator and the speed
+/// controller use it, as the plant's own lags do.
+double lag_step(double dt, double tau_s) noexcept;
+
 class GradeEstimator {
  public:
   GradeEstimator(const params::VehicleParams& v, const params::SpeedControlParams& p) noexcept;
@@ -37,11 +53,21 @@ class GradeEstimator {
   struct Result {
     double grade_accel_mps2 = 0.0;  ///< g sin(theta), nose-up positive
     bool clamped = false;           ///< at +-g max_grade
+    bool known = false;  ///< the residual has been filtered while moving for grade_filter_s since
+                         ///< reset(): the estimate holds the slope, not its initial 0
   };
 
-  /// valid: wheel speeds, brake info and throttle info all fresh this step.
-  Result update(double speed_mps, double accel_meas_mps2, double axle_torque_nm,
-                double brake_torque_nm, double direction, bool valid, double dt) noexcept;
+  struct Input {
+    double speed_mps = 0.0;        ///< v, signed
+    double accel_meas_mps2 = 0.0;  ///< ACCEL_MEAS
+    double axle_torque_nm = 0.0;   ///< AXLTRQ (0x075), a magnitude along the gear's direction
+    double brake_torque_nm = 0.0;  ///< BRKTRQA (0x074)
+    double direction = 1.0;        ///< d: -1 in R, else +1
+    bool in_gear = false;     ///< D, L or R engaged (in P or N the powertrain does not push)
+    bool stationary = false;  ///< STATNRY (0x074): the brake module says the car is at rest
+    bool valid = false;       ///< wheel speeds, brake info and throttle info fresh this step
+  };
+  Result update(const Input& in, double dt) noexcept;
 
   double grade_accel_mps2() const noexcept { return grade_mps2_; }
   void reset() noexcept;
@@ -57,6 +83,18 @@ class GradeEstimator {
   bool have_model_ = false;
   double model_accel_f_mps2_ = 0.0;  // a_model through the ACCEL_MEAS lag
   double grade_mps2_ = 0.0;
+  double powertrain_lag_s_;
+  double axle_torque_lagged_nm_ = 0.0;  // AXLTRQ through the assumed powertrain lag
+  double moving_s_ = 0.0;               // time the residual has been filtered since reset()
+  // The static band of the last kBandDelay steps (ring buffer) and how long the car has stood.
+  static constexpr int kBandDelay = 1;
+  struct Band {
+    double lo = 0.0;
+    double hi = 0.0;
+  };
+  Band bands_[kBandDelay];
+  int band_next_ = 0;
+  int standing_steps_ = 0;
 };
 
 }  // namespace ulc::core

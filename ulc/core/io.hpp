@@ -117,7 +117,8 @@ enum class LooseReason : std::uint8_t {
   kNone = 0,
   kPedalsInactive,  ///< the pedals axis is not active: SPEED_REF follows the measured speed
   kEngaging,        ///< the pedals axis (re)engaged (after TMOUT, an override, a preemption...)
-  kSaturated,       ///< throttle or brake saturated against the speed error for saturation_s
+  kSaturated,       ///< throttle or brake saturated, or the acceleration asked for cut to
+                    ///< LIN_ACCEL / LIN_DECEL, against the speed error for saturation_s
   kSpeedError,      ///< |SPEED_REF - SPEED_MEAS| exceeded loose_error_mps
 };
 
@@ -130,7 +131,7 @@ constexpr const char* to_string(LooseReason r) noexcept {
     case LooseReason::kNone: return "none";
     case LooseReason::kPedalsInactive: return "pedals inactive";
     case LooseReason::kEngaging: return "engaging";
-    case LooseReason::kSaturated: return "actuator saturated";
+    case LooseReason::kSaturated: return "saturated against the error";
     case LooseReason::kSpeedError: return "speed error beyond threshold";
   }
   return "unknown";
@@ -195,6 +196,8 @@ enum class Limit : std::uint8_t {
   kSteeringAngleCap,      ///< steering-wheel angle cut to the physical maximum
   kSteeringRateCap,       ///< steering-wheel angle change cut to SVEL
   kYawFeedbackClamp,      ///< yaw-rate feedback correction at its limit
+  kAccelCommandClamp,     ///< acceleration command (feedforward + feedback) cut to LIN_ACCEL /
+                          ///< LIN_DECEL: the car itself must respect them, not only SPEED_REF
   kThrottleSaturated,     ///< wanted drive torque above T_max(v)
   kBrakeSaturated,        ///< wanted brake torque above max_brake_torque_nm
   kAntiWindup,            ///< speed integrator held (saturation or its own limit)
@@ -223,6 +226,7 @@ constexpr const char* to_string(Limit l) noexcept {
     case Limit::kSteeringAngleCap: return "steering angle cap";
     case Limit::kSteeringRateCap: return "steering rate cap";
     case Limit::kYawFeedbackClamp: return "yaw feedback clamp";
+    case Limit::kAccelCommandClamp: return "acceleration command LIN_ACCEL/LIN_DECEL clamp";
     case Limit::kThrottleSaturated: return "throttle saturated";
     case Limit::kBrakeSaturated: return "brake saturated";
     case Limit::kAntiWindup: return "anti-windup";

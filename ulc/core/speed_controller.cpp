@@ -17,9 +17,16 @@ SpeedController::SpeedController(const params::VehicleParams& v,
       max_brake_torque_nm_(v.max_brake_torque_nm),
       creep_torque_nm_(v.creep_torque_nm),
       creep_fade_speed_mps_(v.creep_fade_speed_mps),
-      jerk_mps3_(p.speed_reference.jerk_mps3),
+      tracking_cut_error_mps_(p.tracking.cut_error_mps),
+      jerk_mps3_(std::max(p.speed_reference.jerk_mps3, p.speed_reference.approach_jerk_mps3)),
       sc_(p.speed_control),
       ss_(p.standstill) {}
+
+double SpeedController::LagInverse::command(double want, double lo, double hi) const noexcept {
+  return clamp_to(estimate + gain * (want - estimate), lo, hi).value;
+}
+
+void SpeedController::LagInverse::advance(double applied) noexcept { estimate += alpha * (applied - estimate); }
 
 SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double dt) noexcept {
   SpeedControlOutput out;
@@ -30,11 +37,18 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
 
   const bool stopped = std::fabs(in.speed_mps) < ss_.stop_speed_mps;
   const bool stop_wanted = in.target_mps == 0.0 && in.speed_ref_mps == 0.0;
+  const double v = in.speed_mps;
+  const double creep_nm =
+      in.drive_allowed
+          ? creep_torque_nm_ * std::max(0.0, 1.0 - std::fabs(v) / creep_fade_speed_mps_)
+          : 0.0;
 
   // --- State transitions.
   if (in.engaged || s_.state == LonState::kInactive) {
     s_ = State{};
     s_.brake_nm = std::max(0.0, in.brake_actual_nm);  // take over from the driver's foot
+    s_.drive.estimate = std::max(creep_nm, in.direction * in.axle_torque_nm);
+    s_.brake.estimate = s_.brake_nm;
     if (stopped && in.target_mps == 0.0) {
       s_.state = LonState::kHolding;  // at standstill the hold goes on at once: no jerk to feel
       s_.brake_nm = std::max(s_.brake_nm, ss_.hold_brake_torque_nm);
@@ -60,16 +74,22 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   }
   out.state = s_.state;
 
-  const double v = in.speed_mps;
   const double t_max = std::min(max_drive_torque_nm_,
                                 max_drive_power_w_ * wheel_radius_m_ / std::max(std::fabs(v), 1e-3));
   out.drive_torque_max_nm = t_max;
 
+  // The actuators' lag models over this step, and the gain that makes them respond within
+  // torque_response_s instead.
+  s_.drive.alpha = lag_step(dt, sc_.powertrain_lag_s);
+  s_.brake.alpha = lag_step(dt, sc_.brake_lag_s);
+  const double response = lag_step(dt, sc_.torque_response_s);
+  s_.drive.gain = s_.drive.alpha > 0.0 ? std::max(1.0, response / s_.drive.alpha) : 1.0;
+  s_.brake.gain = s_.brake.alpha > 0.0 ? std::max(1.0, response / s_.brake.alpha) : 1.0;
+
   // Feedforward lead from the slope of a_ref (0 on the first step after a state change).
-  double lead = 0.0;
+  double lead_slope = 0.0;
   if (s_.have_accel_ref && dt > 0.0) {
-    const double slope = clamp_abs((in.accel_ref_mps2 - s_.accel_ref_mps2) / dt, jerk_mps3_).value;
-    lead = sc_.feedforward_lead_s * slope;
+    lead_slope = clamp_abs((in.accel_ref_mps2 - s_.accel_ref_mps2) / dt, jerk_mps3_).value;
   }
   if (dt > 0.0 || !s_.have_accel_ref) {
     s_.accel_ref_mps2 = in.accel_ref_mps2;
@@ -82,6 +102,8 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     s_.brake_nm = b.value;
     s_.braking = true;
     s_.hold_s = b.acted ? 0.0 : s_.hold_s + dt;
+    s_.drive.advance(creep_nm);
+    s_.brake.advance(s_.brake_nm);
     out.brake_torque_nm = s_.brake_nm;
     out.braking = true;
     out.integrator_mps2 = s_.integrator_mps2;
@@ -90,55 +112,67 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     return out;
   }
 
-  // --- Feedforward + PI through the inverse model.
+  // --- The acceleration the car should show: feedforward + PI, within LIN_ACCEL / LIN_DECEL.
+  // The car's own acceleration must respect the limits, not only SPEED_REF's slope: the sum is
+  // cut to the limit for the direction it pushes (|v| grows along sign(v_ref), or along the
+  // gear's direction d from a standstill reference). The grade estimate is outside the cut:
+  // it is a force that does not accelerate the car.
   const double e = in.speed_ref_mps - v;
   const double feedback = sc_.kp_per_s * e + s_.integrator_mps2;
-  const double a_cmd = in.accel_ref_mps2 + lead + feedback;
-  const double force = model_.mass_kg * (a_cmd + in.grade_accel_mps2) + model_.force_n(in.speed_ref_mps);
+  const double moving = in.speed_ref_mps != 0.0 ? sign_of(in.speed_ref_mps) : in.direction;
+  const double a_want = in.accel_ref_mps2 + sc_.feedforward_lead_s * lead_slope + feedback;
+  const Limited a_lim = moving > 0.0 ? clamp_to(a_want, -in.lin_decel_mps2, in.lin_accel_mps2)
+                                     : clamp_to(a_want, -in.lin_accel_mps2, in.lin_decel_mps2);
+  out.accel_clamped = a_lim.acted;
+  const double force = model_.mass_kg * (a_lim.value + in.grade_accel_mps2) + model_.force_n(in.speed_ref_mps);
   const double force_d = in.direction * force;
   out.speed_error_mps = e;
   out.feedback_mps2 = feedback;
   out.wheel_force_n = force;
 
   // Creep, then the coast band with hysteresis on what is left for the pedals.
-  const double creep_nm =
-      in.drive_allowed
-          ? creep_torque_nm_ * std::max(0.0, 1.0 - std::fabs(v) / creep_fade_speed_mps_)
-          : 0.0;
   const double x = force_d - creep_nm / wheel_radius_m_;
   if (s_.braking && x > sc_.coast_band_n) s_.braking = false;
   if (!s_.braking && x < -sc_.coast_band_n) s_.braking = true;
   out.braking = s_.braking;
   out.coasting = s_.braking ? x >= 0.0 : x <= 0.0;
 
-  double brake_nm = 0.0;
-  double drive_nm = creep_nm;  // what the powertrain gives, throttle or not
+  // The torques the car should have, then the commands that get there within
+  // torque_response_s through the actuators' lags (LagInverse).
+  double drive_want_nm = creep_nm;  // what the powertrain should give, throttle or not
+  double brake_want_nm = 0.0;
   if (!s_.braking) {
     const double want = in.drive_allowed ? std::max(0.0, force_d * wheel_radius_m_) : 0.0;
     out.drive_torque_nm = want;
     out.throttle_saturated = want > t_max;
-    const double throttle_nm = std::min(want, t_max);
-    out.throttle_fraction = t_max > 0.0 ? throttle_nm / t_max : 0.0;
-    drive_nm = std::max(drive_nm, throttle_nm);
+    drive_want_nm = std::max(creep_nm, std::min(want, t_max));
   } else {
     const double want = std::max(0.0, -x * wheel_radius_m_);
     out.brake_saturated = want > max_brake_torque_nm_;
-    brake_nm = std::min(want, max_brake_torque_nm_);
+    brake_want_nm = std::min(want, max_brake_torque_nm_);
   }
+  const double throttle_nm = in.drive_allowed && !s_.braking ? s_.drive.command(drive_want_nm, 0.0, t_max) : 0.0;
+  out.throttle_fraction = t_max > 0.0 ? throttle_nm / t_max : 0.0;
+  double brake_nm = s_.braking ? s_.brake.command(brake_want_nm, 0.0, max_brake_torque_nm_) : 0.0;
 
-  // Launch: the hold lets go as the drive torque builds.
+  // Launch: the hold lets go as the (modelled) drive torque builds.
   if (s_.state == LonState::kLaunching) {
     const bool rolling_back = in.direction * v < -ss_.rollback_speed_mps;
     if (rolling_back) {
       s_.launch_hold_nm = std::min(ss_.hold_brake_torque_nm,
                                    s_.launch_hold_nm + ss_.hold_apply_rate_nmps * dt);
+    } else if (in.grade_known) {
+      // The slope is known: hold what it needs, with a 20 % margin, and no more.
+      const double slope_nm =
+          std::max(0.0, in.direction * in.grade_accel_mps2) * model_.mass_kg * wheel_radius_m_;
+      s_.launch_hold_nm = std::min(s_.launch_hold_nm, 1.2 * slope_nm);
     } else {
       const double release_rate = ss_.launch_release_s > 0.0
                                       ? ss_.hold_brake_torque_nm / ss_.launch_release_s
                                       : ss_.hold_brake_torque_nm / std::max(dt, 1e-3);
       s_.launch_hold_nm = std::max(0.0, s_.launch_hold_nm - release_rate * dt);
     }
-    double hold_brake = std::max(0.0, s_.launch_hold_nm - drive_nm);
+    double hold_brake = std::max(0.0, s_.launch_hold_nm - s_.drive.estimate);
     if (!rolling_back) hold_brake = std::min(hold_brake, s_.launch_brake_nm);
     s_.launch_brake_nm = hold_brake;
     brake_nm = std::min(max_brake_torque_nm_, std::max(brake_nm, hold_brake));
@@ -146,6 +180,8 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
 
   out.brake_torque_nm = brake_nm;
   s_.brake_nm = brake_nm;
+  s_.drive.advance(std::max(creep_nm, throttle_nm));
+  s_.brake.advance(brake_nm);
 
   // --- Integrator: hand-over to the grade estimate, then anti-windup.
   const double shift = in.grade_change_mps2;
@@ -153,10 +189,15 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     const double give = std::min(std::fabs(s_.integrator_mps2), std::fabs(shift));
     s_.integrator_mps2 -= sign_of(s_.integrator_mps2) * give;
   }
-  const bool windup = (out.throttle_saturated && in.direction * e > 0.0) ||
-                      (out.brake_saturated && in.direction * e < 0.0);
-  out.saturated_against_error = windup;
-  if (windup) {
+  const bool pedal_against_error = (out.throttle_saturated && in.direction * e > 0.0) ||
+                                   (out.brake_saturated && in.direction * e < 0.0);
+  // At LIN_ACCEL / LIN_DECEL the error must not wind up I either.
+  const bool accel_against_error = a_lim.acted && (a_lim.value - a_want) * e < 0.0;
+  // The car cannot make up an error the cut holds it back from, once that error exceeds what
+  // tracking at the limit leaves anyway (the reference's own step ahead of the car).
+  out.saturated_against_error =
+      pedal_against_error || (accel_against_error && std::fabs(e) > tracking_cut_error_mps_);
+  if (pedal_against_error || accel_against_error) {
     out.anti_windup = true;
   } else if (dt > 0.0) {
     const Limited i = clamp_abs(s_.integrator_mps2 + sc_.ki_per_s2 * e * dt, sc_.integral_limit_mps2);

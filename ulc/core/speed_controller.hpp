@@ -1,30 +1,42 @@
 #pragma once
 // Speed control: SPEED_REF / ACCEL_REF to a throttle fraction or a brake torque.
 //
-// Feedforward plus PI feedback, through an inverse longitudinal model to the wheel force:
+// The acceleration the car should show, feedforward plus PI feedback, within the limits in force:
 //   e     = v_ref - v
-//   a_ff  = a_ref + t_lead clamp((a_ref - a_ref_prev) / dt, +-J)   (leads the powertrain's
-//           lag; the slope is bounded by the jerk limit J, so a limit that cuts a_ref at once
-//           does not kick the pedals)
-//   a_cmd = a_ff + kp e + I,              I += ki e dt   (anti-windup below)
-//   F     = m (a_cmd + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
+//   a_want = a_ref + t_lead clamp((a_ref - a_ref_prev) / dt, +-J) + kp e + I
+//   a_des  = clamp(a_want, -LIN_DECEL, +LIN_ACCEL)    moving forward (sign(v_ref), or d at 0)
+//            clamp(a_want, -LIN_ACCEL, +LIN_DECEL)    moving backward
+//   (the car itself must respect LIN_ACCEL / LIN_DECEL, not only SPEED_REF's slope; t_lead
+//   covers the residual lag below, J = max(onset, approach jerk))
+// then the inverse longitudinal model to the wheel force, the grade estimate outside the cut
+// (it is a force that does not accelerate the car):
+//   F     = m (a_des + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
 // F is along +x (forward); along the gear's direction d (D: +1, R: -1) it is F_d = d F.
 //
 // Idle creep: in a drive gear the powertrain gives at least T_c(v) = T_creep max(0, 1 - |v| /
 // v_fade) with the throttle released (throttle fraction q asks for max(q T_max, T_c)), so
 // the brake must hold back what creep gives beyond F_d. With F_c = T_c / r, x = F_d - F_c:
 // Pedal split with a coast band of +-coast_band_n and hysteresis on x:
-//   throttle active: T_drive = max(0, F_d r), switch to brake when x < -band
-//   brake active:    T_brake = max(0, -x r), switch to throttle when x > +band
+//   throttle active: T_drive* = max(T_c, min(max(0, F_d r), T_max(v))), switch to brake when x < -band
+//   brake active:    T_brake* = min(max(0, -x r), max_brake_torque_nm), switch when x > +band
 // so |x| < band keeps the pedal in use and lets the car coast when x has the other sign.
-//   throttle fraction = min(T_drive, T_max(v)) / T_max(v),
-//   T_max(v) = min(max_drive_torque_nm, max_drive_power_w r / |v|)
-//   brake torque      = min(T_brake, max_brake_torque_nm)
-// No throttle unless the gear is a drive gear in the direction of the reference.
+// T_max(v) = min(max_drive_torque_nm, max_drive_power_w r / |v|). No throttle unless the gear
+// is a drive gear in the direction of the reference.
+//
+// Lag compensation (LagInverse): the axle torque follows the throttle through a first-order lag
+// tau_p (powertrain_lag_s), the brake torque its command through tau_b (brake_lag_s). With x^
+// the modelled actual torque, alpha = 1 - exp(-dt / tau) and beta = 1 - exp(-dt / tau_r)
+// (torque_response_s), the command
+//   u = clamp(x^ + (beta / alpha) (T* - x^), 0, T_max),    x^ += alpha (u_applied - x^)
+// moves the torque toward T* as fast as a lag of tau_r would: the pedals lead the actuators'
+// own lags. tau_p and tau_b are set at or below the true lags, so the car never overshoots a_des.
+//   throttle fraction = u_drive / T_max(v);  brake torque = u_brake (and the launch hold below)
 //
 // Anti-windup: I integrates only while neither pedal is saturated in the direction the error
-// asks for, and is clamped to +-integral_limit_mps2. It is frozen while holding, zeroed on
-// engagement.
+// asks for and a_want is not cut by LIN_ACCEL / LIN_DECEL against the error, and is clamped to
+// +-integral_limit_mps2. It is frozen while holding, zeroed on engagement. Either cut against the
+// error for saturation_s makes tracking loose (saturated_against_error): the car may not catch
+// up, so SPEED_REF is re-anchored to it.
 // Hand-over to the grade estimate: when g sin(theta_est) moves by D in the direction I already
 // holds, I gives up min(|I|, |D|), so the two never count the same slope twice.
 //
@@ -33,10 +45,12 @@
 //   holding:  throttle 0, brake rises to hold_brake_torque_nm at hold_apply_rate_nmps (at
 //             once when the pedals engage at standstill)
 //   holding  -> launching when v_target != 0
-//   launching: the hold H decays to 0 over launch_release_s (and rises again at
-//              hold_apply_rate_nmps while the car rolls against d faster than
-//              rollback_speed_mps);
-//              brake = max(0, H - T_drive), T_drive the drive torque asked for (at least the
+//   launching: the hold H: with the slope known (GradeEstimator::Result::known),
+//              H = 1.2 m max(0, d g sin(theta_est)) r, what the slope needs with a 20 % margin;
+//              with it unknown, H decays to 0 over launch_release_s; either way it rises again
+//              at hold_apply_rate_nmps while the car rolls against d faster than
+//              rollback_speed_mps;
+//              brake = max(0, H - x^_drive), x^_drive the modelled axle torque (at least the
 //              creep), never more than the step before unless the car rolls back, plus any
 //              brake the controller itself asks for: the brake lets go as the drive builds
 //   launching -> driving  when H = 0
@@ -57,29 +71,35 @@ struct SpeedControlInput {
   double speed_ref_mps = 0.0;   ///< v_ref
   double accel_ref_mps2 = 0.0;  ///< a_ref
   double speed_mps = 0.0;       ///< v (measured)
+  double axle_torque_nm = 0.0;  ///< AXLTRQ (0x075): the powertrain's torque demand, at engagement
   double grade_accel_mps2 = 0.0;  ///< g sin(theta_est)
   double grade_change_mps2 = 0.0; ///< how much g sin(theta_est) moved this step
+  bool grade_known = false;       ///< the estimate holds the slope (GradeEstimator::Result::known)
   double direction = 1.0;       ///< d: -1 in reverse gear, else +1
   bool drive_allowed = false;   ///< the gear may push toward the target
   double brake_actual_nm = 0.0; ///< BRKTRQA, for a smooth handover at engagement
+  double lin_accel_mps2 = 1.0;  ///< LIN_ACCEL in force: bound on a_cmd while |v| grows
+  double lin_decel_mps2 = 1.5;  ///< LIN_DECEL in force: bound on a_cmd while |v| shrinks
 };
 
 struct SpeedControlOutput {
   LonState state = LonState::kInactive;
-  double throttle_fraction = 0.0;
-  double brake_torque_nm = 0.0;
+  double throttle_fraction = 0.0;  ///< u_drive / T_max(v)
+  double brake_torque_nm = 0.0;    ///< u_brake, or the launch hold
   bool braking = false;
   bool coasting = false;
   double speed_error_mps = 0.0;
   double feedback_mps2 = 0.0;
   double integrator_mps2 = 0.0;
   double wheel_force_n = 0.0;
-  double drive_torque_nm = 0.0;      ///< wanted, before saturation
+  double drive_torque_nm = 0.0;      ///< F_d r wanted, before saturation and lag compensation
   double drive_torque_max_nm = 0.0;  ///< T_max(v)
   bool throttle_saturated = false;
   bool brake_saturated = false;
   bool anti_windup = false;
-  bool saturated_against_error = false;  ///< a pedal saturated in the direction e asks for
+  bool accel_clamped = false;  ///< a_cmd cut to LIN_ACCEL / LIN_DECEL
+  bool saturated_against_error = false;  ///< a pedal saturated, or the LIN_ACCEL/LIN_DECEL cut,
+                                         ///< against the direction e asks for
   double hold_s = 0.0;  ///< time in the holding state with the brake at the hold torque
 };
 
@@ -99,9 +119,21 @@ class SpeedController {
   double max_brake_torque_nm_;
   double creep_torque_nm_;
   double creep_fade_speed_mps_;
+  double tracking_cut_error_mps_;
   double jerk_mps3_;
   params::SpeedControlParams sc_;
   params::StandstillParams ss_;
+
+  /// A first-order actuator lag, x += alpha (u - x) per step, and its inverse: the command that
+  /// moves the modelled actual torque x toward `want` as fast as a lag of torque_response_s
+  /// would, gain = (1 - exp(-dt / response)) / alpha >= 1, within the actuator's range.
+  struct LagInverse {
+    double estimate = 0.0;  ///< modelled actual torque, N-m
+    double alpha = 1.0;     ///< this step's 1 - exp(-dt / tau)
+    double gain = 1.0;
+    double command(double want, double lo, double hi) const noexcept;
+    void advance(double applied) noexcept;
+  };
 
   struct State {
     LonState state = LonState::kInactive;
@@ -113,6 +145,8 @@ class SpeedController {
     double hold_s = 0.0;
     bool have_accel_ref = false;
     double accel_ref_mps2 = 0.0;  // a_ref of the last step, for the lead
+    LagInverse drive;             // axle torque (incl. creep) behind the throttle command
+    LagInverse brake;             // brake torque behind the brake command
   };
   State s_;
 };

@@ -23,8 +23,8 @@ SpeedRefActed SpeedReference::update(double target_mps, const SpeedRefLimits& li
   if (!(dt > 0.0)) return acted;
   const double e = target_mps - speed_mps_;
   if (e == 0.0 && accel_mps2_ == 0.0) return acted;
-  const double jerk_step = lim.jerk_mps3 * dt;
-  if (std::fabs(accel_mps2_) <= jerk_step && std::fabs(e) <= jerk_step * dt) {
+  const double approach_step = lim.approach_jerk_mps3 * dt;
+  if (std::fabs(accel_mps2_) <= approach_step && std::fabs(e) <= approach_step * dt) {
     speed_mps_ = target_mps;  // within one jerk step of the target: settle on it
     accel_mps2_ = 0.0;
     return acted;
@@ -33,7 +33,7 @@ SpeedRefActed SpeedReference::update(double target_mps, const SpeedRefLimits& li
   // The acceleration that still lets the ramp end at the target without overshoot, in the
   // frame where the target lies ahead (s = +1).
   const double s = e != 0.0 ? sign_of(e) : -sign_of(accel_mps2_);
-  const double j = lim.jerk_mps3;
+  const double j = lim.approach_jerk_mps3;
   const double disc = 0.25 * dt * dt + 2.0 * (s * e - 0.5 * s * accel_mps2_ * dt) / j;
   const double a_stop = disc > 0.0 ? j * (std::sqrt(disc) - 0.5 * dt) : -j * dt;
   const bool des_grows = grows(speed_mps_, s);
@@ -44,8 +44,11 @@ SpeedRefActed SpeedReference::update(double target_mps, const SpeedRefLimits& li
     mark(acted, des_grows);
   }
 
-  // Jerk limit, then the magnitude limit for where a_ref ends up.
-  const Limited stepped = step_toward(accel_mps2_, a_des, lim.jerk_mps3 * dt);
+  // Jerk limit (the onset's while |a_ref| grows, the approach's while it shrinks), then the
+  // magnitude limit for where a_ref ends up.
+  const bool magnitude_grows = accel_mps2_ == 0.0 || (a_des - accel_mps2_) * accel_mps2_ > 0.0;
+  const double jerk = magnitude_grows ? lim.jerk_mps3 : lim.approach_jerk_mps3;
+  const Limited stepped = step_toward(accel_mps2_, a_des, jerk * dt);
   acted.jerk = stepped.acted;
   const bool new_grows = grows(speed_mps_, stepped.value);
   const Limited a_new = clamp_abs(stepped.value, new_grows ? lim.accel_mps2 : lim.decel_mps2);

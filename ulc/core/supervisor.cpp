@@ -12,15 +12,27 @@ constexpr double kTimeEps_s = 1e-9;
 
 std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-// Extends a preemption window when the latest foreign frame is enabled and fresh.
+// One foreign id: extends its preemption window while its latest frame is enabled and fresh;
+// a fresh disabling frame (EN=0) ends the window when it was received (the sender let go).
+// Returns whether the id is occupied: its latest frame is younger than foreign_command_s
+// (enabled) or foreign_release_s (disabled: the sender may still be there, sending EN=0).
 template <class Cmd>
-void track_foreign(const Stamped<Cmd>& f, double limit_s, std::int64_t now_ns, bool& seen,
-                   std::int64_t& until_ns) noexcept {
-  if (f.msg.en && fresh(f.age_s, limit_s)) {
-    const std::int64_t until = now_ns - seconds_to_ns(f.age_s) + seconds_to_ns(limit_s);
-    if (!seen || until > until_ns) until_ns = until;
-    seen = true;
+bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::int64_t now_ns,
+                   Supervisor::ForeignWindow& w) noexcept {
+  if (!fresh(f.age_s, t.foreign_command_s)) return false;
+  const std::int64_t received_ns = now_ns - seconds_to_ns(f.age_s);
+  if (f.msg.en) {
+    const std::int64_t until = received_ns + seconds_to_ns(t.foreign_command_s);
+    if (!w.seen || until > w.until_ns) w.until_ns = until;
+    w.seen = true;
+    return true;
   }
+  if (w.seen && received_ns < w.until_ns) w.until_ns = received_ns;
+  return fresh(f.age_s, t.foreign_release_s);
+}
+
+bool active(const Supervisor::ForeignWindow& w, std::int64_t now_ns) noexcept {
+  return w.seen && now_ns < w.until_ns;
 }
 
 // WDCSRC values (0x061/0x063) of a watchdog fault raised by the brake or the throttle: OTHER_BRAKE,
@@ -115,17 +127,11 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.override_latched = s_.override_latched;
 
   // --- Preemption by other senders.
-  track_foreign(in.foreign.steering, t_.foreign_command_s, now_ns, s_.steering_preempt_seen,
-                s_.steering_preempt_until_ns);
-  track_foreign(in.foreign.brake, t_.foreign_command_s, now_ns, s_.pedals_preempt_seen,
-                s_.pedals_preempt_until_ns);
-  track_foreign(in.foreign.throttle, t_.foreign_command_s, now_ns, s_.pedals_preempt_seen,
-                s_.pedals_preempt_until_ns);
-  r.foreign_steering_present = fresh(in.foreign.steering.age_s, t_.foreign_command_s);
-  r.foreign_brake_present = fresh(in.foreign.brake.age_s, t_.foreign_command_s);
-  r.foreign_throttle_present = fresh(in.foreign.throttle.age_s, t_.foreign_command_s);
-  r.steering_preempted = s_.steering_preempt_seen && now_ns < s_.steering_preempt_until_ns;
-  r.pedals_preempted = s_.pedals_preempt_seen && now_ns < s_.pedals_preempt_until_ns;
+  r.foreign_steering_present = track_foreign(in.foreign.steering, t_, now_ns, s_.steering_preempt);
+  r.foreign_brake_present = track_foreign(in.foreign.brake, t_, now_ns, s_.brake_preempt);
+  r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, now_ns, s_.throttle_preempt);
+  r.steering_preempted = active(s_.steering_preempt, now_ns);
+  r.pedals_preempted = active(s_.brake_preempt, now_ns) || active(s_.throttle_preempt, now_ns);
 
   // --- Module TMOUT latches: released by clearing the axis request, or by CLEAR.
   const bool steer_requested = r.command_fresh && cmd.steer;

@@ -13,10 +13,15 @@
 //
 // Preemption: a foreign 0x064 (0x060 or 0x062) with EN set and 0 <= age <= foreign_command_s
 // preempts steering (pedals) until foreign_command_s after that frame was received, i.e. until
-// the other sender has been silent or disabled for foreign_command_s. PRE_ST (PRE_PD) is set
-// when the axis would otherwise be active. A foreign frame with EN=0 younger than
-// foreign_command_s does not preempt, but two senders cannot share an id: the axis stays off
-// (kForeignSender) and the ULC silent on that id until the other sender has stopped.
+// the other sender has been silent for foreign_command_s, or until it sends a disabling frame
+// (EN=0: it lets go, the window ends when that frame arrived). PRE_ST (PRE_PD) is set when the
+// axis would otherwise be active. A foreign frame with EN=0 does not preempt, but two senders
+// cannot share an id: the axis stays off (kForeignSender) and the ULC silent on that id while
+// the other sender may still be there: for foreign_release_s after its EN=0 frame (it would
+// send the next one within a period), for foreign_command_s after an EN=1 frame.
+// foreign_release_s (50 ms) is below the modules' 100 ms command timeout: after a sender lets
+// go with EN=0 the ULC's stream resumes, continuing the id's COUNT (Controller), before the
+// module's watchdog sees the id fall silent (spec 7.1, which would latch FLTWDC).
 //
 // Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering (FLTWDC not when
 // a fresh 0x061/0x063 names the brake or throttle as its source, WDCSRC: spec 7.2 keeps
@@ -63,6 +68,12 @@ struct SupervisorResult {
 
 class Supervisor {
  public:
+  /// The preemption window of one foreign command id.
+  struct ForeignWindow {
+    bool seen = false;          ///< an enabled foreign frame has been seen
+    std::int64_t until_ns = 0;  ///< preempted while now < this
+  };
+
   explicit Supervisor(const params::ControllerParams& p) noexcept;
 
   /// dt: this step's dt (0 on a repeated timestamp). The result's axes are final.
@@ -80,10 +91,9 @@ class Supervisor {
     bool override_latched = false;
     bool grace_active = false;
     std::int64_t grace_until_ns = 0;
-    bool steering_preempt_seen = false;
-    std::int64_t steering_preempt_until_ns = 0;
-    bool pedals_preempt_seen = false;
-    std::int64_t pedals_preempt_until_ns = 0;
+    ForeignWindow steering_preempt;  // 0x064
+    ForeignWindow brake_preempt;     // 0x060
+    ForeignWindow throttle_preempt;  // 0x062
     double steering_active_s = 0.0;  // time the steering axis has been continuously active
     double pedals_active_s = 0.0;
     bool steering_module_timeout = false;  // latched

@@ -4,8 +4,10 @@
 // Causes of loose tracking, checked every step:
 //   - the pedals axis is not active, or engaged this step (after a timeout, an override, a
 //     preemption, a stale report, a time gap...);
-//   - a pedal has been saturated against the speed error (throttle at T_max(v) while the car
-//     is slower than SPEED_REF, brake at its maximum while faster) for saturation_s;
+//   - the car cannot make up the speed error, for saturation_s: a pedal saturated against it
+//     (throttle at T_max(v) while the car is slower than SPEED_REF, brake at its maximum while
+//     faster), or the acceleration asked for cut to LIN_ACCEL / LIN_DECEL against it (the car
+//     itself must respect them, so it may not catch up faster);
 //   - |SPEED_REF - SPEED_MEAS| > loose_error_mps.
 // Any cause -> loose at once. Tight again once no cause has held for tight_hold_s.
 // In loose mode the controller re-anchors SPEED_REF to SPEED_MEAS before each ramp step, so
@@ -20,7 +22,7 @@ namespace ulc::core {
 struct TrackingInputs {
   bool pedals_active = false;
   bool engaged = false;     ///< the pedals axis became active this step
-  bool saturated = false;   ///< a pedal was saturated against the error last step
+  bool saturated = false;   ///< a pedal or the LIN_ACCEL/LIN_DECEL cut acted against the error last step
   double speed_error_mps = 0.0;  ///< SPEED_REF (before this step's ramp) - SPEED_MEAS
 };
 

@@ -28,6 +28,10 @@ struct TimeoutParams {
   double command_s = 0.1;          ///< 0x076 (spec: 100 ms); beyond: TMOUT, both axes released
   double config_s = 1.0;           ///< 0x077 (spec: 1000 ms); beyond: defaults
   double foreign_command_s = 0.1;  ///< foreign 0x064/0x060/0x062 preempt for this long after EN
+  /// After a foreign sender's disabling frame (EN=0), its id is free once silent this long:
+  /// shorter than the modules' 100 ms command timeout, so the ULC's stream resumes (continuing
+  /// the COUNT) before the module's watchdog sees the id go quiet (spec 7.1).
+  double foreign_release_s = 0.05;
   double steering_report_s = 0.1;  ///< 0x065, every 20 ms
   double wheel_speed_s = 0.05;     ///< 0x06A, every 10 ms
   double brake_info_s = 0.1;       ///< 0x074, every 20 ms
@@ -47,26 +51,33 @@ struct ConfigDefaults {
 };
 
 struct SpeedReferenceParams {
-  double jerk_mps3 = 3.0;  ///< |d ACCEL_REF / dt| limit
+  double jerk_mps3 = 8.0;           ///< |d ACCEL_REF / dt| limit while |ACCEL_REF| grows
+  double approach_jerk_mps3 = 4.0;  ///< ... while it shrinks, on the approach to the target
 };
 
 struct TrackingParams {
   double loose_error_mps = 1.0;  ///< tight -> loose when |SPEED_REF - SPEED_MEAS| exceeds it
   double tight_hold_s = 0.5;     ///< loose -> tight after this long with no loose cause
   double saturation_s = 0.2;     ///< a pedal saturated against the error this long: loose
+  /// ... or the LIN_ACCEL / LIN_DECEL cut against an error larger than this (smaller ones are
+  /// what tracking at the limit leaves anyway)
+  double cut_error_mps = 0.1;
 };
 
 struct SpeedControlParams {
-  double kp_per_s = 2.0;            ///< accel feedback per m/s of speed error
-  double feedforward_lead_s = 0.25; ///< a_ff = a_ref + lead * d(a_ref)/dt (powertrain lag)
+  double kp_per_s = 3.0;            ///< accel feedback per m/s of speed error
+  double feedforward_lead_s = 0.08; ///< a_ff = a_ref + lead * d(a_ref)/dt (the residual lag)
+  double powertrain_lag_s = 0.25;   ///< assumed first-order lag of the axle torque behind its demand
+  double brake_lag_s = 0.1;         ///< assumed first-order lag of the brake torque behind its command
+  double torque_response_s = 0.03;  ///< the lag the commands compensate the actuators' lags down to
   double ki_per_s2 = 0.6;           ///< integral gain
   double integral_limit_mps2 = 1.0; ///< |integrator| bound
   double air_density_kgpm3 = 1.225; ///< rho in the drag 0.5 * rho * CdA * v^2
   double coast_band_n = 200.0;      ///< pedal switches when the wanted force crosses +-band
   double roll_speed_mps = 0.1;      ///< rolling resistance fades in over |v| < this
   double accel_filter_s = 0.1;      ///< time constant of the filtered derivative ACCEL_MEAS
-  double grade_filter_s = 1.0;      ///< time constant of the grade estimate
-  double grade_min_speed_mps = 1.0; ///< grade estimate frozen below this |speed|
+  double grade_filter_s = 0.3;      ///< time constant of the grade estimate
+  double grade_min_speed_mps = 0.1; ///< below this |speed| the estimate runs only with the brake released
   double max_grade = 0.3;           ///< |sin(grade)| bound of the estimate
   bool wheel_speed_signed = true;   ///< false: wheel speeds taken as |w|, sign from the gear
 };
@@ -75,7 +86,8 @@ struct StandstillParams {
   double stop_speed_mps = 0.15;          ///< |speed| below which the car counts as stopped
   double hold_brake_torque_nm = 1600.0;  ///< brake torque held at standstill
   double hold_apply_rate_nmps = 4000.0;  ///< how fast the brake rises to the hold torque
-  double launch_release_s = 0.6;         ///< the hold decays to 0 over this long at a launch
+  double launch_release_s = 0.3;         ///< the hold decays to 0 over this long at a launch
+                                         ///< (slope unknown; a known one is held as it needs)
   double rollback_speed_mps = 0.05;      ///< rolling against the gear faster: the hold returns
 };
 

@@ -70,6 +70,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.timeouts.command_s = to.number("command_s", 0.02, 1.0, "s");
   p.timeouts.config_s = to.number("config_s", 0.2, 10.0, "s");
   p.timeouts.foreign_command_s = to.number("foreign_command_s", 0.02, 1.0, "s");
+  p.timeouts.foreign_release_s = to.number("foreign_release_s", 0.02, p.timeouts.foreign_command_s, "s");
   p.timeouts.steering_report_s = to.number("steering_report_s", 0.02, 0.1, "s");
   p.timeouts.wheel_speed_s = to.number("wheel_speed_s", 0.01, 0.1, "s");
   p.timeouts.brake_info_s = to.number("brake_info_s", 0.02, 0.1, "s");
@@ -89,17 +90,22 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
 
   Section sr = c.section("speed_reference");
   p.speed_reference.jerk_mps3 = sr.number("jerk_mps3", 0.1, 50.0, "m/s^3");
+  p.speed_reference.approach_jerk_mps3 = sr.number("approach_jerk_mps3", 0.1, 50.0, "m/s^3");
   sr.reject_unknown();
 
   Section tr = c.section("tracking");
   p.tracking.loose_error_mps = tr.number("loose_error_mps", 0.1, 10.0, "m/s");
   p.tracking.tight_hold_s = tr.number("tight_hold_s", 0.0, 10.0, "s");
   p.tracking.saturation_s = tr.number("saturation_s", 0.0, 10.0, "s");
+  p.tracking.cut_error_mps = tr.number("cut_error_mps", 0.0, 10.0, "m/s");
   tr.reject_unknown();
 
   Section sc = c.section("speed_control");
   p.speed_control.kp_per_s = sc.number("kp_per_s", 0.0, 20.0, "1/s");
   p.speed_control.feedforward_lead_s = sc.number("feedforward_lead_s", 0.0, 2.0, "s");
+  p.speed_control.powertrain_lag_s = sc.number("powertrain_lag_s", 0.0, 2.0, "s");
+  p.speed_control.brake_lag_s = sc.number("brake_lag_s", 0.0, 2.0, "s");
+  p.speed_control.torque_response_s = sc.number("torque_response_s", 0.0, 2.0, "s");
   p.speed_control.ki_per_s2 = sc.number("ki_per_s2", 0.0, 20.0, "1/s^2");
   p.speed_control.integral_limit_mps2 = sc.number("integral_limit_mps2", 0.0, 5.0, "m/s^2");
   p.speed_control.air_density_kgpm3 = sc.number("air_density_kgpm3", 0.5, 1.5, "kg/m^3");
@@ -107,7 +113,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.speed_control.roll_speed_mps = sc.number("roll_speed_mps", 0.01, 2.0, "m/s");
   p.speed_control.accel_filter_s = sc.number("accel_filter_s", 0.0, 2.0, "s");
   p.speed_control.grade_filter_s = sc.number("grade_filter_s", 0.05, 60.0, "s");
-  p.speed_control.grade_min_speed_mps = sc.number("grade_min_speed_mps", 0.1, 20.0, "m/s");
+  p.speed_control.grade_min_speed_mps = sc.number("grade_min_speed_mps", 0.01, 20.0, "m/s");
   p.speed_control.max_grade = sc.number("max_grade", 0.0, 0.6, "");
   p.speed_control.wheel_speed_signed = sc.boolean("wheel_speed_signed");
   sc.reject_unknown();
