@@ -68,7 +68,10 @@ SimWorld::SimWorld(const params::VehicleParams& vehicle, const params::SimParams
                    const can_io::IdFilter& node_filter)
     : bus_([this] { return bus_now_ns_; }),
       car_ep_(&bus_.attach("car")),
-      stack_ep_(&bus_.attach("stack")),
+      stack_ep_(&bus_.attach("stack", can_io::VirtualEndpointOptions{
+                                          64, can_io::IdFilter({{dbw::id::kSteeringCmd},
+                                                                {dbw::id::kBrakeCmd},
+                                                                {dbw::id::kThrottleCmd}})})),
       node_(&bus_.attach("vcan0", can_io::VirtualEndpointOptions{1024, node_filter})),
       car_(vehicle, sim, seed),
       player_(scenario) {
@@ -96,6 +99,12 @@ void SimWorld::advance_to(std::int64_t t_ns) {
     const std::int64_t t = tick_ns_;
     scenario::EventEdge edge;
     while (player_.next_event(t, edge)) apply(edge);
+    // The foreign senders hear the node's commands (their COUNT continues the id's sequence).
+    for (;;) {
+      const std::size_t n = stack_ep_->receive(rx_.data(), rx_.size());
+      for (std::size_t i = 0; i < n; ++i) player_.observe(rx_[i].frame);
+      if (n < rx_.size()) break;
+    }
     scenario::PlayedFrame played;
     while (player_.next_frame(t, played)) {
       bus_now_ns_ = played.t_ns;

@@ -3,7 +3,8 @@
 //
 //   endpoint "car"    the virtual Pacifica (ulc::sim): receives every command, sends its reports
 //   endpoint "stack"  the scenario player (ulc::scenario): the autonomy stack's 0x076/0x077 and
-//                     any foreign sender's 0x064/0x060/0x062
+//                     any foreign sender's 0x064/0x060/0x062; it hears the node's 0x064/0x060/
+//                     0x062 (Player::observe, for the foreign senders' COUNT)
 //   endpoint "vcan0"  the node (node_endpoint())
 //
 // advance_to(t) runs the world in 1 ms ticks (the simulator's step) up to t: at each tick the

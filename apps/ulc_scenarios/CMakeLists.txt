@@ -1,6 +1,6 @@
 # The scenario runner (issue 6): closed loop + results as a library (also used by the suite's
 # ctest and the benchmark), and the ulc_scenarios program.
-add_library(ulc_scenario_runner closed_loop.cpp results.cpp)
+add_library(ulc_scenario_runner closed_loop.cpp results.cpp goal_exceptions.cpp)
 ulc_project_options(ulc_scenario_runner)
 target_link_libraries(ulc_scenario_runner PUBLIC
   ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim ulc::params)

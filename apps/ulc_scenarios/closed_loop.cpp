@@ -50,6 +50,12 @@ bool any_override(const sim::Truth& t) {
          t.gear_override;
 }
 
+// Spec 7.2: steering keeps responding when the brake or the throttle raised the fault.
+bool pedal_source(sim::WatchdogSource s) {
+  using W = sim::WatchdogSource;
+  return s == W::kOtherBrake || s == W::kOtherThrottle || (s >= W::kBrakeCounter && s <= W::kThrottleReport);
+}
+
 }  // namespace
 
 bool RunResult::checks_pass() const {
@@ -105,6 +111,7 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
     const core::Outputs out = controller.step(rx.inputs(t), t);
     for (const CanFrame& frame : tx.encode(out)) {
       car.receive(TimedFrame{t, frame});
+      player.observe(frame);  // the foreign senders hear the bus too (their COUNT)
     }
     // 5. Score from the truth.
     const sim::Truth& truth = car.truth();
@@ -123,8 +130,11 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
     s.override_latched = any_override(truth);
     s.gear = truth.gear;
     s.shifting = truth.shifting;
+    s.watchdog_fault = truth.watchdog_fault;
+    s.watchdog_blocks_steering = truth.watchdog_fault && !pedal_source(truth.watchdog_source);
     s.sent_steering_en = out.send_steering && out.steering.en;
     s.sent_pedals_en = (out.send_brake && out.brake.en) || (out.send_throttle && out.throttle.en);
+    s.reported_pre_st = out.report.pre_st;  // the 0x078 it put on the bus
     const scenario::Reference ref = scorer.add(s);
     if (setup.keep_trace) {
       TraceRow row;
@@ -135,6 +145,11 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
       row.throttle_cmd = out.send_throttle ? out.throttle.pcmd : 0.0;
       row.brake_cmd_nm = out.send_brake ? out.brake.pcmd : 0.0;
       row.gear = truth.gear;
+      row.loose_reason = out.diag.loose_reason;
+      row.lon_state = out.diag.lon_state;
+      row.accel_feedback_mps2 = out.diag.accel_feedback_mps2;
+      row.integrator_mps2 = out.diag.integrator_mps2;
+      row.grade_accel_mps2 = out.diag.grade_accel_mps2;
       result.trace.push_back(row);
     }
   }

@@ -4,7 +4,8 @@
 // Wiring (what is on the one bus, who hears it):
 //   scenario player  --0x076/0x077-->  [stack link faults]  --> controller (bridge InputAssembler)
 //   scenario player  --foreign 0x064/0x060/0x062-->  car, and controller (preemption)
-//   controller (bridge OutputEncoder)  --0x064/0x060/0x062/0x066-->  car (car link faults)
+//   controller (bridge OutputEncoder)  --0x064/0x060/0x062/0x066-->  car (car link faults),
+//                                      and the player (its foreign senders' COUNT, observe())
 //   car reports 0x061..0x07F  -->  controller
 // A controller never hears its own frames (as on SocketCAN and the virtual bus).
 //
@@ -48,6 +49,13 @@ struct TraceRow {
   double throttle_cmd = 0.0;      ///< throttle fraction it sent
   double brake_cmd_nm = 0.0;      ///< brake torque it sent
   dbw::Gear gear = dbw::Gear::kNone;  ///< true gear
+  // The controller's own diagnostics (core::Diagnostics), for tuning; never scored. In the CSV
+  // the two enums are their numeric values (core/io.hpp).
+  core::LooseReason loose_reason = core::LooseReason::kNone;
+  core::LonState lon_state = core::LonState::kInactive;
+  double accel_feedback_mps2 = 0.0;  ///< kp e + I
+  double integrator_mps2 = 0.0;
+  double grade_accel_mps2 = 0.0;     ///< its grade estimate, g sin(theta)
 };
 
 struct RunResult {

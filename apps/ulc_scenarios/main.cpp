@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "apps/ulc_scenarios/closed_loop.hpp"
+#include "apps/ulc_scenarios/goal_exceptions.hpp"
 #include "apps/ulc_scenarios/results.hpp"
 #include "ulc/baseline/twist_controller.hpp"
 #include "ulc/core/controller.hpp"
@@ -31,6 +32,7 @@ struct Options {
   std::string results_md;
   std::string trace_dir;
   bool goal = false;
+  std::string goal_exceptions;
   bool list = false;
   bool quiet = false;
 };
@@ -100,13 +102,22 @@ int run(const Options& o) {
     }
   }
 
+  std::vector<ulc::runner::GoalException> exceptions;
+  std::vector<ulc::runner::ExceptionCheck> exception_checks;
+  std::vector<ulc::runner::GoalResult> judged = goal;  // the full goal stays in `goal`
+  if (!o.goal_exceptions.empty()) {
+    exceptions = ulc::runner::load_goal_exceptions(o.goal_exceptions);
+    exception_checks = ulc::runner::apply_goal_exceptions(exceptions, judged, o.scenarios.empty());
+  }
+
   if (!o.json_file.empty()) {
     std::ofstream js(o.json_file);
     ulc::runner::write_json(js, runs, goal);
     if (!js) throw std::runtime_error("cannot write " + o.json_file);
   }
   if (!o.results_md.empty()) {
-    ulc::runner::replace_marked_section(o.results_md, ulc::runner::markdown_tables(runs, goal));
+    ulc::runner::replace_marked_section(o.results_md,
+                                        ulc::runner::markdown_tables(runs, goal, exception_checks));
   }
 
   bool met = true;
@@ -117,6 +128,7 @@ int run(const Options& o) {
     if (!g.speed_ok) std::cout << " speed RMS ratio " << g.speed_ratio << " > 0.5;";
     if (!g.yaw_ok) std::cout << " yaw-rate RMS ratio " << g.yaw_ratio << " > 0.5;";
     if (g.violations) std::cout << " " << g.violations << " limit violations;";
+    if (!g.accel_ok) std::cout << " peak accel " << g.accel_excess_mps2 << " m/s^2 over its limit;";
     if (!g.checks_ok) std::cout << " failed checks: " << g.failed_checks << ";";
     std::cout << "\n";
   }
@@ -126,7 +138,19 @@ int run(const Options& o) {
       return 2;
     }
     std::cout << (met ? "goal met on every scenario" : "goal missed") << " (" << goal.size() << " scenarios)\n";
-    return met ? 0 : 1;
+    if (o.goal_exceptions.empty()) return met ? 0 : 1;
+    // CI: every comparison not listed must meet the goal; a listed one must stay within its
+    // entry, and an entry that meets the goal must be removed.
+    bool ci_ok = true;
+    for (const ulc::runner::GoalResult& g : judged) ci_ok = ci_ok && g.ok();
+    for (const ulc::runner::ExceptionCheck& c : exception_checks) {
+      std::cout << "exception " << c.exception.scenario << " " << to_string(c.exception.metric) << ": "
+                << (c.ok ? "holds, " : "FAILS, ") << c.verdict << "\n";
+      ci_ok = ci_ok && c.ok;
+    }
+    std::cout << (ci_ok ? "goal met except for the listed exceptions" : "goal missed beyond the listed exceptions")
+              << " (" << o.goal_exceptions << ")\n";
+    return ci_ok ? 0 : 1;
   }
   return 0;
 }
@@ -162,6 +186,10 @@ int main(int argc, char** argv) {
   app.add_flag("--goal", o.goal,
                "Exit 1 unless, on every scenario, the ULC has at most half the baseline's RMS speed "
                "and yaw-rate errors (where they apply), no limit violations and passes its checks");
+  app.add_option("--goal-exceptions", o.goal_exceptions,
+                 "With --goal: judge the comparisons listed in this file (e.g. params/goal_exceptions.yaml) "
+                 "against their entries instead of the 0.5 ratio; an entry that meets the goal fails "
+                 "(remove it). Without it --goal checks the full goal. Listed in the markdown too");
   app.add_flag("--list", o.list, "List the scenarios (name, duration, description) and exit");
   app.add_flag("--quiet", o.quiet, "No per-run lines");
   CLI11_PARSE(app, argc, argv);

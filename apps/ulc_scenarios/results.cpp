@@ -1,5 +1,7 @@
 #include "apps/ulc_scenarios/results.hpp"
 
+#include "apps/ulc_scenarios/goal_exceptions.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -82,6 +84,8 @@ GoalResult evaluate_goal(const RunResult& ulc, const RunResult& baseline, double
     g.yaw_ok = u.yaw_rate_rms_error_radps <= ratio * b.yaw_rate_rms_error_radps;
   }
   g.violations = u.limit_violations();
+  g.accel_applies = scenario::metric_value(u, "lon_accel_excess_max_mps2", g.accel_excess_mps2);
+  g.accel_ok = !g.accel_applies || g.accel_excess_mps2 <= kAccelMarginMps2;
   for (const scenario::CheckResult& c : ulc.checks) {
     if (c.pass) continue;
     g.checks_ok = false;
@@ -112,6 +116,8 @@ void write_json(std::ostream& os, const std::vector<RunResult>& runs, const std:
        << ",\n     \"lon_accel_max_mps2\": " << num(s.lon_accel_max_mps2)
        << ", \"lon_decel_max_mps2\": " << num(s.lon_decel_max_mps2)
        << ", \"lon_jerk_max_mps3\": " << num(s.lon_jerk_max_mps3)
+       << ", \"lon_accel_excess_max_mps2\": "
+       << (s.lon_accel_excess_max_mps2 > -scenario::Scores::kNoSample ? num(s.lon_accel_excess_max_mps2) : "null")
        << ", \"lat_accel_max_mps2\": " << num(s.lat_accel_max_mps2)
        << ", \"lat_jerk_max_mps3\": " << num(s.lat_jerk_max_mps3)
        << ", \"yaw_accel_max_radps2\": " << num(s.yaw_accel_max_radps2)
@@ -124,6 +130,10 @@ void write_json(std::ostream& os, const std::vector<RunResult>& runs, const std:
        << ", \"override_release\": " << quote(to_string(s.override_release.state))
        << ", \"preemption_release_time_s\": " << release_json(s.preemption_release)
        << ", \"preemption_release\": " << quote(to_string(s.preemption_release.state))
+       << ",\n     \"watchdog_faults\": " << s.watchdog_faults
+       << ", \"preempted_enabled_cycles\": " << s.preempted_enabled_cycles
+       << ", \"faulted_enabled_cycles\": " << s.faulted_enabled_cycles
+       << ", \"pre_st_reported_cycles\": " << s.pre_st_reported_cycles
        << ",\n     \"limit_violations\": " << s.limit_violations()
        << ", \"violations\": {\"lat_accel\": " << s.lat_accel_violations
        << ", \"yaw_accel\": " << s.yaw_accel_violations << ", \"lon_accel\": " << s.lon_accel_violations
@@ -157,6 +167,8 @@ void write_json(std::ostream& os, const std::vector<RunResult>& runs, const std:
        << ", \"yaw_rate_skip_reason\": " << (g.yaw_applies ? "null" : quote(g.yaw_skip_reason))
        << ", \"yaw_rate_ok\": " << (g.yaw_ok ? "true" : "false")
        << ", \"ulc_limit_violations\": " << g.violations
+       << ", \"ulc_accel_excess_mps2\": " << (g.accel_applies ? num(g.accel_excess_mps2) : "null")
+       << ", \"accel_ok\": " << (g.accel_ok ? "true" : "false")
        << ", \"checks_ok\": " << (g.checks_ok ? "true" : "false")
        << ", \"failed_checks\": " << (g.failed_checks.empty() ? "null" : quote(g.failed_checks))
        << ", \"ok\": " << (g.ok() ? "true" : "false") << "}";
@@ -164,7 +176,8 @@ void write_json(std::ostream& os, const std::vector<RunResult>& runs, const std:
   os << "\n  ]\n}\n";
 }
 
-std::string markdown_tables(const std::vector<RunResult>& runs, const std::vector<GoalResult>& goal) {
+std::string markdown_tables(const std::vector<RunResult>& runs, const std::vector<GoalResult>& goal,
+                            const std::vector<ExceptionCheck>& exceptions) {
   std::ostringstream os;
   os << "| scenario | controller | speed RMS / max error (m/s) | yaw-rate RMS / max error (rad/s) "
         "| peak lon accel / decel (m/s^2) | peak lat accel (m/s^2) | peak lat jerk (m/s^3) "
@@ -185,13 +198,26 @@ std::string markdown_tables(const std::vector<RunResult>& runs, const std::vecto
   }
   if (!goal.empty()) {
     os << "\n| scenario | speed RMS ulc/baseline | yaw-rate RMS ulc/baseline | ULC violations "
-          "| ULC checks | goal |\n| --- | --- | --- | --- | --- | --- |\n";
+          "| ULC peak accel over limit (m/s^2) | ULC checks | goal |\n"
+          "| --- | --- | --- | --- | --- | --- | --- |\n";
     for (const GoalResult& g : goal) {
       os << "| " << g.scenario << " | "
          << (g.speed_applies ? fixed(g.speed_ratio, 2) + (g.speed_ok ? "" : " (> 0.5)") : "not compared")
          << " | " << (g.yaw_applies ? fixed(g.yaw_ratio, 2) + (g.yaw_ok ? "" : " (> 0.5)") : "not compared")
-         << " | " << g.violations << " | " << (g.checks_ok ? "pass" : "FAIL: " + g.failed_checks) << " | "
+         << " | " << g.violations << " | "
+         << (g.accel_applies ? fixed(g.accel_excess_mps2, 2) + (g.accel_ok ? "" : " (> 0.15)") : "–")
+         << " | " << (g.checks_ok ? "pass" : "FAIL: " + g.failed_checks) << " | "
          << (g.ok() ? "met" : "**missed**") << " |\n";
+    }
+  }
+  if (!exceptions.empty()) {
+    os << "\n| goal exception | metric | measured when listed | bound | ratio now | verdict | reason |\n"
+          "| --- | --- | --- | --- | --- | --- | --- |\n";
+    for (const ExceptionCheck& c : exceptions) {
+      os << "| " << c.exception.scenario << " | " << to_string(c.exception.metric) << " | "
+         << fixed(c.exception.measured, 2) << " | " << fixed(c.exception.bound, 2) << " | "
+         << (c.found ? fixed(c.ratio, 2) : "–") << " | " << (c.ok ? "holds" : "**fails**") << " | "
+         << c.exception.reason << " |\n";
     }
   }
   return os.str();
@@ -221,7 +247,8 @@ void write_trace_csv(std::ostream& os, const RunResult& run) {
         "steering_wheel_angle_deg,steering_cmd_deg,max_ang_deg,steering_wheel_rate_degps,max_rate_degps,"
         "throttle_cmd,brake_cmd_nm,gear,lin_accel_mps2,lin_decel_mps2,lat_accel_limit_mps2,"
         "ang_accel_limit_radps2,mode_tight,tmout,pedals,steer,override,pre_st,pre_pd,speed_scored,"
-        "yaw_scored,violation,steering_enabled,brake_enabled,throttle_enabled\n";
+        "yaw_scored,violation,steering_enabled,brake_enabled,throttle_enabled,diag_lon_state,"
+        "diag_loose_reason,diag_accel_feedback_mps2,diag_integrator_mps2,diag_grade_accel_mps2\n";
   for (const TraceRow& row : run.trace) {
     const scenario::Sample& s = row.sample;
     const scenario::Reference& r = row.reference;
@@ -236,7 +263,10 @@ void write_trace_csv(std::ostream& os, const RunResult& run) {
        << ',' << num(r.lin_decel_mps2) << ',' << num(r.lat_accel_mps2) << ',' << num(r.ang_accel_radps2)
        << ',' << p.mode << ',' << p.tmout << ',' << p.pedals << ',' << p.steer << ',' << p.override << ','
        << p.pre_st << ',' << p.pre_pd << ',' << r.speed_scored << ',' << r.yaw_scored << ',' << r.violation
-       << ',' << s.steering_enabled << ',' << s.brake_enabled << ',' << s.throttle_enabled << '\n';
+       << ',' << s.steering_enabled << ',' << s.brake_enabled << ',' << s.throttle_enabled << ','
+       << static_cast<int>(row.lon_state) << ',' << static_cast<int>(row.loose_reason) << ','
+       << num(row.accel_feedback_mps2) << ',' << num(row.integrator_mps2) << ','
+       << num(row.grade_accel_mps2) << '\n';
   }
 }
 

@@ -1,6 +1,10 @@
 # Preemption by another steering sender: at 12 m/s in a gentle curve, a second sender puts
-# enabled 0x064 angle commands on the bus for 3 s. The ULC must set PRE_ST and stop steering
-# (speed control goes on), then steer again once the other sender is gone.
+# enabled 0x064 angle commands on the bus for 3 s, then lets go with one EN=0 frame. It is
+# preemption-aware: its COUNT continues the sequence on the id (counter: continue, the default),
+# so the steering module's watchdog counter sees one unbroken sequence (spec 7.1). The ULC must
+# set PRE_ST and stop steering within the cycle (speed control goes on), then take the id back
+# before the module's 100 ms command timeout, continuing the COUNT: no watchdog fault.
+# preemption_naive_sender.yaml is the same drive with a sender that counts on its own.
 scenario:
   description: "Steering preempted by another 0x064 sender for 3 s"
   duration_s: 40
@@ -14,4 +18,7 @@ scenario:
   events:
     - {t_s: 20, type: foreign_steering, angle_deg: 20.0, duration_s: 3.0}
   checks:
-    preemption_release_time_s: {max: 0.1}
+    preemption_release_time_s: {max: 0.0}
+    preempted_enabled_cycles: {max: 0}
+    pre_st_reported_cycles: {min: 140}
+    watchdog_faults: {max: 0}

@@ -7,8 +7,10 @@
 #include <sstream>
 
 #include "apps/ulc_scenarios/closed_loop.hpp"
+#include "apps/ulc_scenarios/goal_exceptions.hpp"
 #include "apps/ulc_scenarios/results.hpp"
 #include "ulc/baseline/twist_controller.hpp"
+#include "ulc/core/controller.hpp"
 #include "ulc/params/load.hpp"
 #include "ulc/scenario/load.hpp"
 
@@ -182,6 +184,130 @@ TEST(Results, MarkedSectionIsReplacedAndTheRestKept) {
   s << in.rdbuf();
   EXPECT_EQ(s.str(), "# Title\n<!-- results:begin -->\nnew table\n<!-- results:end -->\ntail\n");
   std::remove(path.c_str());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The accel margin of the goal and the goal exceptions.
+
+TEST(Goal, TrueAccelerationBeyondTheLimitByMoreThanTheMarginMissesTheGoal) {
+  RunResult u = fake("ulc", 0.1, 0.01, true);
+  u.scores.lon_accel_excess_max_mps2 = 0.15;
+  EXPECT_TRUE(evaluate_goal(u, fake("baseline", 1.0, 0.02, true)).ok());
+  u.scores.lon_accel_excess_max_mps2 = 0.16;
+  const GoalResult g = evaluate_goal(u, fake("baseline", 1.0, 0.02, true));
+  EXPECT_FALSE(g.accel_ok);
+  EXPECT_FALSE(g.ok());
+}
+
+GoalResult speed_goal(const std::string& scenario, double ratio) {
+  GoalResult g;
+  g.scenario = scenario;
+  g.speed_applies = true;
+  g.speed_ratio = ratio;
+  g.speed_ok = ratio <= 0.5;
+  return g;
+}
+
+GoalException speed_exception(double measured, double bound) {
+  GoalException e;
+  e.scenario = "s";
+  e.metric = GoalException::Metric::kSpeedRmsRatio;
+  e.measured = measured;
+  e.bound = bound;
+  e.reason = "why";
+  return e;
+}
+
+TEST(GoalExceptions, AListedComparisonPassesBetweenTheGoalAndItsBound) {
+  std::vector<GoalResult> goal = {speed_goal("s", 1.6)};
+  const auto checks = apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, true);
+  ASSERT_EQ(checks.size(), 1u);
+  EXPECT_TRUE(checks[0].ok) << checks[0].verdict;
+  EXPECT_TRUE(goal[0].ok());
+}
+
+TEST(GoalExceptions, ARegressionBeyondTheBoundFails) {
+  std::vector<GoalResult> goal = {speed_goal("s", 1.71)};
+  const auto checks = apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, true);
+  EXPECT_FALSE(checks[0].ok);
+  EXPECT_FALSE(goal[0].ok());
+  EXPECT_NE(checks[0].verdict.find("regressed"), std::string::npos) << checks[0].verdict;
+}
+
+TEST(GoalExceptions, AnEntryWhoseComparisonMeetsTheGoalMustBeRemoved) {
+  std::vector<GoalResult> goal = {speed_goal("s", 0.49)};
+  const auto checks = apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, true);
+  EXPECT_FALSE(checks[0].ok);
+  EXPECT_NE(checks[0].verdict.find("remove the exception"), std::string::npos) << checks[0].verdict;
+}
+
+TEST(GoalExceptions, AnExceptionCoversOnlyItsMetric) {
+  GoalResult g = speed_goal("s", 1.6);
+  g.yaw_applies = true;
+  g.yaw_ratio = 0.9;
+  g.yaw_ok = false;
+  std::vector<GoalResult> goal = {g};
+  const auto checks = apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, true);
+  EXPECT_TRUE(checks[0].ok);
+  EXPECT_FALSE(goal[0].ok()) << "the yaw-rate comparison still misses";
+}
+
+TEST(GoalExceptions, AnEntryForAScenarioNotRunFailsOnlyWhenTheWholeSuiteRan) {
+  std::vector<GoalResult> goal = {speed_goal("other", 0.2)};
+  EXPECT_FALSE(apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, true)[0].ok);
+  EXPECT_TRUE(apply_goal_exceptions({speed_exception(1.6, 1.7)}, goal, false)[0].ok);
+}
+
+TEST(GoalExceptions, TheFileIsRangeCheckedByField) {
+  const std::string path = ::testing::TempDir() + "/goal_exceptions_test.yaml";
+  auto error_of = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      load_goal_exceptions(path);
+    } catch (const params::ParamError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of("goal_exceptions:\n  - {scenario: s, metric: speed_rms_ratio, measured: 1.6, bound: 1.5, "
+                     "reason: r}\n"),
+            path + ": goal_exceptions[0].bound = 1.5 is outside [1.6, 1e+06] ");
+  EXPECT_EQ(error_of("goal_exceptions:\n  - {scenario: s, metric: speed, measured: 1.6, bound: 1.7, reason: r}\n"),
+            path + ": goal_exceptions[0].metric = 'speed' is not one of speed_rms_ratio, yaw_rate_rms_ratio");
+  EXPECT_EQ(error_of("goal_exceptions:\n  - {scenario: s, metric: speed_rms_ratio, measured: 1.6, bound: 1.7, "
+                     "reason: r, note: x}\n"),
+            path + ": goal_exceptions[0].note is not a known field (misspelt?)");
+  std::remove(path.c_str());
+}
+
+TEST(GoalExceptions, TheShippedFileLoads) {
+  const auto exceptions = load_goal_exceptions(kRoot + "/params/goal_exceptions.yaml");
+  EXPECT_FALSE(exceptions.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// Preemption through the ULC: a preemption-aware sender hands over without a watchdog fault, a
+// naive one trips FLTWDC (spec 7.1) and the car brakes to a stop.
+
+TEST(ClosedLoopPreemption, ThePreemptionAwareSenderAndTheUlcShareTheIdWithoutAWatchdogFault) {
+  const RunSetup setup = pacifica_setup();
+  core::Controller ulc(setup.vehicle, params::load_controller_file(kRoot + "/params/controller.yaml"));
+  const RunResult r = run_closed_loop(shipped("preemption"), ulc, setup);
+  EXPECT_EQ(r.scores.watchdog_faults, 0u);
+  EXPECT_EQ(r.scores.preempted_enabled_cycles, 0u);
+  EXPECT_GT(r.scores.pre_st_reported_cycles, 140u);
+  EXPECT_GT(r.trace.back().sample.speed_mps, 11.0) << "drives on at 12 m/s";
+  EXPECT_TRUE(r.trace.back().sample.steering_enabled) << "the ULC steers again";
+}
+
+TEST(ClosedLoopPreemption, ANaiveSendersOwnCountTripsTheWatchdogAndTheCarStops) {
+  const RunSetup setup = pacifica_setup();
+  core::Controller ulc(setup.vehicle, params::load_controller_file(kRoot + "/params/controller.yaml"));
+  const RunResult r = run_closed_loop(shipped("preemption_naive_sender"), ulc, setup);
+  EXPECT_EQ(r.scores.watchdog_faults, 1u);
+  EXPECT_EQ(r.scores.faulted_enabled_cycles, 0u);
+  EXPECT_LT(r.scores.final_speed_mps, 0.05);
+  EXPECT_TRUE(r.checks_pass());
 }
 
 }  // namespace

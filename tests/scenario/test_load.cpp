@@ -224,6 +224,18 @@ TEST(LoadScenarioErrors, TimedEventWithoutDurationIsRejected) {
             "t.yaml: scenario.events[0].duration_s is missing");
 }
 
+TEST(LoadScenarioErrors, ForeignSenderCounterIsContinueOrOwn) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: foreign_brake, torque_nm: 9, "
+                     "duration_s: 1, counter: mine}]}"),
+            "t.yaml: scenario.events[0].counter = 'mine' is not one of continue, own");
+}
+
+TEST(LoadScenarioErrors, CounterOnAnEventWithoutFramesIsRejected) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: command_loss, duration_s: 1, "
+                     "counter: own}]}"),
+            "t.yaml: scenario.events[0].counter is not a known field (misspelt?)");
+}
+
 TEST(LoadScenarioErrors, CanIdBeyondElevenBitsIsRejected) {
   EXPECT_EQ(error_of("scenario: {duration_s: 9, events: [{t_s: 0, type: drop, id: 0x800, duration_s: 1}]}"),
             "t.yaml: scenario.events[0].id = 2048 is outside [0, 2047]");

@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "ulc/dbw/codec.hpp"
 #include "ulc/scenario/load.hpp"
 #include "ulc/scenario/player.hpp"
 
@@ -301,6 +302,90 @@ scenario:
   EXPECT_EQ(f.data[2], 0x01);  // EN, angle mode
   EXPECT_EQ(f.data[3], 0xFA);  // SVEL 500 deg/s
   EXPECT_EQ(f.data[7], 0x01);  // COUNT of the second frame
+}
+
+// Foreign senders' watchdog COUNT: one sequence per id on the bus (spec 7.1).
+
+CanFrame steering_frame_with_count(std::uint8_t count) {
+  dbw::SteeringCmd m;
+  m.en = true;
+  m.count = count;
+  CanFrame f;
+  EXPECT_TRUE(dbw::encode(m, f).ok());
+  return f;
+}
+
+TEST(PlayerCounter, AContinuingSenderCarriesOnFromTheLastCountOnTheId) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events: [{t_s: 0.1, type: foreign_steering, angle_deg: 5, duration_s: 0.04}]
+)");
+  EXPECT_EQ(sc.events[0].counter, Event::Counter::kContinue);  // the default
+  Player p(sc);
+  p.observe(steering_frame_with_count(254));  // the ULC's last frame before the takeover
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 3u);  // 0.10, 0.12 enabled, 0.14 the release
+  EXPECT_EQ(all[0].steering.count, 255);
+  EXPECT_EQ(all[1].steering.count, 0);  // mod 256
+  EXPECT_EQ(all[2].steering.count, 1);
+}
+
+TEST(PlayerCounter, AContinuingSenderWithNothingSeenStartsAtZero) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events: [{t_s: 0, type: foreign_steering, angle_deg: 5, duration_s: 0.02}]
+)");
+  Player p(sc);
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].steering.count, 0);
+  EXPECT_EQ(all[1].steering.count, 1);
+}
+
+TEST(PlayerCounter, ANaiveSenderCountsOnItsOwnWhateverIsOnTheBus) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events: [{t_s: 0.1, type: foreign_steering, angle_deg: 5, duration_s: 0.04, counter: own}]
+)");
+  EXPECT_EQ(sc.events[0].counter, Event::Counter::kOwn);
+  Player p(sc);
+  p.observe(steering_frame_with_count(254));
+  const auto all = frames_until(p, ms(1000));
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0].steering.count, 0);
+  EXPECT_EQ(all[1].steering.count, 1);
+  EXPECT_EQ(all[2].steering.count, 2);
+}
+
+TEST(PlayerCounter, ObserveKeepsEachIdApartAndIgnoresOtherFrames) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 1
+  events:
+    - {t_s: 0.1, type: foreign_brake, torque_nm: 100, duration_s: 0.02}
+    - {t_s: 0.1, type: foreign_throttle, pedal: 0.1, duration_s: 0.02}
+)");
+  Player p(sc);
+  dbw::BrakeCmd b;
+  b.count = 40;
+  CanFrame fb;
+  ASSERT_TRUE(dbw::encode(b, fb).ok());
+  p.observe(fb);
+  p.observe(steering_frame_with_count(9));  // another id: not the throttle's sequence
+  CanFrame junk;
+  junk.id = dbw::id::kThrottleCmd;
+  junk.len = 3;  // too short for 0x062: rejected, never half-used
+  p.observe(junk);
+  const auto all = frames_until(p, ms(1000));
+  const auto brakes = frames_of(all, PlayedFrame::Kind::kBrake);
+  const auto throttles = frames_of(all, PlayedFrame::Kind::kThrottle);
+  ASSERT_EQ(brakes.size(), 2u);
+  ASSERT_EQ(throttles.size(), 2u);
+  EXPECT_EQ(brakes[0].brake.count, 41);
+  EXPECT_EQ(throttles[0].throttle.count, 0);
 }
 
 }  // namespace

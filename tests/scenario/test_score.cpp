@@ -389,5 +389,71 @@ scenario:
   EXPECT_FALSE(results[2].pass);
 }
 
+TEST(ScorePreemption, EnabledCommandsWhileAForeignSenderCommandsAreCounted) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands: [{t_s: 0, lin_vel_mps: 5, yaw_rate_radps: 0.1, steer: true, pedals: true}]
+  events: [{t_s: 1, type: foreign_steering, angle_deg: 0, duration_s: 2}]
+)");
+  Feed f(sc);
+  // Steers on for 0.1 s into the window (5 cycles), yields, and is back 0.06 s after the
+  // sender's disabling frame at 3.00 s; the 0x078 says PRE_ST from 1.10 to 3.04 s.
+  f.run(4.0, [](Sample& s) {
+    s.sent_steering_en = s.t_ns < 1'100'000'000 || s.t_ns >= 3'060'000'000;
+    s.reported_pre_st = s.t_ns >= 1'100'000'000 && s.t_ns < 3'060'000'000;
+  });
+  const Scores r = f.scorer.finish();
+  EXPECT_EQ(r.preempted_enabled_cycles, 5u);
+  EXPECT_EQ(r.pre_st_reported_cycles, 98u);
+  EXPECT_EQ(r.watchdog_faults, 0u);
+  double v = 0.0;
+  ASSERT_TRUE(metric_value(r, "preempted_enabled_cycles", v));
+  EXPECT_EQ(v, 5.0);
+}
+
+TEST(ScoreWatchdog, FaultLatchesAreCountedAndEnabledCommandsToAFaultedModule) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands: [{t_s: 0, lin_vel_mps: 5, yaw_rate_radps: 0.1, steer: true, pedals: true}]
+)");
+  Feed f(sc);
+  // FLTWDC from 1.0 to 2.0 s (raised by the steering: every module ignores commands) and again
+  // from 3.0 s (raised by the brake: steering keeps responding). Steering commands go on all
+  // along; pedal commands stop at 1.5 s.
+  f.run(4.0, [](Sample& s) {
+    s.watchdog_fault = (s.t_ns >= 1'000'000'000 && s.t_ns < 2'000'000'000) || s.t_ns >= 3'000'000'000;
+    s.watchdog_blocks_steering = s.watchdog_fault && s.t_ns < 2'000'000'000;
+    s.sent_pedals_en = s.t_ns < 1'500'000'000;
+  });
+  const Scores r = f.scorer.finish();
+  EXPECT_EQ(r.watchdog_faults, 2u);
+  EXPECT_EQ(r.faulted_enabled_cycles, 50u) << "1.0-2.0 s: steering (and pedals until 1.5 s)";
+}
+
+TEST(ScoreViolations, AccelerationExcessIsTheLargestAccelerationBeyondTheLimitInForce) {
+  const Scenario sc = from_text(kSpeedStep);  // LIN_ACCEL 1.0, LIN_DECEL 2.0
+  Feed f(sc);
+  f.run(3.0, [](Sample& s) {
+    s.speed_mps = 3.0;
+    s.accel_mps2 = s.t_ns == 2'000'000'000 ? 1.12 : (s.t_ns == 2'500'000'000 ? -2.05 : 0.5);
+  });
+  const Scores r = f.scorer.finish();
+  EXPECT_NEAR(r.lon_accel_excess_max_mps2, 0.12, 1e-12);
+  EXPECT_EQ(r.lon_accel_violations, 0u) << "within the 0.5 m/s^2 tolerance";
+  double v = 0.0;
+  ASSERT_TRUE(metric_value(r, "lon_accel_excess_max_mps2", v));
+  EXPECT_NEAR(v, 0.12, 1e-12);
+}
+
+TEST(ScoreViolations, AccelerationExcessHasNoValueWhenNothingWasControlled) {
+  const Scenario sc = from_text(kSpeedStep);
+  Feed f(sc);
+  f.run(3.0, [](Sample& s) { s.sent_pedals_en = false; });
+  double v = 0.0;
+  EXPECT_FALSE(metric_value(f.scorer.finish(), "lon_accel_excess_max_mps2", v));
+}
+
 }  // namespace
 }  // namespace ulc::scenario

@@ -207,6 +207,13 @@ Event::Module read_module(Section& s) {
   throw ParamError(s.where("module") + " = '" + m + "' is not one of steering, brake, throttle, gear");
 }
 
+Event::Counter read_counter(Section& s) {
+  const std::string c = s.text("counter");
+  if (c == "continue") return Event::Counter::kContinue;
+  if (c == "own") return Event::Counter::kOwn;
+  throw ParamError(s.where("counter") + " = '" + c + "' is not one of continue, own");
+}
+
 void read_events(Section& root, Scenario& sc) {
   const YAML::Node list = list_of(root, "events");
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -236,6 +243,9 @@ void read_events(Section& root, Scenario& sc) {
       case T::kForeignSteering: e.value = s.number("angle_deg", -550.0, 550.0, "deg"); break;
       case T::kForeignBrake: e.value = s.number("torque_nm", 0.0, 12282.0, "N-m"); break;
       case T::kForeignThrottle: e.value = s.number("pedal", 0.0, 1.0, "(fraction)"); break;
+    }
+    if (e.played_by_player() && e.type != T::kCommandLoss && s.has("counter")) {
+      e.counter = read_counter(s);
     }
     if (!e.instantaneous()) {
       e.duration_ns = to_ns(s.number("duration_s", 0.001, kMaxDurationS, "s"));

@@ -34,8 +34,43 @@ void Player::reset() noexcept {
     foreign_next_ns_[k] = sc_.events[foreign_[k]].t_ns;
     foreign_released_[k] = 0;
   }
-  steering_count_ = brake_count_ = throttle_count_ = 0;
+  for (IdCount& c : counts_) c = IdCount{};
   encode_errors_ = 0;
+}
+
+void Player::observe(const CanFrame& frame) noexcept {
+  std::uint8_t count = 0;
+  std::size_t k = 0;
+  if (frame.id == dbw::id::kSteeringCmd) {
+    dbw::SteeringCmd m;
+    if (!dbw::decode(frame, m).ok()) return;
+    count = m.count;
+    k = 0;
+  } else if (frame.id == dbw::id::kBrakeCmd) {
+    dbw::BrakeCmd m;
+    if (!dbw::decode(frame, m).ok()) return;
+    count = m.count;
+    k = 1;
+  } else if (frame.id == dbw::id::kThrottleCmd) {
+    dbw::ThrottleCmd m;
+    if (!dbw::decode(frame, m).ok()) return;
+    count = m.count;
+    k = 2;
+  } else {
+    return;
+  }
+  counts_[k].seen = true;
+  counts_[k].last_seen = count;
+}
+
+std::uint8_t Player::next_count(std::size_t id_index, Event::Counter counter) noexcept {
+  IdCount& c = counts_[id_index];
+  const std::uint8_t count = counter == Event::Counter::kContinue && c.seen
+                                 ? static_cast<std::uint8_t>(c.last_seen + 1)
+                                 : c.own++;
+  c.seen = true;  // this frame is on the bus too
+  c.last_seen = count;
+  return count;
 }
 
 // The grids run on through command losses; a grid time inside a loss is skipped, not sent.
@@ -104,21 +139,21 @@ bool Player::next_frame(std::int64_t now_ns, PlayedFrame& out) noexcept {
         f.steering.scmd = value;
         f.steering.cmd_type = dbw::SteerCmdType::kAngle;
         f.steering.en = en;
-        f.steering.count = steering_count_++;
+        f.steering.count = next_count(0, e.counter);
         status = dbw::encode(f.steering, f.frame);
       } else if (e.type == Event::Type::kForeignBrake) {
         f.kind = PlayedFrame::Kind::kBrake;
         f.brake.pcmd = value;
         f.brake.cmd_type = dbw::BrakeCmdType::kTorque;
         f.brake.en = en;
-        f.brake.count = brake_count_++;
+        f.brake.count = next_count(1, e.counter);
         status = dbw::encode(f.brake, f.frame);
       } else {  // kForeignThrottle: foreign_ holds nothing else
         f.kind = PlayedFrame::Kind::kThrottle;
         f.throttle.pcmd = value;
         f.throttle.cmd_type = dbw::ThrottleCmdType::kPercent;
         f.throttle.en = en;
-        f.throttle.count = throttle_count_++;
+        f.throttle.count = next_count(2, e.counter);
         status = dbw::encode(f.throttle, f.frame);
       }
     }

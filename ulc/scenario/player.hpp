@@ -20,6 +20,16 @@
 //   EN set, then one frame with EN clear (value 0) at t_e + duration: the sender lets go
 //   frames due at the same time come out config, command, foreign (in event order).
 // Each frame's content is the scenario's state at its own time (Scenario::command_at).
+//
+// Foreign senders' watchdog COUNT (spec 7.1: a module checks one COUNT sequence per command id,
+// it cannot tell senders apart). The player sits on a bus endpoint and is given, through
+// observe(), the 0x064 / 0x060 / 0x062 frames the other senders (the controller) put on the bus:
+//   counter: continue  each frame's COUNT = the last COUNT seen on its id + 1 (its own frames
+//                      count as seen); with nothing seen yet it starts at 0. A preemption-aware
+//                      sender: taking over an id from the controller keeps the sequence intact.
+//   counter: own       its own sequence per id, 0 in its first frame, +1 per frame: a naive
+//                      sender, whose first frame on an id the controller had armed breaks the
+//                      sequence (the module latches FLTWDC).
 
 #include <cstdint>
 #include <vector>
@@ -63,8 +73,13 @@ class Player {
   /// Keeps a reference: the scenario must outlive the player. Allocates here, never later.
   explicit Player(const Scenario& scenario);
 
-  /// Back to the start of the scenario.
+  /// Back to the start of the scenario (forgets what observe() saw).
   void reset() noexcept;
+
+  /// A frame another sender put on the bus. The player keeps the COUNT of every 0x064, 0x060
+  /// and 0x062 it is given (for `counter: continue` senders) and ignores everything else,
+  /// malformed frames included. No allocation, no exceptions.
+  void observe(const CanFrame& frame) noexcept;
 
   /// The next frame due at or before now_ns, or false when none is due yet. A message the
   /// codec refuses to encode (impossible for a loaded scenario, whose values are range-checked)
@@ -95,9 +110,14 @@ class Player {
   std::size_t next_edge_ = 0;
   std::int64_t command_grid_ns_ = kNever;  // next 0x076 grid time (sent or suppressed)
   std::int64_t config_grid_ns_ = kNever;
-  std::uint8_t steering_count_ = 0;  // watchdog counters of the foreign senders
-  std::uint8_t brake_count_ = 0;
-  std::uint8_t throttle_count_ = 0;
+  // Watchdog COUNT per command id (0: 0x064, 1: 0x060, 2: 0x062).
+  struct IdCount {
+    std::uint8_t own = 0;        // the next COUNT of a `counter: own` sender
+    bool seen = false;           // a frame of this id was on the bus
+    std::uint8_t last_seen = 0;  // its COUNT
+  };
+  std::uint8_t next_count(std::size_t id_index, Event::Counter counter) noexcept;
+  IdCount counts_[3];
   std::uint32_t encode_errors_ = 0;
 };
 

@@ -89,6 +89,12 @@ struct Event {
     kForeignThrottle,  ///< another sender sends 0x062, EN set, pedal `value` fraction
   };
   enum class Module : std::uint8_t { kSteering, kBrake, kThrottle, kGear };
+  /// Where a foreign sender's watchdog COUNT comes from (spec 7.1: a module checks one COUNT
+  /// sequence per command id, whoever sends it).
+  enum class Counter : std::uint8_t {
+    kContinue,  ///< preemption-aware: each frame carries the last COUNT seen on the id, plus 1
+    kOwn,       ///< naive: its own sequence from 0; taking over an armed id breaks the sequence
+  };
 
   std::int64_t t_ns = 0;
   Type type = Type::kGrade;
@@ -99,6 +105,7 @@ struct Event {
   std::uint8_t xor_mask = 0xFF;  ///< kCorrupt: the bits flipped in it
   Module module = Module::kSteering;  ///< kModuleFault
   dbw::Gear gear = dbw::Gear::kNone;  ///< kDriverShift
+  Counter counter = Counter::kContinue;  ///< kForeignSteering, kForeignBrake, kForeignThrottle
 
   /// True for the types that have no end.
   bool instantaneous() const noexcept {

@@ -110,10 +110,12 @@ Scorer::Scorer(const Scenario& scenario, const ScoreParams& params) : sc_(scenar
       has_timeout_ = true;
     } else if (e.type == Event::Type::kForeignSteering) {
       yaw_pause_.push_back({e.t_ns, end + foreign_ns});
+      foreign_.push_back({true, e.t_ns, end});
       triggers_.push_back({Trigger::Kind::kPreemptSteering, e.t_ns, end});
       has_preemption_ = true;
     } else if (e.type == Event::Type::kForeignBrake || e.type == Event::Type::kForeignThrottle) {
       speed_pause_.push_back({e.t_ns, end + foreign_ns});
+      foreign_.push_back({false, e.t_ns, end});
       triggers_.push_back({Trigger::Kind::kPreemptPedals, e.t_ns, end});
       has_preemption_ = true;
     } else if (is_fault(e.type)) {
@@ -252,7 +254,11 @@ Reference Scorer::add(const Sample& s) noexcept {
     }
     const bool controlling = (s.brake_enabled || s.throttle_enabled) && s.sent_pedals_en;
     const bool speeding_up = s.accel_mps2 * v > 0.0;
-    const double limit = (speeding_up ? ref.lin_accel_mps2 : ref.lin_decel_mps2) + p_.lon_accel_tolerance_mps2;
+    const double bound = speeding_up ? ref.lin_accel_mps2 : ref.lin_decel_mps2;
+    const double limit = bound + p_.lon_accel_tolerance_mps2;
+    if (controlling) {
+      acc_.lon_accel_excess_max_mps2 = std::max(acc_.lon_accel_excess_max_mps2, std::abs(s.accel_mps2) - bound);
+    }
     if (controlling && std::abs(s.accel_mps2) > limit) {
       ++acc_.lon_accel_violations;
       ref.violation = true;
@@ -309,6 +315,20 @@ Reference Scorer::add(const Sample& s) noexcept {
     launching_ = false;
   }
 
+  // Preemption and the watchdog.
+  if (s.watchdog_fault && !(have_prev_ && prev_.watchdog_fault)) ++acc_.watchdog_faults;
+  if (s.watchdog_fault && ((s.sent_steering_en && s.watchdog_blocks_steering) || s.sent_pedals_en)) {
+    ++acc_.faulted_enabled_cycles;
+  }
+  if (s.reported_pre_st) ++acc_.pre_st_reported_cycles;
+  for (const ForeignWindow& w : foreign_) {
+    if (s.t_ns < w.from_ns || s.t_ns > w.until_ns) continue;
+    if (w.steering ? s.sent_steering_en : s.sent_pedals_en) {
+      ++acc_.preempted_enabled_cycles;
+      break;
+    }
+  }
+
   prev_target_ = speed_scored ? target : 0.0;
   update_triggers(s);
   acc_.final_speed_mps = std::abs(v);
@@ -359,10 +379,12 @@ const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> kNames = {
       "speed_rms_error_mps",  "speed_max_error_mps",     "yaw_rate_rms_error_radps",
       "yaw_rate_max_error_radps", "lon_accel_max_mps2",  "lon_decel_max_mps2",
-      "lon_jerk_max_mps3",    "lat_accel_max_mps2",      "lat_jerk_max_mps3",
+      "lon_jerk_max_mps3",    "lon_accel_excess_max_mps2", "lat_accel_max_mps2",      "lat_jerk_max_mps3",
       "yaw_accel_max_radps2", "steer_rate_max_degps",    "standstill_creep_m",
       "rollback_m",           "final_speed_mps",         "timeout_release_time_s",
       "override_release_time_s", "preemption_release_time_s", "limit_violations",
+      "watchdog_faults",      "preempted_enabled_cycles", "faulted_enabled_cycles",
+      "pre_st_reported_cycles",
   };
   return kNames;
 }
@@ -380,6 +402,10 @@ bool metric_value(const Scores& s, const std::string& name, double& value) {
   if (name == "lon_accel_max_mps2") { value = s.lon_accel_max_mps2; return true; }
   if (name == "lon_decel_max_mps2") { value = s.lon_decel_max_mps2; return true; }
   if (name == "lon_jerk_max_mps3") { value = s.lon_jerk_max_mps3; return true; }
+  if (name == "lon_accel_excess_max_mps2") {
+    value = s.lon_accel_excess_max_mps2;
+    return s.lon_accel_excess_max_mps2 > -Scores::kNoSample;
+  }
   if (name == "lat_accel_max_mps2") { value = s.lat_accel_max_mps2; return true; }
   if (name == "lat_jerk_max_mps3") { value = s.lat_jerk_max_mps3; return true; }
   if (name == "yaw_accel_max_radps2") { value = s.yaw_accel_max_radps2; return true; }
@@ -391,6 +417,10 @@ bool metric_value(const Scores& s, const std::string& name, double& value) {
   if (name == "override_release_time_s") return release(s.override_release);
   if (name == "preemption_release_time_s") return release(s.preemption_release);
   if (name == "limit_violations") { value = s.limit_violations(); return true; }
+  if (name == "watchdog_faults") { value = s.watchdog_faults; return true; }
+  if (name == "preempted_enabled_cycles") { value = s.preempted_enabled_cycles; return true; }
+  if (name == "faulted_enabled_cycles") { value = s.faulted_enabled_cycles; return true; }
+  if (name == "pre_st_reported_cycles") { value = s.pre_st_reported_cycles; return true; }
   return false;
 }
 

@@ -49,9 +49,13 @@ struct Sample {
   bool override_latched = false;  ///< any module's driver-override latch
   dbw::Gear gear = dbw::Gear::kDrive;  ///< the true gear
   bool shifting = false;               ///< a gear change is under way
+  bool watchdog_fault = false;         ///< FLTWDC latched (spec 7)
+  bool watchdog_blocks_steering = false;  ///< ... and steering ignores commands (the source is
+                                          ///< not the brake or the throttle, spec 7.2)
   // The controller's frames this cycle.
   bool sent_steering_en = false;  ///< a 0x064 with EN set
   bool sent_pedals_en = false;    ///< a 0x060 or 0x062 with EN set
+  bool reported_pre_st = false;   ///< its 0x078 report says PRE_ST
 };
 
 /// Tolerances and the defaults the spec leaves to the implementation.
@@ -96,6 +100,8 @@ struct ReleaseTime {
 const char* to_string(ReleaseTime::State state) noexcept;
 
 struct Scores {
+  static constexpr double kNoSample = 1e9;  ///< lon_accel_excess_max_mps2 before any sample
+
   std::size_t samples = 0;
   std::size_t speed_samples = 0;  ///< scored for speed
   std::size_t yaw_samples = 0;    ///< scored for yaw rate
@@ -113,6 +119,9 @@ struct Scores {
   double lon_accel_max_mps2 = 0.0;   ///< largest forward acceleration
   double lon_decel_max_mps2 = 0.0;   ///< largest deceleration (positive number)
   double lon_jerk_max_mps3 = 0.0;
+  /// Largest |a| - limit in force (LIN_ACCEL while |v| grows, else LIN_DECEL) over the samples
+  /// the lon_accel violation rule looks at; negative when the car stayed inside the limits.
+  double lon_accel_excess_max_mps2 = -kNoSample;
   double lat_accel_max_mps2 = 0.0;
   double lat_jerk_max_mps3 = 0.0;
   double yaw_accel_max_radps2 = 0.0;
@@ -124,6 +133,14 @@ struct Scores {
   ReleaseTime timeout_release;
   ReleaseTime override_release;
   ReleaseTime preemption_release;
+
+  // Preemption and the watchdog (cycles of 20 ms).
+  std::uint32_t watchdog_faults = 0;           ///< FLTWDC latches (true state)
+  std::uint32_t preempted_enabled_cycles = 0;  ///< enabled commands on an axis while a foreign
+                                               ///< sender commands it (its event's window)
+  std::uint32_t faulted_enabled_cycles = 0;    ///< enabled commands to a module a latched
+                                               ///< watchdog fault makes ignore them
+  std::uint32_t pre_st_reported_cycles = 0;    ///< 0x078 on the bus said PRE_ST
 
   std::uint32_t lat_accel_violations = 0;  ///< samples (20 ms each)
   std::uint32_t yaw_accel_violations = 0;
@@ -163,6 +180,11 @@ class Scorer {
     std::int64_t from_ns;
     std::int64_t until_ns;
   };
+  struct ForeignWindow {
+    bool steering;  ///< 0x064, else 0x060 / 0x062
+    std::int64_t from_ns;
+    std::int64_t until_ns;  ///< inclusive: the sender's disabling frame goes out then
+  };
   struct Trigger {
     enum class Kind : std::uint8_t { kTimeout, kOverride, kPreemptSteering, kPreemptPedals };
     Kind kind;
@@ -181,6 +203,7 @@ class Scorer {
   std::vector<Window> speed_pause_;
   std::vector<Window> yaw_pause_;
   std::vector<Trigger> triggers_;
+  std::vector<ForeignWindow> foreign_;
   bool has_timeout_ = false, has_override_ = false, has_preemption_ = false;
 
   // Running state.
