@@ -9,7 +9,7 @@ goal_exceptions:
     metric: speed_rms_ratio
     measured: 1.97
     bound: 2.05
-    reason: "the ideal ramp steps to LIN_ACCEL 2.5 at once; a car held to LIN_ACCEL never makes up the jerk-limited onset's A^2/(2J) = 0.39 m/s over the 10 s ramp (RMS >= 0.16 vs the 0.063 needed); the baseline reaches 0.126 only at up to 3.83 m/s^2"
+    reason: "the ideal ramp steps to LIN_ACCEL 2.5 at once; a car held to LIN_ACCEL never makes up the jerk-limited onset's A^2/(2J) = 0.39 m/s over the 10 s ramp (RMS >= 0.16 m/s vs the 0.063 needed); the baseline reaches 0.126 only at up to 3.83 m/s^2"
   - scenario: preemption_naive_sender
     metric: speed_rms_ratio
     measured: 0.997
