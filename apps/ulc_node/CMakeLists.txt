@@ -25,7 +25,7 @@ add_library(ulc_node_lib STATIC
 ulc_project_options(ulc_node_lib)
 ulc_lcm_target(ulc_node_lib)
 target_link_libraries(ulc_node_lib PUBLIC
-  ulc::lcm_io ulc::bridge ulc::core ulc::sim ulc::scenario ulc::can_io ulc::params
+  ulc::lcm_io ulc::bridge ulc::core ulc::sim ulc::scenario ulc::scenario_sim ulc::can_io ulc::params
   CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ulc_node main.cpp)

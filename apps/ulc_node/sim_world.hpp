@@ -15,8 +15,10 @@
 // frame is stamped on the bus with its own simulated time. The node then drains its endpoint and
 // steps; its frames are stamped with the time of the step.
 //
-// Scenario events: the driver's actions and the faults are programmed into the simulator's
-// driver script and fault injector at construction, each with its window; the grade changes when
+// Scenario events are carried out by ulc::scenario_sim, exactly as in the scenario runner: the
+// driver's actions and the car's faults are programmed into the simulator's driver script and
+// fault injector at construction, each with its window; faults of 0x076 / 0x077 act on the
+// stack's own link (scenario::StackLink) before its frames reach the bus; the grade changes when
 // its time comes. Command loss and foreign senders are the player's own business.
 
 #include <array>
@@ -25,6 +27,8 @@
 #include "can_io/virtual_bus.hpp"
 #include "ulc/scenario/player.hpp"
 #include "ulc/scenario/scenario.hpp"
+#include "ulc/scenario/sim_program.hpp"
+#include "ulc/sim/fault_injector.hpp"
 #include "ulc/sim/virtual_pacifica.hpp"
 
 namespace ulc::node {
@@ -55,7 +59,6 @@ class SimWorld final : sim::FrameSink {
 
  private:
   void push(const TimedFrame& frame) override;  // the car's reports onto the bus
-  void apply(const scenario::EventEdge& edge);
 
   std::int64_t bus_now_ns_ = 0;
   can_io::VirtualBus bus_;
@@ -64,6 +67,8 @@ class SimWorld final : sim::FrameSink {
   can_io::VirtualBus::Endpoint* node_;
   sim::VirtualPacifica car_;
   scenario::Player player_;
+  sim::FaultInjector stack_faults_;  // faults of the stack's 0x076 / 0x077 (program_simulator)
+  scenario::StackLink stack_;
   bool play_commands_;
   std::int64_t tick_ns_ = -kTickNs;  // the last tick run
   std::array<TimedFrame, 64> rx_{};

@@ -23,28 +23,6 @@ class ToController final : public sim::FrameSink {
   bridge::InputAssembler& rx_;
 };
 
-// Frames from the stack on their way to the controller, some of them delayed by a fault.
-class StackLink {
- public:
-  explicit StackLink(sim::FaultInjector& faults) : faults_(faults) { queue_.reserve(256); }
-
-  void send(TimedFrame f) {
-    if (!faults_.pass(f, sim::Link::kToCar)) return;
-    queue_.insert(std::upper_bound(queue_.begin(), queue_.end(), f,
-                                   [](const TimedFrame& a, const TimedFrame& b) { return a.t_ns < b.t_ns; }),
-                  f);
-  }
-  void deliver_until(std::int64_t t_ns, bridge::InputAssembler& rx) {
-    std::size_t n = 0;
-    while (n < queue_.size() && queue_[n].t_ns <= t_ns) rx.accept(queue_[n++]);
-    queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
-  }
-
- private:
-  sim::FaultInjector& faults_;
-  std::vector<TimedFrame> queue_;
-};
-
 bool any_override(const sim::Truth& t) {
   return t.steering.override_latched || t.brake.override_latched || t.throttle.override_latched ||
          t.gear_override;
@@ -73,7 +51,7 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
   bridge::InputAssembler rx;
   bridge::OutputEncoder tx;
   ToController to_controller(rx);
-  StackLink stack(stack_faults);
+  scenario::StackLink stack(stack_faults);
   scenario::Scorer scorer(sc, setup.score);
   controller.reset();
 
@@ -106,7 +84,7 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
     }
     // 3. The car up to now; what reached the controller by now.
     car.advance_to(t, to_controller);
-    stack.deliver_until(t, rx);
+    stack.deliver_until(t, [&rx](const TimedFrame& f) { rx.accept(f); });
     // 4. The controller's cycle.
     const core::Outputs out = controller.step(rx.inputs(t), t);
     for (const CanFrame& frame : tx.encode(out)) {

@@ -16,6 +16,11 @@
 //                                                   (apply_edge), percent / 100 as rise over run
 // command_loss and foreign_* are the player's own (ulc/scenario/player.hpp).
 
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "ulc/common/can_frame.hpp"
 #include "ulc/scenario/player.hpp"
 #include "ulc/scenario/scenario.hpp"
 #include "ulc/sim/fault_injector.hpp"
@@ -41,5 +46,33 @@ void program_simulator(const Scenario& sc, sim::VirtualPacifica& car, sim::Fault
 
 /// What must happen at an edge's own time (the grade). Call after advancing the car to it.
 void apply_edge(const EventEdge& edge, sim::VirtualPacifica& car);
+
+/// The link from the autonomy stack to the ULC: the stack's 0x076 / 0x077 pass through the
+/// stack-link faults (drop, corrupt, delay) that program_simulator() put in `faults`, and come
+/// out in time order when due. Used by the scenario runner and by ulc_node --sim alike.
+class StackLink {
+ public:
+  explicit StackLink(sim::FaultInjector& faults) : faults_(faults) { queue_.reserve(256); }
+
+  /// A frame the stack sends at f.t_ns (a dropped one goes nowhere).
+  void send(TimedFrame f) {
+    if (!faults_.pass(f, sim::Link::kToCar)) return;
+    queue_.insert(std::upper_bound(queue_.begin(), queue_.end(), f,
+                                   [](const TimedFrame& a, const TimedFrame& b) { return a.t_ns < b.t_ns; }),
+                  f);
+  }
+
+  /// Hands every frame due by t_ns to deliver(const TimedFrame&), oldest first.
+  template <class Deliver>
+  void deliver_until(std::int64_t t_ns, Deliver&& deliver) {
+    std::size_t n = 0;
+    while (n < queue_.size() && queue_[n].t_ns <= t_ns) deliver(queue_[n++]);
+    queue_.erase(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
+  }
+
+ private:
+  sim::FaultInjector& faults_;
+  std::vector<TimedFrame> queue_;
+};
 
 }  // namespace ulc::scenario
