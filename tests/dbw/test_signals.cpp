@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <stdexcept>
 #include <string>
 
 #include "tests/dbw/frames.hpp"
@@ -27,6 +28,13 @@ const Signal* find(const FrameSignals& s, const std::string& name) {
   return nullptr;
 }
 
+// The named signal; throws (so the test fails, naming it) when the frame lacks it.
+const Signal& get(const FrameSignals& s, const std::string& name) {
+  const Signal* x = find(s, name);
+  if (x == nullptr) throw std::out_of_range("no signal " + name);
+  return *x;
+}
+
 TEST(Signals, NamesFollowTheSpecTables) {
   const FrameSignals s = decode_signals(frame_of(0x064, 8, 0x157C | at(16, 1) | at(24, 0x10)));
   ASSERT_TRUE(s.status.ok());
@@ -47,7 +55,7 @@ TEST(Signals, SvelRawZeroIs500AndMarkedNoLimit) {
   ASSERT_NE(svel, nullptr);
   EXPECT_EQ(svel->value, 500.0);
   EXPECT_STREQ(svel->note, "no limit");
-  EXPECT_EQ(find(decode_signals(frame_of(0x064, 8, at(24, 0xFA))), "SVEL")->note, nullptr);
+  EXPECT_EQ(get(decode_signals(frame_of(0x064, 8, at(24, 0xFA))), "SVEL").note, nullptr);
 }
 
 TEST(Signals, InvalidBrakeTorqueIsTheWireValueMarkedInvalid) {
@@ -56,8 +64,8 @@ TEST(Signals, InvalidBrakeTorqueIsTheWireValueMarkedInvalid) {
   ASSERT_NE(r, nullptr);
   EXPECT_EQ(r->value, 12285.0);
   EXPECT_STREQ(r->note, "invalid");
-  EXPECT_EQ(find(s, "BRKTRQA")->value, 3.0);
-  EXPECT_EQ(find(s, "BRKTRQA")->note, nullptr);
+  EXPECT_EQ(get(s, "BRKTRQA").value, 3.0);
+  EXPECT_EQ(get(s, "BRKTRQA").note, nullptr);
 }
 
 TEST(Signals, ModeDependentFieldsKeepOneName) {
@@ -70,19 +78,19 @@ TEST(Signals, ModeDependentFieldsKeepOneName) {
 }
 
 TEST(Signals, UnitsFollowTheModeAndOneBitSignalsAreFlags) {
-  EXPECT_STREQ(find(decode_signals(frame_of(0x064, 8, 0)), "SCMD")->unit, "deg");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x064, 8, at(23, 1))), "SCMD")->unit, "N-m");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x065, 8, at(31, 1))), "CMD")->unit, "N-m");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x076, 8, 0)), "YAW_CMD")->unit, "rad/s");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x076, 8, at(32, 1))), "YAW_CMD")->unit, "1/m");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x060, 8, at(20, 6))), "PCMD")->unit, "m/s^2");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x061, 8, at(48, 1))), "PI")->unit, "N-m");
-  EXPECT_STREQ(find(decode_signals(frame_of(0x07E, 8, 0x83)), "VIN00")->unit, "char");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x064, 8, 0)), "SCMD").unit, "deg");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x064, 8, at(23, 1))), "SCMD").unit, "N-m");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x065, 8, at(31, 1))), "CMD").unit, "N-m");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x076, 8, 0)), "YAW_CMD").unit, "rad/s");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x076, 8, at(32, 1))), "YAW_CMD").unit, "1/m");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x060, 8, at(20, 6))), "PCMD").unit, "m/s^2");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x061, 8, at(48, 1))), "PI").unit, "N-m");
+  EXPECT_STREQ(get(decode_signals(frame_of(0x07E, 8, 0x83)), "VIN00").unit, "char");
   const FrameSignals r = decode_signals(frame_of(0x065, 8, at(56, 1)));
-  EXPECT_TRUE(find(r, "EN")->flag);
-  EXPECT_EQ(find(r, "EN")->value, 1.0);
-  EXPECT_FALSE(find(r, "ANGLE")->flag);
-  EXPECT_EQ(find(decode_signals(frame_of(0x070, 8, 0xFFFF)), "FL")->value, -1.0);
+  EXPECT_TRUE(get(r, "EN").flag);
+  EXPECT_EQ(get(r, "EN").value, 1.0);
+  EXPECT_FALSE(get(r, "ANGLE").flag);
+  EXPECT_EQ(get(decode_signals(frame_of(0x070, 8, 0xFFFF)), "FL").value, -1.0);
 }
 
 TEST(Signals, PcmdIsAbsentWhenCmdTypeIsNone) {
