@@ -54,8 +54,9 @@ namespace {
 TEST(NoAlloc, CountingAllocatorSeesAnAllocation) {
   // The counter works: a plain new is seen.
   const std::size_t before = g_allocations;
-  auto* p = new int(3);
-  delete p;
+  // An explicit call: unlike a new-expression, the optimiser may not elide it.
+  void* p = ::operator new(sizeof(int));
+  ::operator delete(p);
   EXPECT_EQ(g_allocations, before + 1);
 }
 
