@@ -1,5 +1,9 @@
 #include "can_io/candump.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -134,11 +138,86 @@ char* put_hex(char* p, std::uint32_t v, int digits) noexcept {
   return p + digits;
 }
 
+/// Printable ASCII without the blank: what an interface name may hold, here and in the writer.
+/// Control characters (ESC starts terminal escape sequences) and bytes >= 0x80 (C1 controls)
+/// never reach a terminal through a name.
+inline bool iface_char(char c) noexcept {
+  const auto u = static_cast<unsigned char>(c);
+  return u > ' ' && u < 0x7f;
+}
+
 bool valid_iface(std::string_view iface) noexcept {
   if (iface.empty() || iface.size() > kMaxIfaceLen) return false;
   for (const char c : iface) {
-    if (static_cast<unsigned char>(c) <= ' ' || c == '\x7f') return false;
+    if (!iface_char(c)) return false;
   }
+  return true;
+}
+
+inline bool is_hex_token(std::string_view line, std::size_t b, std::size_t e) noexcept {
+  if (e - b != 3 && e - b != 8) return false;
+  for (std::size_t k = b; k < e; ++k) {
+    if (hex_value(line[k]) < 0) return false;
+  }
+  return true;
+}
+
+/// The plain `candump can0` form after the interface name: "ID   [N]  B0 B1 .. or
+/// "ID   [N]  remote request". `b` is the id's first column; n the trimmed line length.
+bool parse_plain_frame(std::string_view line, std::size_t b, std::size_t n, CanFrame& f,
+                       ParseError& why) noexcept {
+  auto fail = [&why](ParseFault fault, std::size_t index) {
+    why.fault = fault;
+    why.column = static_cast<std::uint32_t>(index + 1);
+    return false;
+  };
+  std::size_t i = b;
+  while (i < n && !is_blank(line[i])) ++i;
+  const std::size_t digits = i - b;
+  if (!is_hex_token(line, b, i)) return fail(ParseFault::bad_id, b);
+  std::uint32_t value = 0;
+  for (std::size_t k = b; k < i; ++k) value = (value << 4) | static_cast<std::uint32_t>(hex_value(line[k]));
+  f = CanFrame{};
+  if (digits == 3) {
+    if (value > kStandardIdMax) return fail(ParseFault::standard_id_over_7ff, b);
+    f.id = value;
+  } else if ((value & kEffRtrFlags) != 0) {
+    return fail(ParseFault::id_flag_bits, b);
+  } else if ((value & kErrFlag) != 0) {
+    f.error = true;
+    f.id = value & kExtendedIdMax;
+  } else {
+    f.extended = true;
+    f.id = value;
+  }
+  while (i < n && is_blank(line[i])) ++i;
+  if (i + 3 > n || line[i] != '[' || line[i + 1] < '0' || line[i + 1] > '8' || line[i + 2] != ']') {
+    return fail(ParseFault::bad_plain_length, i);
+  }
+  const auto len = static_cast<std::uint8_t>(line[i + 1] - '0');
+  i += 3;
+  if (i < n && !is_blank(line[i])) return fail(ParseFault::bad_plain_length, i);
+  while (i < n && is_blank(line[i])) ++i;
+  constexpr std::string_view kRemote = "remote request";
+  if (line.substr(i, n - i) == kRemote) {
+    if (f.error) return fail(ParseFault::remote_error_frame, i);
+    f.remote = true;
+    f.len = len;
+    return true;
+  }
+  while (f.len < len) {
+    if (i == n) return fail(ParseFault::plain_data_mismatch, i);
+    const int hi = hex_value(line[i]);
+    if (hi < 0) return fail(ParseFault::bad_data_digit, i);
+    if (i + 1 == n || is_blank(line[i + 1])) return fail(ParseFault::odd_data_digits, i);
+    const int lo = hex_value(line[i + 1]);
+    if (lo < 0) return fail(ParseFault::bad_data_digit, i + 1);
+    f.data[f.len++] = static_cast<std::uint8_t>((hi << 4) | lo);
+    i += 2;
+    if (i < n && !is_blank(line[i])) return fail(ParseFault::bad_data_digit, i);
+    while (i < n && is_blank(line[i])) ++i;
+  }
+  if (i != n) return fail(hex_value(line[i]) >= 0 ? ParseFault::plain_data_mismatch : ParseFault::trailing_text, i);
   return true;
 }
 
@@ -184,6 +263,12 @@ const char* describe(ParseFault fault) noexcept {
       return "raw DLC suffix '_' not supported";
     case ParseFault::trailing_text:
       return "unexpected text after the frame (only a direction flag R or T may follow)";
+    case ParseFault::bad_interface_char:
+      return "interface name must be printable ASCII (no control characters)";
+    case ParseFault::bad_plain_length:
+      return "candump form 'can0  123   [2]  11 22' needs the length [0]..[8] after the id";
+    case ParseFault::plain_data_mismatch:
+      return "candump form 'can0  123   [2]  11 22' needs exactly as many bytes as [n] says";
     case ParseFault::line_too_long:
       return "line longer than 4096 characters";
   }
@@ -199,7 +284,7 @@ const char* describe(FormatFault fault) noexcept {
     case FormatFault::negative_time:
       return "negative timestamp (candump times are unsigned)";
     case FormatFault::bad_interface:
-      return "interface name must be 1..15 printable characters without blanks";
+      return "interface name must be 1..15 printable ASCII characters without blanks";
   }
   return "unknown format fault";
 }
@@ -214,62 +299,83 @@ LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseErro
   while (n > 0 && is_blank(line[n - 1])) --n;
   std::size_t i = 0;
   while (i < n && is_blank(line[i])) ++i;
-  if (i == n || line[i] != '(') return LineKind::ignored;
-  ++i;
+  if (i == n) return LineKind::ignored;
 
-  // (SECONDS.MICROSECONDS)
-  const std::size_t sec_begin = i;
   std::uint64_t sec = 0;
-  while (i < n && is_digit(line[i])) {
-    if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
-    sec = sec * 10 + static_cast<std::uint64_t>(line[i] - '0');
-    ++i;
-  }
-  if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
-  if (i == sec_begin || i == n || line[i] != '.') return fail(ParseFault::bad_timestamp, i);
-  ++i;
-  const std::size_t frac_begin = i;
   std::uint64_t usec = 0;
-  while (i < n && is_digit(line[i])) {
-    if (i - frac_begin < 6) usec = usec * 10 + static_cast<std::uint64_t>(line[i] - '0');
+  if (line[i] == '(') {
     ++i;
+    // (SECONDS.MICROSECONDS)
+    const std::size_t sec_begin = i;
+    while (i < n && is_digit(line[i])) {
+      if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
+      sec = sec * 10 + static_cast<std::uint64_t>(line[i] - '0');
+      ++i;
+    }
+    if (sec > kMaxSeconds) return fail(ParseFault::timestamp_out_of_range, sec_begin);
+    if (i == sec_begin || i == n || line[i] != '.') return fail(ParseFault::bad_timestamp, i);
+    ++i;
+    const std::size_t frac_begin = i;
+    while (i < n && is_digit(line[i])) {
+      if (i - frac_begin < 6) usec = usec * 10 + static_cast<std::uint64_t>(line[i] - '0');
+      ++i;
+    }
+    if (i == n || line[i] != ')') return fail(ParseFault::bad_timestamp, i);
+    if (i - frac_begin != 6) return fail(ParseFault::timestamp_fraction_digits, frac_begin);
+    ++i;
+    if (i == n) return fail(ParseFault::missing_interface, i);
+    if (!is_blank(line[i])) return fail(ParseFault::bad_timestamp, i);
+    while (i < n && is_blank(line[i])) ++i;
+  } else {
+    // No timestamp: a frame only in the plain candump form (third token "[n]"); anything else
+    // is not a frame line, as canplayer sees it.
+    std::size_t k = i;
+    while (k < n && !is_blank(line[k])) ++k;
+    while (k < n && is_blank(line[k])) ++k;
+    const std::size_t id_begin = k;
+    while (k < n && !is_blank(line[k])) ++k;
+    const std::size_t id_end = k;
+    while (k < n && is_blank(line[k])) ++k;
+    if (k == n || line[k] != '[' || !is_hex_token(line, id_begin, id_end)) return LineKind::ignored;
   }
-  if (i == n || line[i] != ')') return fail(ParseFault::bad_timestamp, i);
-  if (i - frac_begin != 6) return fail(ParseFault::timestamp_fraction_digits, frac_begin);
-  ++i;
-  if (i == n) return fail(ParseFault::missing_interface, i);
-  if (!is_blank(line[i])) return fail(ParseFault::bad_timestamp, i);
-  while (i < n && is_blank(line[i])) ++i;
 
   // Interface name.
   const std::size_t if_begin = i;
-  while (i < n && !is_blank(line[i])) ++i;
+  while (i < n && !is_blank(line[i])) {
+    if (!iface_char(line[i])) return fail(ParseFault::bad_interface_char, i);
+    ++i;
+  }
   if (i - if_begin > kMaxIfaceLen) return fail(ParseFault::interface_too_long, if_begin);
   const std::string_view iface = line.substr(if_begin, i - if_begin);
   while (i < n && is_blank(line[i])) ++i;
   if (i == n) return fail(ParseFault::missing_frame, i);
 
-  // Frame.
+  // Frame: cansend syntax "ID#DATA" (candump -L), or the plain form "ID  [N]  DATA".
   const std::size_t fr_begin = i;
   while (i < n && !is_blank(line[i])) ++i;
+  std::size_t next = i;
+  while (next < n && is_blank(line[next])) ++next;
   CanFrame frame;
-  if (!parse_frame_token(line, fr_begin, i, frame, why)) return LineKind::malformed;
-  while (i < n && is_blank(line[i])) ++i;
-
-  // Optional direction flag, then nothing.
   Direction dir = Direction::unspecified;
-  if (i < n) {
-    const bool lone = (i + 1 == n) || is_blank(line[i + 1]);
-    if (lone && line[i] == 'R') {
-      dir = Direction::rx;
-    } else if (lone && line[i] == 'T') {
-      dir = Direction::tx;
-    } else {
-      return fail(ParseFault::trailing_text, i);
+  if (next < n && line[next] == '[' && is_hex_token(line, fr_begin, i)) {
+    if (!parse_plain_frame(line, fr_begin, n, frame, why)) return LineKind::malformed;
+  } else {
+    if (!parse_frame_token(line, fr_begin, i, frame, why)) return LineKind::malformed;
+    i = next;
+    // Optional direction flag, then nothing.
+    if (i < n) {
+      const bool lone = (i + 1 == n) || is_blank(line[i + 1]);
+      if (lone && line[i] == 'R') {
+        dir = Direction::rx;
+      } else if (lone && line[i] == 'T') {
+        dir = Direction::tx;
+      } else {
+        return fail(ParseFault::trailing_text, i);
+      }
+      ++i;
+      while (i < n && is_blank(line[i])) ++i;
+      if (i < n) return fail(ParseFault::trailing_text, i);
     }
-    ++i;
-    while (i < n && is_blank(line[i])) ++i;
-    if (i < n) return fail(ParseFault::trailing_text, i);
   }
 
   out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
@@ -334,24 +440,44 @@ std::size_t format_candump_line(const TimedFrame& tf, std::string_view iface, Di
 // ---------------------------------------------------------------------------------------------
 // CandumpReader
 
-CandumpReader::CandumpReader(std::istream& in) : in_(&in), buf_(kChunkBytes) {}
+CandumpReader::CandumpReader(std::istream& in, std::string name)
+    : buf_(kChunkBytes), in_(&in), name_(std::move(name)) {}
 
-CandumpReader::CandumpReader(std::unique_ptr<std::istream> owned)
-    : owned_(std::move(owned)), in_(owned_.get()), buf_(kChunkBytes) {}
+CandumpReader::CandumpReader(int fd, std::string name) : CandumpReader(fd, std::move(name), false) {}
+
+CandumpReader::CandumpReader(int fd, std::string name, bool owned)
+    : buf_(kChunkBytes), fd_(fd, owned), name_(std::move(name)) {}
+
+CandumpReader::Fd::Fd(Fd&& o) noexcept : fd(o.fd), owned(o.owned) { o.owned = false; }
+
+CandumpReader::Fd& CandumpReader::Fd::operator=(Fd&& o) noexcept {
+  if (this != &o) {
+    if (owned) ::close(fd);
+    fd = o.fd;
+    owned = o.owned;
+    o.owned = false;
+  }
+  return *this;
+}
+
+CandumpReader::Fd::~Fd() {
+  if (owned) ::close(fd);
+}
 
 CandumpReader::CandumpReader(CandumpReader&&) noexcept = default;
 CandumpReader& CandumpReader::operator=(CandumpReader&&) noexcept = default;
 CandumpReader::~CandumpReader() = default;
 
 CandumpReader CandumpReader::open(const std::string& path) {
-  errno = 0;
-  auto file = std::make_unique<std::ifstream>(path, std::ios::binary);
-  if (!file->is_open()) {
-    const int err = errno;
-    throw std::runtime_error("cannot open candump log '" + path +
-                             "' for reading: " + (err != 0 ? std::strerror(err) : "unknown error"));
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  int err = fd < 0 ? errno : 0;
+  struct stat st {};
+  if (fd >= 0 && ::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) err = EISDIR;
+  if (err != 0) {
+    if (fd >= 0) ::close(fd);
+    throw std::runtime_error("cannot open candump log '" + path + "' for reading: " + std::strerror(err));
   }
-  return CandumpReader(std::unique_ptr<std::istream>(std::move(file)));
+  return CandumpReader(fd, path, true);
 }
 
 bool CandumpReader::fill() noexcept {
@@ -360,15 +486,33 @@ bool CandumpReader::fill() noexcept {
     end_ -= begin_;
     begin_ = 0;
   }
-  std::streamsize got = 0;
-  try {
-    in_->read(buf_.data() + end_, static_cast<std::streamsize>(buf_.size() - end_));
-    got = in_->gcount();
-    if (in_->bad()) read_error_ = true;
-  } catch (...) {  // only if the caller enabled stream exceptions
-    read_error_ = true;
+  std::size_t got = 0;
+  if (in_ == nullptr) {
+    for (;;) {
+      const ssize_t r = ::read(fd_.fd, buf_.data() + end_, buf_.size() - end_);
+      if (r >= 0) {
+        got = static_cast<std::size_t>(r);
+        break;
+      }
+      if (errno == EINTR) continue;
+      read_errno_ = errno;
+      read_error_ = true;
+      break;
+    }
+  } else {
+    errno = 0;
+    try {
+      in_->read(buf_.data() + end_, static_cast<std::streamsize>(buf_.size() - end_));
+      got = static_cast<std::size_t>(in_->gcount());
+      if (in_->bad()) {
+        read_error_ = true;
+        read_errno_ = errno;
+      }
+    } catch (...) {  // only if the caller enabled stream exceptions
+      read_error_ = true;
+    }
   }
-  end_ += static_cast<std::size_t>(got);
+  end_ += got;
   if (got == 0 || read_error_) eof_ = true;
   return got > 0;
 }
@@ -443,7 +587,10 @@ CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
 }
 
 std::string CandumpReader::error_message() const {
-  if (read_failed_reported_) return "read error after line " + std::to_string(line_no_);
+  if (read_failed_reported_) {
+    return "cannot read '" + name_ + "' after line " + std::to_string(line_no_) + ": " +
+           (read_errno_ != 0 ? std::strerror(read_errno_) : "the stream reported an I/O error");
+  }
   return "line " + std::to_string(error_line_) + ", column " + std::to_string(error_.column) +
          ": " + describe(error_.fault);
 }

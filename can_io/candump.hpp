@@ -7,8 +7,19 @@
 //
 // One line per frame: "(SECONDS.MICROSECONDS)", the interface name, the frame in cansend
 // syntax, and an optional direction flag (R received, T transmitted by this host) that
-// `candump -x` appends. Lines not beginning with '(' are not frames: canplayer skips them
-// (candump itself writes "DROPCOUNT: ..." lines), and so do we, counting them.
+// `candump -x` appends.
+//
+// The reader also takes the form plain `candump can0` prints on a terminal, with or without
+// the timestamp of `candump -ta` / `-td` / `-tz`:
+//
+//     can0  065   [8]  00 11 22 33 44 55 66 77
+//     (1699999999.123456)  can0  065   [8]  00 11 22 33 44 55 66 77
+//     can0  12345678   [2]  remote request
+//
+// the id as 3 or 8 hex digits, the length in brackets and exactly that many bytes (or "remote
+// request"). A line without a timestamp gets t_ns = 0; with -td the time is the delta the line
+// says. Other lines not beginning with '(' are not frames: canplayer skips them (candump itself
+// writes "DROPCOUNT: ..." lines), and so do we, counting them.
 //
 // Accepted frame syntax (classic CAN only; see docs/can_io.md for the full grammar):
 //   III#DD..        standard id, exactly 3 hex digits, <= 7FF; 0..8 data bytes as hex pairs,
@@ -20,8 +31,9 @@
 //   III#            no data (len 0)
 // Rejected, never half-parsed: CAN FD ("##"), raw DLC suffixes ("_9"), ids of other widths,
 // 3-digit ids over 7FF, 8-digit values with bit 30/31 set, odd hex digits, more than 8 bytes,
-// timestamps without exactly 6 fraction digits, interface names over 15 characters (IFNAMSIZ-1),
-// and any text after the frame other than the direction flag.
+// timestamps without exactly 6 fraction digits, interface names over 15 characters (IFNAMSIZ-1)
+// or with a character outside printable ASCII (control characters such as ESC would reach a
+// terminal), and any text after the frame other than the direction flag.
 //
 // Real-time and speed: parse_candump_line and format_candump_line are pure, noexcept and
 // allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction.
@@ -69,6 +81,9 @@ enum class ParseFault : std::uint8_t {
   misplaced_separator,        ///< '.' not between two bytes
   raw_dlc_unsupported,        ///< "_X" DLC suffix (len8_dlc) is not representable in CanFrame
   trailing_text,              ///< text after the frame other than a lone R or T flag
+  bad_interface_char,         ///< interface name with a blank-free but non-printable character
+  bad_plain_length,           ///< plain candump form: not "[0]".."[8]" after the id
+  plain_data_mismatch,        ///< plain candump form: bytes not as many as "[n]" says
   line_too_long,              ///< (reader only) a line longer than CandumpReader::kMaxLineLength
 };
 
@@ -99,7 +114,7 @@ enum class FormatFault : std::uint8_t {
   none,
   invalid_frame,     ///< check_frame() fails (see frame_check.hpp)
   negative_time,     ///< t_ns < 0: candump has no sign
-  bad_interface,     ///< empty, over 15 characters, or containing blanks or control characters
+  bad_interface,     ///< empty, over 15 characters, or not printable ASCII without blanks
 };
 
 const char* describe(FormatFault fault) noexcept;
@@ -130,9 +145,12 @@ class CandumpReader {
 
   enum class Status : std::uint8_t { frame, malformed, end, read_failed };
 
-  /// Reads from `in`, which must outlive the reader.
-  explicit CandumpReader(std::istream& in);
-  /// Opens a file. Throws std::runtime_error naming the path and the OS reason if it cannot.
+  /// Reads from `in`, which must outlive the reader; `name` names it in error messages.
+  explicit CandumpReader(std::istream& in, std::string name = "input");
+  /// Reads from the open descriptor `fd` (not closed by the reader), e.g. 0 for stdin.
+  CandumpReader(int fd, std::string name);
+  /// Opens a file. Throws std::runtime_error naming the path and the OS reason if it cannot
+  /// (a directory is refused here, not at the first read).
   static CandumpReader open(const std::string& path);
 
   CandumpReader(CandumpReader&&) noexcept;
@@ -148,8 +166,11 @@ class CandumpReader {
   /// The last malformed line: its 1-based number and what was wrong.
   std::uint64_t error_line() const noexcept { return error_line_; }
   const ParseError& error() const noexcept { return error_; }
-  /// "line 12, column 21: <describe(fault)>"; for read_failed, "read error after line N".
+  /// "line 12, column 21: <describe(fault)>"; for read_failed,
+  /// "cannot read 'NAME' after line N: <OS reason>".
   std::string error_message() const;
+  /// The name given at construction (the path for open()).
+  const std::string& name() const noexcept { return name_; }
 
   std::uint64_t lines_read() const noexcept { return line_no_; }
   std::uint64_t frames_read() const noexcept { return frames_; }
@@ -157,12 +178,10 @@ class CandumpReader {
   std::uint64_t lines_malformed() const noexcept { return malformed_; }
 
  private:
-  explicit CandumpReader(std::unique_ptr<std::istream> owned);
+  CandumpReader(int fd, std::string name, bool owned);
   bool next_line(std::string_view& line, bool& too_long) noexcept;
   bool fill() noexcept;
 
-  std::unique_ptr<std::istream> owned_;
-  std::istream* in_;
   std::vector<char> buf_;
   std::size_t begin_ = 0;  ///< unconsumed bytes are buf_[begin_, end_)
   std::size_t end_ = 0;
@@ -175,6 +194,23 @@ class CandumpReader {
   std::uint64_t malformed_ = 0;
   std::uint64_t error_line_ = 0;
   ParseError error_{};
+  /// A descriptor, closed on destruction when owned; moves hand the ownership over.
+  struct Fd {
+    int fd = -1;
+    bool owned = false;
+    Fd() = default;
+    Fd(int d, bool own) noexcept : fd(d), owned(own) {}
+    Fd(Fd&& o) noexcept;
+    Fd& operator=(Fd&& o) noexcept;
+    Fd(const Fd&) = delete;
+    Fd& operator=(const Fd&) = delete;
+    ~Fd();
+  };
+
+  std::istream* in_ = nullptr;  ///< the stream, or nullptr when reading fd_
+  Fd fd_;
+  std::string name_;
+  int read_errno_ = 0;  ///< errno of the failed read; 0 if the stream gave none
 };
 
 /// Writes a candump log that canplayer replays. Never throws on write; a refused frame is

@@ -1,5 +1,6 @@
 #include "apps/ulc_decode/decode_log.hpp"
 
+#include <cerrno>
 #include <charconv>
 #include <cstring>
 #include <string>
@@ -277,12 +278,33 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
     if (format == OutputFormat::kNone) continue;
     const std::size_t n = format == OutputFormat::kJson ? format_json(rec, s, line) : format_text(rec, s, line);
     line[n] = '\n';
-    std::fwrite(line, 1, n + 1, out);
+    if (std::fwrite(line, 1, n + 1, out) != n + 1 || std::ferror(out) != 0) {
+      sum.write_failed = true;
+      sum.write_errno = errno;
+      break;
+    }
   }
   sum.lines = reader.lines_read();
   sum.ignored_lines = reader.lines_ignored();
   sum.malformed_lines = reader.lines_malformed();
   return sum;
+}
+
+std::string escaped(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u < 0x7f && c != '\\') {
+      out += c;
+    } else {
+      static constexpr char kDigits[] = "0123456789ABCDEF";
+      out += "\\x";
+      out += kDigits[u >> 4];
+      out += kDigits[u & 0xF];
+    }
+  }
+  return out;
 }
 
 void print_summary(const DecodeLogSummary& s, std::FILE* err) {
@@ -321,12 +343,12 @@ void print_summary(const DecodeLogSummary& s, std::FILE* err) {
   if (a.pages_seen != 0) {
     std::fprintf(err, "  license:");
     if (dbw::vin_complete(a)) {
-      std::fprintf(err, " VIN %.*s", static_cast<int>(dbw::vin(a).size()), dbw::vin(a).data());
+      std::fprintf(err, " VIN %s", escaped(dbw::vin(a)).c_str());
     } else {
       std::fprintf(err, " VIN incomplete");
     }
     if (dbw::date_complete(a)) {
-      std::fprintf(err, ", build date %.*s", static_cast<int>(dbw::build_date(a).size()), dbw::build_date(a).data());
+      std::fprintf(err, ", build date %s", escaped(dbw::build_date(a)).c_str());
     } else {
       std::fprintf(err, ", build date incomplete");
     }

@@ -18,6 +18,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <string>
+#include <string_view>
 
 #include "can_io/candump.hpp"
 #include "ulc/dbw/descriptors.hpp"
@@ -42,6 +44,8 @@ struct DecodeLogSummary {
   std::uint64_t ignored_lines = 0;    ///< blank or comment lines (not starting with '(')
   std::uint64_t malformed_lines = 0;  ///< lines that are not valid candump frames
   bool read_failed = false;           ///< the input reported an I/O error
+  bool write_failed = false;          ///< writing a frame to the output failed; decoding stopped
+  int write_errno = 0;                ///< errno of the failed write
 
   std::array<std::uint64_t, dbw::kDescriptors.size()> frames_per_message{};       ///< by descriptor
   std::array<std::uint64_t, dbw::kDescriptors.size()> undecodable_per_message{};  ///< by descriptor
@@ -53,11 +57,16 @@ struct DecodeLogSummary {
 };
 
 /// Reads `reader` to the end, printing each frame to `out` in `format` and each malformed line
-/// to `err`. Returns the counts; does not print the summary.
+/// to `err`. Returns the counts; does not print the summary. Stops at the first failed write
+/// to `out` (write_failed, write_errno): output that cannot be written is not silently lost.
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err);
 
-/// Writes the summary of a run to `err`.
+/// Writes the summary of a run to `err`. VIN and build-date bytes that are not printable ASCII
+/// are shown as \xNN, so no byte from the bus reaches the terminal raw.
 void print_summary(const DecodeLogSummary& summary, std::FILE* err);
+
+/// `s` with every byte outside printable ASCII, and the backslash, written as \xNN.
+std::string escaped(std::string_view s);
 
 /// Formats one decoded (or rejected) frame as ulc_decode prints it, without the trailing
 /// newline. Returns the length written into buf (at most kMaxLine - 1; NUL-terminated).

@@ -4,15 +4,18 @@
 //   candump -L can0 | ulc_decode    the same from stdin
 //   ulc_decode --json drive.log     one JSON object per line
 //
-// Exit status: 0 when every line was read; 1 when a line was malformed or reading failed;
-// 2 when the log cannot be opened; CLI11's codes (above 100) for a bad command line. Frames that do not decode (unknown id, short, ...) are
+// Exit status: 0 when every line was read and every output written; 1 when a line was
+// malformed or reading failed; 2 when the log cannot be opened; 3 when the output cannot be
+// written (stdout full or closed: the message names it and the OS reason); CLI11's codes
+// (above 100) for a bad command line. Frames that do not decode (unknown id, short, ...) are
 // data, not failures: they are printed with their reason and counted in the summary.
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
-#include <iostream>
 #include <string>
 
 #include "apps/ulc_decode/decode_log.hpp"
@@ -20,18 +23,19 @@
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Decodes a candump log (the `candump -L` form, e.g. \"(1699999999.123456) can0 065#0011223344556677\")\n"
+      "Decodes a candump log (the `candump -L` form, e.g. \"(1699999999.123456) can0 065#0011223344556677\",\n"
+      "or what plain `candump can0` / `candump -ta can0` print, e.g. \"  can0  065   [8]  00 11 22 33 44 55 66 77\")\n"
       "of the Chrysler Pacifica drive-by-wire and ULC messages, one line per frame on stdout.\n"
       "Frames that do not decode are printed with the reason; malformed log lines are reported\n"
       "on stderr with their line number; a summary of frames per message goes to stderr at the end.\n"
       "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened,\n"
-      "above 100 bad command line."};
+      "3 output cannot be written, above 100 bad command line."};
   app.name("ulc_decode");
   std::string path = "-";
   bool json = false;
   bool summary_only = false;
   bool no_summary = false;
-  app.add_option("log", path, "candump -L log file; \"-\" (the default) reads stdin");
+  app.add_option("log", path, "candump log file; \"-\" (the default) reads stdin");
   auto* json_opt = app.add_flag("--json", json,
                                 "one JSON object per frame: {\"t\", \"iface\", \"id\", \"name\", \"signals\"}; "
                                 "a frame that does not decode has \"error\" instead of \"signals\"");
@@ -41,7 +45,6 @@ int main(int argc, char** argv) {
   only_opt->excludes(none_opt);
   CLI11_PARSE(app, argc, argv);
 
-  std::ios::sync_with_stdio(false);
   static char out_buffer[1 << 16];
   std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
 
@@ -50,7 +53,7 @@ int main(int argc, char** argv) {
                                                       : ulc::apps::OutputFormat::kText;
   ulc::apps::DecodeLogSummary summary;
   if (path == "-") {
-    ulc::can_io::CandumpReader reader(std::cin);
+    ulc::can_io::CandumpReader reader(0, "stdin");
     summary = ulc::apps::decode_log(reader, format, stdout, stderr);
   } else {
     try {
@@ -61,7 +64,23 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  std::fflush(stdout);
+  if (summary.frames == 0 && summary.ignored_lines != 0) {
+    std::fprintf(stderr,
+                 "ulc_decode: no frame among %llu lines; expected candump -L lines such as "
+                 "\"(1699999999.123456) can0 065#0011223344556677\" or candump lines such as "
+                 "\"  can0  065   [8]  00 11 22 33 44 55 66 77\"\n",
+                 static_cast<unsigned long long>(summary.lines));
+  }
+  errno = 0;
+  if (!summary.write_failed && (std::fflush(stdout) != 0 || std::ferror(stdout) != 0)) {
+    summary.write_failed = true;
+    summary.write_errno = errno;
+  }
+  if (summary.write_failed) {
+    std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n",
+                 summary.write_errno != 0 ? std::strerror(summary.write_errno) : "write error");
+  }
   if (!no_summary) ulc::apps::print_summary(summary, stderr);
+  if (summary.write_failed) return 3;
   return summary.malformed_lines != 0 || summary.read_failed ? 1 : 0;
 }

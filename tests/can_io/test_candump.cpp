@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -55,6 +58,17 @@ FormatFault format_fault(const TimedFrame& f, std::string_view iface) {
   EXPECT_EQ(format_candump_line(f, iface, Direction::unspecified, buf, why), 0u);
   return why;
 }
+
+struct BadLine {
+  const char* line;
+  ParseFault fault;
+  std::uint32_t column;
+};
+
+struct BadLineShort {
+  const char* line;
+  ParseFault fault;
+};
 
 // --- parsing valid lines ---------------------------------------------------------------------
 
@@ -143,20 +157,59 @@ TEST(CandumpParse, InterfaceNameOfFifteenCharactersIsAccepted) {
 
 TEST(CandumpParse, LinesNotStartingWithParenthesisAreIgnoredLikeCanplayerDoes) {
   for (const char* line : {"", "   ", "\r\n", "# a comment", "DROPCOUNT: dropped 3 CAN frames on 'can0' socket (total drops 3)",
-                           "can0  065   [8]  00 11 22 33 44 55 66 77"}) {
+                           "# see [1]", "interface = can0 [8]"}) {
     CandumpRecord rec;
     ParseError why;
     EXPECT_EQ(parse_candump_line(line, rec, why), LineKind::ignored) << "'" << line << "'";
   }
 }
 
+TEST(CandumpParse, ReadsWhatPlainCandumpPrints) {
+  // `candump can0`: no timestamp (t = 0), the length in brackets, bytes separated by blanks.
+  CandumpRecord r = parse_ok("  can0  076   [8]  11 22 33 44 55 66 77 88");
+  EXPECT_EQ(r.frame.t_ns, 0);
+  EXPECT_EQ(r.iface, "can0");
+  EXPECT_EQ(r.frame.frame, data_frame(0x076, {0x11, 0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88}));
+  // `candump -ta can0` (and -td / -tz, whose times are taken as written).
+  r = parse_ok("(1699999999.123456)  can0  065   [2]  0a FF");
+  EXPECT_EQ(r.frame.t_ns, 1699999999123456000LL);
+  EXPECT_EQ(r.frame.frame, data_frame(0x065, {0x0A, 0xFF}));
+  EXPECT_EQ(parse_ok("(000.000120)  vcan1  12345678   [0] ").frame.frame, data_frame(0x12345678, {}, true));
+  CanFrame remote = data_frame(0x078, {});
+  remote.remote = true;
+  remote.len = 2;
+  EXPECT_EQ(parse_ok("  can0  078   [2]  remote request").frame.frame, remote);
+  EXPECT_TRUE(parse_ok("  can0  20000004   [8]  00 04 00 00 00 00 00 00").frame.frame.error);
+}
+
+TEST(CandumpParse, PlainCandumpLinesThatAreWrongSayWhichFormIsExpected) {
+  const BadLineShort cases[] = {
+      {"  can0  076   [9]  11", ParseFault::bad_plain_length},
+      {"  can0  076   [08]  11", ParseFault::bad_plain_length},
+      {"  can0  076   [2]  11", ParseFault::plain_data_mismatch},
+      {"  can0  076   [1]  11 22", ParseFault::plain_data_mismatch},
+      {"  can0  076   [1]  1G", ParseFault::bad_data_digit},
+      {"  can0  076   [1]  1", ParseFault::odd_data_digits},
+      {"  can0  800   [1]  11", ParseFault::standard_id_over_7ff},
+      {"  can0  076   [1]  11  '.'", ParseFault::trailing_text},
+  };
+  for (const BadLineShort& c : cases) {
+    EXPECT_EQ(parse_bad(c.line).fault, c.fault) << "'" << c.line << "'";
+  }
+  EXPECT_NE(std::string(describe(ParseFault::bad_plain_length)).find("[2]"), std::string::npos);
+}
+
+TEST(CandumpParse, InterfaceNamesWithControlCharactersAreRefusedLikeTheWriterRefusesThem) {
+  for (const char* line : {"(1.000000) can\x1b[2J0 065#00", "(1.000000) can\x7f 065#00", "  c\x1b]0;x\x07n  065   [1]  00",
+                           "(1.000000) can\xc2\x9b 065#00"}) {
+    const ParseError why = parse_bad(line);
+    EXPECT_EQ(why.fault, ParseFault::bad_interface_char) << "'" << line << "'";
+  }
+  EXPECT_EQ(format_fault({0, data_frame(0x065, {})}, "can\x1b"), FormatFault::bad_interface);
+}
+
 // --- rejecting malformed lines ---------------------------------------------------------------
 
-struct BadLine {
-  const char* line;
-  ParseFault fault;
-  std::uint32_t column;
-};
 
 TEST(CandumpParse, RejectsEachMalformedLineWithItsReasonAndColumn) {
   const BadLine cases[] = {
@@ -477,7 +530,8 @@ TEST(CandumpReader, StreamFailureIsReadFailedNotEndAndNeverYieldsTheTruncatedLin
     ASSERT_EQ(reader.next(rec), CandumpReader::Status::frame) << n;
   }
   EXPECT_EQ(reader.next(rec), CandumpReader::Status::read_failed);
-  EXPECT_EQ(reader.error_message(), "read error after line " + std::to_string(whole_lines));
+  EXPECT_EQ(reader.error_message().rfind("cannot read 'input' after line " + std::to_string(whole_lines) + ": ", 0), 0u)
+      << reader.error_message();
   EXPECT_EQ(reader.next(rec), CandumpReader::Status::read_failed);
 }
 
@@ -489,6 +543,45 @@ TEST(CandumpReader, OpenMissingFileNamesPathAndReason) {
     EXPECT_STREQ(e.what(),
                  "cannot open candump log '/nonexistent/dir/drive.log' for reading: No such file or directory");
   }
+}
+
+TEST(CandumpReader, OpeningADirectoryNamesItAndTheReason) {
+  try {
+    CandumpReader::open("/tmp");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "cannot open candump log '/tmp' for reading: Is a directory");
+  }
+}
+
+TEST(CandumpReader, ReadErrorOnADescriptorNamesTheInputAndTheOsReason) {
+  // A directory's descriptor fails every read with EISDIR.
+  const int fd = ::open("/tmp", O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(fd, 0);
+  {
+    CandumpReader reader(fd, "somedir");
+    CandumpRecord rec;
+    EXPECT_EQ(reader.next(rec), CandumpReader::Status::read_failed);
+    EXPECT_EQ(reader.error_message(), "cannot read 'somedir' after line 0: Is a directory");
+  }
+  ::close(fd);
+}
+
+TEST(CandumpReader, ReadsAFileThroughItsDescriptor) {
+  const std::string path = ::testing::TempDir() + "candump_fd_read.log";
+  {
+    std::ofstream out(path);
+    out << "(1.000000) can0 065#00\n  can0  066   [1]  04\n";
+  }
+  CandumpReader reader = CandumpReader::open(path);
+  EXPECT_EQ(reader.name(), path);
+  CandumpRecord rec;
+  ASSERT_EQ(reader.next(rec), CandumpReader::Status::frame);
+  EXPECT_EQ(rec.frame.frame.id, 0x065u);
+  ASSERT_EQ(reader.next(rec), CandumpReader::Status::frame);
+  EXPECT_EQ(rec.frame.frame, data_frame(0x066, {0x04}));
+  EXPECT_EQ(reader.next(rec), CandumpReader::Status::end);
+  std::remove(path.c_str());
 }
 
 // --- writer ----------------------------------------------------------------------------------

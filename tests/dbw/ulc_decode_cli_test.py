@@ -129,6 +129,44 @@ def main():
     r = run([exe, "/nonexistent/drive.log"])
     check(r.returncode == 2 and "/nonexistent/drive.log" in r.stderr, "missing file: exit 2 naming it: " + r.stderr)
 
+    # Output that cannot be written is an error naming stdout and the reason, exit 3.
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([exe, sample], stdout=full, stderr=subprocess.PIPE, text=True)
+    check(r.returncode == 3 and "cannot write to stdout: No space left on device" in r.stderr,
+          "stdout on /dev/full: exit %d, stderr %r" % (r.returncode, r.stderr[-300:]))
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([exe, "--json", "--no-summary", sample], stdout=full, stderr=subprocess.PIPE, text=True)
+    check(r.returncode == 3 and "cannot write to stdout" in r.stderr, "JSON to /dev/full: exit %d" % r.returncode)
+    # A directory is refused at open, naming it and the reason.
+    r = run([exe, golden])
+    check(r.returncode == 2 and ("'%s'" % golden) in r.stderr and "Is a directory" in r.stderr,
+          "directory: exit 2 naming it and the reason: " + r.stderr)
+
+    # Plain `candump can0` and `candump -ta can0` output decodes like the -L form.
+    plain = "  can0  065   [8]  7C 15 80 7D 10 27 04 80\n(1699999999.124100)  can0  076   [8]  10 F5 FF 7F 01 00 00 00\n"
+    r = run([exe, "--json", "--no-summary"], stdin=plain)
+    objs = check_json_lines(r.stdout, "plain candump")
+    check(r.returncode == 0 and len(objs) == 2 and objs[0]["name"] == "SteeringReport" and objs[0]["t"] == 0
+          and objs[1]["name"] == "UlcCmd" and objs[1]["t"] == 1699999999.1241,
+          "plain candump lines decode: %r %r" % (r.stdout, r.stderr))
+    # A log of lines in neither form says which forms are expected.
+    r = run([exe], stdin="can0 065 7C 15\nhello\n")
+    check(r.returncode == 0 and "no frame among 2 lines; expected candump -L lines" in r.stderr,
+          "unrecognised log says which forms are expected: " + r.stderr)
+
+    # Bytes from the bus never reach the terminal raw: control characters in an interface name
+    # are refused, and the assembled VIN and build date print non-printables as \xNN.
+    r = run([exe], stdin="(1.000000) can\x1b[2J0 065#7C15807D10270480\n")
+    check(r.returncode == 1 and "\x1b" not in r.stdout + r.stderr and "printable ASCII" in r.stderr,
+          "ESC in an interface name is refused: %r %r" % (r.stdout, r.stderr))
+    pages = ["83011B5B324A4243", "8401444546474849", "85014A4B4C4D4E00",
+             "810132303233311B", "8201303130320000", "8001010203040506"]
+    log = "".join("(1.000000) can0 07E#%s\n" % p for p in pages)
+    r = run([exe, "--summary-only"], stdin=log)
+    check("\x1b" not in r.stderr and "VIN \\x1B[2JBCDEFGHIJKLMN, " in r.stderr
+          and "build date 20231\\x1B0102" in r.stderr,
+          "license summary escapes VIN and date bytes: %r" % r.stderr)
+
     # The sample drive: generated, complete, clean.
     gen = subprocess.run([a.make_sample], capture_output=True, text=True)
     check(gen.returncode == 0 and gen.stdout == read(sample),
