@@ -12,7 +12,7 @@
 
 #include "tests/dbw/frames.hpp"
 #include "ulc/dbw/codec.hpp"
-#include "ulc/dbw/fields.hpp"
+
 
 namespace ulc::dbw {
 namespace {
@@ -477,61 +477,79 @@ TEST(ReservedBits, EncodersAlwaysWriteThemAsZero) {
 template <class Msg>
 class RoundTrip : public ::testing::Test {};
 
+/// The datasheet's reserved ("Unimplemented") bits, written out by hand from the spec tables:
+/// an independent witness of the reserved bits the codec derives from its descriptions.
+constexpr std::uint64_t span(unsigned first, unsigned last) {
+  return ((last - first + 1 >= 64) ? ~std::uint64_t{0} : ((std::uint64_t{1} << (last - first + 1)) - 1)) << first;
+}
+constexpr std::uint64_t bit(unsigned n) { return std::uint64_t{1} << n; }
+constexpr std::uint64_t beyond(unsigned length) { return length >= 8 ? 0 : ~std::uint64_t{0} << (8 * length); }
+
+struct Page {
+  std::uint8_t mux;
+  std::uint64_t reserved;
+};
+constexpr Page kLicensePages[] = {{0x00, span(11, 15) | span(18, 31)}, {0x80, span(11, 15)}, {0x81, span(11, 15)},
+                                  {0x82, span(11, 15) | span(48, 63)}, {0x83, span(11, 15)}, {0x84, span(11, 15)},
+                                  {0x85, span(11, 15) | span(56, 63)}};
+
 /// Makes a random payload legal for Msg: reserved bits cleared, enums defined, values inside
 /// the encode range (SVEL raw 0 re-encodes as 0xFA, tested separately).
 std::uint64_t legalize(std::uint32_t id, std::uint64_t p, std::mt19937_64& rng) {
-  namespace L = fields::layout;
-  auto set = [&p](fields::Bits b, std::uint64_t v) { p = (p & ~fields::mask_of(b)) | (v << b.start); };
+  auto set = [&p](unsigned start, unsigned len, std::uint64_t v) { p = (p & ~span(start, start + len - 1)) | (v << start); };
+  auto get = [&p](unsigned start, unsigned len) { return (p >> start) & ((std::uint64_t{1} << len) - 1); };
   auto pick = [&rng](std::initializer_list<std::uint64_t> v) { return *(v.begin() + rng() % v.size()); };
   switch (id) {
     case 0x060:
-      p &= ~L::kBrakeCmdReserved;
-      set(L::kBrakeCmdType, pick({0, 1, 2, 3, 4, 6}));
-      if (fields::get(p, L::kBrakeCmdType) == 0) set({0, 16}, 0);
-      if (fields::get(p, L::kBrakeCmdType) == 6) set({0, 16}, rng() % 10001);
+      p &= ~(span(16, 19) | span(27, 55));
+      set(20, 4, pick({0, 1, 2, 3, 4, 6}));
+      if (get(20, 4) == 0) set(0, 16, 0);
+      if (get(20, 4) == 6) set(0, 16, rng() % 10001);
       break;
     case 0x061:
-      p &= ~L::kBrakeReportReserved;
-      set(L::kBrakeReportBtype, rng() % 2);
+      p &= ~bit(50);
+      set(48, 2, rng() % 2);
       break;
     case 0x062:
-      p &= ~L::kThrottleCmdReserved;
-      set(L::kThrottleCmdType, rng() % 3);
-      if (fields::get(p, L::kThrottleCmdType) == 0) set({0, 16}, 0);
+      p &= ~(span(16, 19) | span(27, 55));
+      set(20, 4, rng() % 3);
+      if (get(20, 4) == 0) set(0, 16, 0);
       break;
-    case 0x063: p &= ~L::kThrottleReportReserved; break;
+    case 0x063: p &= ~span(48, 51); break;
     case 0x064: {
-      p &= ~L::kSteeringCmdReserved;
-      const bool torque = fields::bit(p, 23);
+      p &= ~(bit(19) | bit(21) | bit(22) | span(32, 55));
+      const bool torque = get(23, 1) != 0;
       const std::int64_t lim = torque ? 640 : 5500;
-      set({0, 16}, static_cast<std::uint16_t>(static_cast<std::int64_t>(rng() % (2 * lim + 1)) - lim));
-      set({24, 8}, 1 + rng() % 250);
+      set(0, 16, static_cast<std::uint16_t>(static_cast<std::int64_t>(rng() % (2 * lim + 1)) - lim));
+      set(24, 8, 1 + rng() % 250);
       break;
     }
-    case 0x066: p &= ~L::kGearCmdReserved; set(L::kGcmd, rng() % 6); break;
+    case 0x066: p &= ~span(3, 6); set(0, 3, rng() % 6); break;
     case 0x067:
-      p &= ~L::kGearReportReserved;
-      set(L::kGearState, rng() % 6);
-      set(L::kGearReportCmd, rng() % 6);
-      set(L::kGearReject, pick({0, 1, 2, 5, 6, 7}));
+      p &= ~span(11, 14);
+      set(0, 3, rng() % 6);
+      set(4, 3, rng() % 6);
+      set(8, 3, pick({0, 1, 2, 5, 6, 7}));
       break;
-    case 0x068: p &= ~L::kTurnSignalCmdReserved; break;
-    case 0x069: p &= ~L::kMiscReportReserved; break;
+    case 0x068: p &= ~span(2, 7); break;
+    case 0x069:
+      p &= ~(span(2, 12) | bit(15) | bit(17) | bit(22) | span(24, 33) | bit(39) | span(41, 47));
+      break;
     case 0x074:
-      p &= ~L::kBrakeInfoReserved;
-      set(L::kBpedpc.bits, rng() % 0xFB);
+      p &= ~span(44, 63);
+      set(24, 8, rng() % 0xFB);
       break;
     case 0x075:
-      p &= ~L::kThrottleInfoReserved;
-      set(L::kApedpc.bits, rng() % 0xFB);
+      p &= ~(bit(15) | span(24, 63));
+      set(16, 8, rng() % 0xFB);
       break;
-    case 0x076: p &= ~L::kUlcCmdReserved; break;
-    case 0x077: p &= ~L::kUlcCfgReserved; break;
-    case 0x078: p &= ~L::kUlcReportReserved; break;
+    case 0x076: p &= ~span(38, 63); break;
+    case 0x077: p &= ~span(32, 63); break;
+    case 0x078: p &= ~bit(55); break;
     case 0x07E: {
-      const auto& page = fields::kLicensePages[rng() % fields::kLicensePages.size()];
-      set({0, 8}, page.mux);
-      p &= ~(L::kLicenseCommonReserved | page.reserved);
+      const Page& page = kLicensePages[rng() % std::size(kLicensePages)];
+      set(0, 8, page.mux);
+      p &= ~page.reserved;
       break;
     }
     default: break;
@@ -549,7 +567,7 @@ TYPED_TEST(RoundTrip, EveryLegalFrameReencodesToTheSameBytes) {
   const MessageDescriptor& d = descriptor_of<TypeParam>();
   std::mt19937_64 rng(0xD8A7u + d.id);
   for (int i = 0; i < 20000; ++i) {
-    const std::uint64_t p = legalize(d.id, rng(), rng) & ~fields::beyond(d.length);
+    const std::uint64_t p = legalize(d.id, rng(), rng) & ~beyond(d.length);
     const CanFrame f = frame_of(d.id, d.length, p);
     TypeParam m;
     const DecodeStatus s = decode(f, m);

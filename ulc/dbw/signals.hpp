@@ -5,7 +5,8 @@
 //   const FrameSignals s = decode_signals(frame);
 //   if (s.status.ok()) for (const Signal& x : s) printf("%s=%g\n", x.name, x.value);
 //
-// Built on the typed decoders of codec.hpp, so it accepts and rejects exactly what they do.
+// Derived from the messages' descriptions (pacifica.hpp) with the same frame rules as the typed
+// decoders of codec.hpp (frame_rules.hpp), so it accepts and rejects exactly what they do.
 // Names are the spec's (SCMD, LIN_VEL, VIN00, ...) and, for the reference-csv frames, the
 // csv's (PCMD, CMD_TYPE, ENABLED, ...). Values are the wire's in the spec's units (raw times
 // scale; mode-dependent fields in the unit their mode selects; enums and flags as numbers),
@@ -21,6 +22,7 @@
 #include "ulc/common/can_frame.hpp"
 #include "ulc/dbw/codec.hpp"
 #include "ulc/dbw/descriptors.hpp"
+#include "ulc/dbw/spec.hpp"
 
 namespace ulc::dbw {
 
@@ -32,6 +34,9 @@ struct Signal {
   bool flag = false;           ///< a one-bit signal (value 0 or 1)
   const char* note = nullptr;  ///< spec meaning of a special raw value: "invalid", "no limit"
   const char* label = nullptr; ///< an enum value's name ("DRIVE", "PEDAL", "LEFT", ...)
+  FieldKind kind = FieldKind::kValue;  ///< how the field is read (kChar for VIN/date characters)
+  const FieldSpec* field = nullptr;    ///< the field's description (name_len, unit_len, ...)
+  bool special = false;                ///< the raw value is the field's special one (note set)
 };
 
 /// The most signals any message has (0x069: TRNSTAT and 14 buttons).
@@ -39,6 +44,7 @@ inline constexpr std::size_t kMaxSignals = 16;
 
 struct FrameSignals {
   const MessageDescriptor* descriptor = nullptr;  ///< nullptr when the id is unknown
+  const MessageSpec* spec = nullptr;               ///< the message's description (nullptr likewise)
   DecodeStatus status;                             ///< kUnknownId when descriptor is nullptr
   std::array<Signal, kMaxSignals> signals{};
   std::uint8_t count = 0;  ///< 0 unless status.ok()
@@ -50,5 +56,10 @@ struct FrameSignals {
 /// Decodes `frame` by its id. Never fails silently: an unknown id gives kUnknownId, a frame
 /// the typed decoder rejects gives its reason, and in both cases no signals.
 FrameSignals decode_signals(const CanFrame& frame);
+/// The same into `out` (overwritten), for callers that keep one FrameSignals across frames.
+void decode_signals(const CanFrame& frame, FrameSignals& out);
+
+/// The description of the message with `can_id`, or nullptr (kMessages[i] is kDescriptors[i]'s).
+const MessageSpec* find_spec(std::uint32_t can_id);
 
 }  // namespace ulc::dbw
