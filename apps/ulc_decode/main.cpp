@@ -18,8 +18,10 @@
 #include <exception>
 #include <string>
 
+#include "apps/ulc_decode/dbc.hpp"
 #include "apps/ulc_decode/decode_log.hpp"
 #include "can_io/candump.hpp"
+#include "ulc/dbw/pacifica.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -35,16 +37,30 @@ int main(int argc, char** argv) {
   bool json = false;
   bool summary_only = false;
   bool no_summary = false;
+  bool dbc = false;
   app.add_option("log", path, "candump log file; \"-\" (the default) reads stdin");
   auto* json_opt = app.add_flag("--json", json,
                                 "one JSON object per frame: {\"t\", \"iface\", \"id\", \"name\", \"signals\"}; "
                                 "a frame that does not decode has \"error\" instead of \"signals\"");
   auto* only_opt = app.add_flag("--summary-only", summary_only, "print no frames, only the summary");
   auto* none_opt = app.add_flag("--no-summary", no_summary, "do not print the summary on stderr");
+  auto* dbc_opt = app.add_flag("--dbc", dbc,
+                               "print the DBC of the protocol, generated from its message descriptions "
+                               "(ulc/dbw/pacifica_dbw.dbc is this output), and exit");
+  dbc_opt->excludes(json_opt, only_opt, none_opt);
   only_opt->excludes(json_opt);
   only_opt->excludes(none_opt);
   CLI11_PARSE(app, argc, argv);
 
+  if (dbc) {
+    const std::string text = ulc::apps::dbc_text(ulc::dbw::pacifica::kPlatform);
+    errno = 0;
+    if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
+      std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n", errno != 0 ? std::strerror(errno) : "write error");
+      return 3;
+    }
+    return 0;
+  }
   static char out_buffer[1 << 16];
   std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
 

@@ -129,6 +129,13 @@ def main():
     r = run([exe, "/nonexistent/drive.log"])
     check(r.returncode == 2 and "/nonexistent/drive.log" in r.stderr, "missing file: exit 2 naming it: " + r.stderr)
 
+    # The shipped DBC is exactly what the message descriptions generate.
+    r = run([exe, "--dbc"])
+    dbc_path = os.path.join(a.source_dir, "ulc", "dbw", "pacifica_dbw.dbc")
+    check(r.returncode == 0 and r.stdout == read(dbc_path),
+          "ulc/dbw/pacifica_dbw.dbc differs from `ulc_decode --dbc` (regenerate it: "
+          "ulc_decode --dbc > ulc/dbw/pacifica_dbw.dbc)")
+
     # Output that cannot be written is an error naming stdout and the reason, exit 3.
     with open("/dev/full", "w") as full:
         r = subprocess.run([exe, sample], stdout=full, stderr=subprocess.PIPE, text=True)

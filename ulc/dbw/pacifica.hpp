@@ -11,6 +11,9 @@
 // Codec, signal listing, DBC and docs/protocol.md's tables all come from this file: change a
 // field here and nowhere else (docs/protocol.md, "Adding a message").
 
+#include <cstddef>
+#include <iterator>
+
 #include "ulc/dbw/spec.hpp"
 
 namespace ulc::dbw::pacifica {
@@ -60,10 +63,10 @@ inline constexpr FieldSpec kBrakeCmdFields[] = {
 // 0x061 BrakeReport
 inline constexpr FieldSpec kBrakeReportFields[] = {
     value("PI", 0, 16, kUnsigned, kFraction, "", 0, 65535).in_mode("PI_PEDAL", 0),
-    value("PI", 0, 16, kUnsigned, {1, 1}, "N-m", 0, 65535).in_mode("PI_TORQUE", 1),
     value("PC", 16, 16, kUnsigned, kFraction, "", 0, 65535).in_mode("PC_PEDAL", 0),
-    value("PC", 16, 16, kUnsigned, {1, 1000}, "m/s^2", 0, 65535).in_mode("PC_DECEL", 1),
     value("PO", 32, 16, kUnsigned, kFraction, "", 0, 65535).in_mode("PO_PEDAL", 0),
+    value("PI", 0, 16, kUnsigned, {1, 1}, "N-m", 0, 65535).in_mode("PI_TORQUE", 1),
+    value("PC", 16, 16, kUnsigned, {1, 1000}, "m/s^2", 0, 65535).in_mode("PC_DECEL", 1),
     value("PO", 32, 16, kUnsigned, {1, 1000}, "m/s^2", 0, 65535).in_mode("PO_DECEL", 1),
     integer("BTYPE", 48, 2).with_values(kBrakeReport_BTYPE).closed_set().note("multiplexes PI/PC/PO: 0 pedal emulator, 1 ACC/AEB decel braking; 2-3 rejected"),
     flag("WDCBRK", 51),
@@ -363,5 +366,11 @@ inline constexpr MessageSpec kVersion = describe_message(
 inline constexpr const MessageSpec* kMessages[] = {
     &kBrakeCmd, &kBrakeReport, &kThrottleCmd, &kThrottleReport, &kSteeringCmd, &kSteeringReport, &kGearCmd, &kGearReport, &kTurnSignalCmd, &kMiscReport, &kWheelSpeedReport, &kWheelPositionReport, &kBrakeInfoReport, &kThrottleInfoReport, &kUlcCmd, &kUlcCfg, &kUlcReport, &kLicense, &kVersion,
 };
+
+/// The platform: its messages and what the DBC says about it as a whole (ulc_decode --dbc).
+inline constexpr Platform kPlatform{
+    "ULC Pacifica DBW 1", "ULC DBW AUTONOMY",
+    "Chrysler Pacifica drive-by-wire and ULC messages, as decoded by ulc::dbw (ulc/dbw/codec.hpp). Sources: spec/pacifica-steer-by-wire.txt with NOTES.md; reference/dataspeed_fca_dbw1_frames_derived.csv for 0x060-0x063, 0x066, 0x067. Mode-dependent fields are multiplexed by their mode bit and named FIELD_MODE. All signals are little-endian (Intel). Checked against the C++ codec by tests/dbw/dbc_cross_check.py.",
+    kMessages, std::size(kMessages)};
 
 }  // namespace ulc::dbw::pacifica

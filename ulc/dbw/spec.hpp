@@ -288,4 +288,13 @@ constexpr MessageSpec describe_message(const MessageDescriptor& d, const FieldSp
   return m;
 }
 
+/// A platform's messages, and what its DBC says about it as a whole.
+struct Platform {
+  const char* dbc_version;
+  const char* nodes;    ///< the DBC's BU_ line
+  const char* comment;  ///< the DBC's global comment
+  const MessageSpec* const* messages;
+  std::size_t message_count;
+};
+
 }  // namespace ulc::dbw
