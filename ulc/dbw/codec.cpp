@@ -265,13 +265,13 @@ inline void read_members(Msg& m, std::uint64_t p, std::int64_t mode, std::index_
   (read_member<Msg, I>(m, p, mode), ...);
 }
 
-/// The spec's logic past the table: a 0x07E page's string or MAC bytes (bytes 2.. of the page).
+/// The spec's logic past the table: a 0x07E page's string or MAC bytes (bytes 2.. of the
+/// page; as many as the page's description uses, the others 0).
 inline void read_extra(License& m, std::uint64_t p, std::int64_t mode) {
-  const std::uint64_t page_bytes = pacifica::kLicense.used_bits(mode) >> 16;
   if (mode == license_mux::kFeatureBase) return;
-  for (unsigned i = 0; i < m.bytes.size() && ((page_bytes >> (8 * i)) & 0xFF) != 0; ++i) {
-    m.bytes[i] = static_cast<std::uint8_t>(p >> (16 + 8 * i));
-  }
+  const std::uint64_t used = detail::used_bits<pacifica::kLicense>(mode, std::make_index_sequence<pacifica::kLicense.mode_count>{});
+  const std::uint64_t bytes = (p & used) >> 16;
+  for (unsigned i = 0; i < m.bytes.size(); ++i) m.bytes[i] = static_cast<std::uint8_t>(bytes >> (8 * i));
 }
 template <class Msg>
 inline void read_extra(Msg&, std::uint64_t, std::int64_t) {}
@@ -282,7 +282,7 @@ DecodeStatus decode_message(const CanFrame& frame, Msg& out) {
                 "a member is bound to a field its message's description lacks");
   std::uint64_t p = 0;
   std::int64_t mode = kAnyMode;
-  const DecodeStatus s = detail::open_frame(frame, Binding<Msg>::kSpec, p, mode);
+  const DecodeStatus s = detail::open_frame<Binding<Msg>::kSpec>(frame, p, mode);
   if (!s.ok()) return s;
   Msg m;
   read_members<Msg>(m, p, mode, std::make_index_sequence<kMemberCount<Msg>>{});
@@ -304,7 +304,7 @@ class Writer {
 
   /// An engineering value: NaN is refused; otherwise value / step, rounded, saturated to the
   /// field's encode range.
-  void scaled(const FieldSpec& f, double value) {
+  [[gnu::always_inline]] void scaled(const FieldSpec& f, double value) {
     if (!status_.ok()) return;
     if (std::isnan(value)) {
       refuse(EncodeError::kNotANumber, f, value);
@@ -327,7 +327,7 @@ class Writer {
 
   /// An integer or enum value: refused when the field's value set is closed and lacks it,
   /// otherwise saturated to the encode range.
-  void integer(const FieldSpec& f, std::int64_t raw) {
+  [[gnu::always_inline]] void integer(const FieldSpec& f, std::int64_t raw) {
     if (!status_.ok()) return;
     if (!f.defined(raw)) {
       refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
@@ -340,7 +340,7 @@ class Writer {
     put(f, raw);
   }
 
-  void put(const FieldSpec& f, std::int64_t raw) {
+  [[gnu::always_inline]] void put(const FieldSpec& f, std::int64_t raw) {
     payload_ |= (static_cast<std::uint64_t>(raw) << f.start) & f.mask();
   }
   void put_bits(unsigned start, std::uint64_t bits) { payload_ |= bits << start; }
@@ -392,7 +392,7 @@ inline void write_field(const Msg& m, Writer& w) {
   } else if constexpr (std::is_same_v<T, double>) {
     w.scaled(f, m.*(b.member));
   } else if constexpr (std::is_same_v<T, bool>) {
-    if (m.*(b.member)) w.put(f, 1);
+    if (m.*(b.member)) w.put_bits(f.start, 1);
   } else {
     w.integer(f, raw_of(m.*(b.member)));
   }
@@ -435,11 +435,11 @@ inline std::int64_t mode_of(const Msg& m) {
 }
 
 inline void write_extra(const License& m, Writer& w, std::int64_t mode) {
-  if (!w.ok() || mode == license_mux::kFeatureBase) return;
-  const std::uint64_t page_bytes = pacifica::kLicense.used_bits(mode) >> 16;
-  for (unsigned i = 0; i < m.bytes.size() && ((page_bytes >> (8 * i)) & 0xFF) != 0; ++i) {
-    w.put_bits(16 + 8 * i, m.bytes[i]);
-  }
+  if (mode == license_mux::kFeatureBase) return;
+  const std::uint64_t used = detail::used_bits<pacifica::kLicense>(mode, std::make_index_sequence<pacifica::kLicense.mode_count>{});
+  std::uint64_t bytes = 0;
+  for (unsigned i = 0; i < m.bytes.size(); ++i) bytes |= std::uint64_t{m.bytes[i]} << (8 * i);
+  w.put_bits(16, bytes & (used >> 16));
 }
 template <class Msg>
 inline void write_extra(const Msg&, Writer&, std::int64_t) {}

@@ -4,7 +4,9 @@
 // reserved-bit policy. Used by the typed decoders (codec.cpp) and by decode_signals
 // (signals.cpp), so the two accept and reject exactly the same frames. Internal to ulc::dbw.
 
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "ulc/common/can_frame.hpp"
 #include "ulc/dbw/codec.hpp"
@@ -20,11 +22,33 @@ inline std::uint64_t load(const CanFrame& f) {
   return p;
 }
 
-/// Checks `f` against `spec`. On success `payload` and `mode` (the mode field's raw value, or
-/// kAnyMode) are set, and the status carries the reserved bits that were non-zero.
-inline DecodeStatus open_frame(const CanFrame& f, const MessageSpec& spec, std::uint64_t& payload, std::int64_t& mode) {
+/// The first closed field of S whose raw value is not defined, or nullptr.
+template <const MessageSpec& S, std::size_t... K>
+inline const FieldSpec* first_undefined(std::uint64_t p, std::index_sequence<K...>) {
+  const FieldSpec* bad = nullptr;
+  (void)((S.fields[S.closed_fields[K]].defined(S.fields[S.closed_fields[K]].raw(p))
+              ? false
+              : (bad = &S.fields[S.closed_fields[K]], true)) ||
+         ...);
+  return bad;
+}
+
+/// S.used_bits(mode), unrolled over the message's modes.
+template <const MessageSpec& S, std::size_t... K>
+inline std::uint64_t used_bits(std::int64_t mode, std::index_sequence<K...>) {
+  std::uint64_t used = S.mode_field < 0 ? S.always_used : S.any_used;
+  (void)((mode == S.modes[K].mode ? (used = S.modes[K].used, true) : false) || ...);
+  return used;
+}
+
+/// Checks `f` against the message described by S, in docs/protocol.md's order. On success
+/// `payload` and `mode` (the mode field's raw value, or kAnyMode) are set, and the status
+/// carries the reserved bits that were non-zero. S is a template argument so that every
+/// property of the description is a constant and the checks compile to straight-line code.
+template <const MessageSpec& S>
+inline DecodeStatus open_frame(const CanFrame& f, std::uint64_t& payload, std::int64_t& mode) {
   DecodeStatus s;
-  const MessageDescriptor& d = *spec.descriptor;
+  constexpr const MessageDescriptor& d = *S.descriptor;
   if (f.error) {
     s.error = DecodeError::kErrorFrame;
   } else if (f.extended) {
@@ -40,21 +64,23 @@ inline DecodeStatus open_frame(const CanFrame& f, const MessageSpec& spec, std::
   }
   if (!s.ok()) return s;
   const std::uint64_t p = load(f);
-  const std::int64_t m = spec.mode_field >= 0 ? spec.fields[spec.mode_field].raw(p) : kAnyMode;
-  s.reserved_bits = p & ~spec.used_bits(m);
-  for (std::uint8_t i = 0; i < spec.closed_count; ++i) {
-    const FieldSpec& c = spec.fields[spec.closed_fields[i]];
-    if (!c.defined(c.raw(p))) {
-      const bool page = spec.mode_is_page && spec.closed_fields[i] == spec.mode_field;
+  std::int64_t m = kAnyMode;
+  if constexpr (S.mode_field >= 0) m = S.fields[S.mode_field].raw(p);
+  s.reserved_bits = p & ~used_bits<S>(m, std::make_index_sequence<S.mode_count>{});
+  if constexpr (S.closed_count > 0) {
+    if (const FieldSpec* bad = first_undefined<S>(p, std::make_index_sequence<S.closed_count>{})) {
+      const bool page = S.mode_is_page && bad == &S.fields[S.mode_field < 0 ? 0 : S.mode_field];
       s.error = page ? DecodeError::kUnknownMux : DecodeError::kUndefinedValue;
-      s.field = c.name;
+      s.field = bad->name;
       return s;
     }
   }
-  if (spec.policy == ReservedPolicy::kReject && s.reserved_set()) {
-    s.error = DecodeError::kReservedBitsSet;
-    s.field = spec.rejected_bits;
-    return s;
+  if constexpr (S.policy == ReservedPolicy::kReject) {
+    if (s.reserved_set()) {
+      s.error = DecodeError::kReservedBitsSet;
+      s.field = S.rejected_bits;
+      return s;
+    }
   }
   payload = p;
   mode = m;

@@ -1,6 +1,10 @@
 #include "ulc/dbw/signals.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
+#include <utility>
 
 #include "ulc/dbw/frame_rules.hpp"
 #include "ulc/dbw/pacifica.hpp"
@@ -31,23 +35,68 @@ constexpr bool listing_fits() {
 }
 static_assert(listing_fits(), "kMaxSignals holds every mode's fields");
 
-Signal signal_of(const FieldSpec& f, std::uint64_t p) {
+constexpr bool closed_fields_fit_their_bitmap() {
+  for (const MessageSpec* m : pacifica::kMessages) {
+    for (const FieldSpec& f : *m) {
+      if (f.closed && f.len > 8) return false;
+    }
+  }
+  return true;
+}
+static_assert(closed_fields_fit_their_bitmap(), "FieldSpec::defined_bits covers 8-bit fields");
+
+template <const MessageSpec& S, std::size_t I>
+inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
+  constexpr const FieldSpec& f = S.fields[I];
+  if constexpr (f.mode != kAnyMode) {
+    if (mode != f.mode) return;
+  }
   const std::int64_t raw = f.raw(p);
-  Signal s;
+  Signal& s = out.signals[out.count++];
+  s = Signal{};
   s.name = f.name;
   s.field = &f;
   s.kind = f.kind;
-  s.value = f.kind == FieldKind::kValue ? f.scale.value(raw) : static_cast<double>(raw);
-  s.unit = f.kind == FieldKind::kValue ? f.unit : f.kind == FieldKind::kChar ? "char" : "";
-  s.flag = f.kind == FieldKind::kFlag;
-  if (f.special != Special::kNone && raw == f.special_raw) {
-    s.special = true;
-    s.note = f.special_note;
-    if (f.special == Special::kNoLimit) s.value = f.special_value;  // an invalid value keeps raw * scale
+  if constexpr (f.kind == FieldKind::kValue) {
+    s.value = f.scale.value(raw);
+    s.unit = f.unit;
+  } else {
+    s.value = static_cast<double>(raw);
+    s.unit = f.kind == FieldKind::kChar ? "char" : "";
   }
-  if (f.kind == FieldKind::kEnum) s.label = f.value_name(raw);
-  return s;
+  s.flag = f.kind == FieldKind::kFlag;
+  if constexpr (f.special != Special::kNone) {
+    if (raw == f.special_raw) {
+      s.special = true;
+      s.note = f.special_note;
+      if constexpr (f.special == Special::kNoLimit) s.value = f.special_value;  // invalid keeps raw * scale
+    }
+  }
+  if constexpr (f.kind == FieldKind::kEnum) s.label = f.value_name(raw);
 }
+
+template <const MessageSpec& S, std::size_t... I>
+void list_fields(std::uint64_t p, std::int64_t mode, FrameSignals& out, std::index_sequence<I...>) {
+  (list_field<S, I>(p, mode, out), ...);
+}
+
+template <const MessageSpec& S>
+void list_message(const CanFrame& frame, FrameSignals& out) {
+  std::uint64_t p = 0;
+  std::int64_t mode = kAnyMode;
+  out.status = detail::open_frame<S>(frame, p, mode);
+  if (!out.status.ok()) return;
+  list_fields<S>(p, mode, out, std::make_index_sequence<S.field_count>{});
+}
+
+using Lister = void (*)(const CanFrame&, FrameSignals&);
+
+template <std::size_t... I>
+constexpr std::array<Lister, sizeof...(I)> make_listers(std::index_sequence<I...>) {
+  return {{&list_message<*pacifica::kMessages[I]>...}};
+}
+/// One lister per message, kListers[i] for kDescriptors[i].
+constexpr auto kListers = make_listers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
 
 }  // namespace
 
@@ -75,14 +124,7 @@ void decode_signals(const CanFrame& frame, FrameSignals& out) {
     return;
   }
   out.descriptor = out.spec->descriptor;
-  std::uint64_t p = 0;
-  std::int64_t mode = kAnyMode;
-  out.status = detail::open_frame(frame, *out.spec, p, mode);
-  if (!out.status.ok()) return;
-  for (const FieldSpec& f : *out.spec) {
-    if (f.mode != kAnyMode && f.mode != mode) continue;
-    out.signals[out.count++] = signal_of(f, p);
-  }
+  kListers[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
 }
 
 FrameSignals decode_signals(const CanFrame& frame) {

@@ -80,6 +80,7 @@ struct FieldSpec {
   const ValueName* values = nullptr;  ///< value table (enum names, special values)
   std::uint8_t value_count = 0;
   bool closed = false;    ///< only the raw values of `values` are defined: others are rejected
+  std::uint64_t defined_bits[4] = {};  ///< closed: bit r set when raw value r (< 256) is defined
   Special special = Special::kNone;
   std::int64_t special_raw = 0;
   double special_value = 0.0;     ///< kNoLimit: the value `special_raw` stands for
@@ -106,7 +107,9 @@ struct FieldSpec {
     }
     return nullptr;
   }
-  constexpr bool defined(std::int64_t v) const { return !closed || value_name(v) != nullptr; }
+  constexpr bool defined(std::int64_t v) const {
+    return !closed || (v >= 0 && v < 256 && ((defined_bits[v >> 6] >> (v & 63)) & 1u) != 0);
+  }
 
   // Builders for the description files: value("SCMD", ...).in_mode("SCMD_ANGLE", 0).note("...")
   template <std::size_t N>
@@ -117,10 +120,13 @@ struct FieldSpec {
     return f;
   }
   /// Only the table's values are defined (decode rejects, encode refuses the others); the
-  /// encode range becomes [first, last] of the table.
+  /// encode range becomes [first, last] of the table. Closed fields are at most 8 bits wide.
   constexpr FieldSpec closed_set() const {
     FieldSpec f = *this;
     f.closed = true;
+    for (std::uint8_t i = 0; i < value_count; ++i) {
+      if (values[i].raw >= 0 && values[i].raw < 256) f.defined_bits[values[i].raw >> 6] |= std::uint64_t{1} << (values[i].raw & 63);
+    }
     f.raw_min = values[0].raw;
     f.raw_max = values[value_count - 1].raw;
     return f;
