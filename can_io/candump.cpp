@@ -289,7 +289,58 @@ const char* describe(FormatFault fault) noexcept {
   return "unknown format fault";
 }
 
+/// The line exactly as `candump -L` writes it, "(SSSSSSSSSS.UUUUUU) IFACE III#DD..", with
+/// standard ids, data and nothing else: one pass, no trimming, no error columns. Returns false
+/// for anything else (other forms, blanks, flags, errors): the general parser then decides, so
+/// the fast path accepts exactly what the general parser accepts, with the same result.
+inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept {
+  const char* p = line.data();
+  const char* const end = p + line.size();
+  if (line.size() < 25 || *p != '(') return false;
+  ++p;
+  std::uint64_t sec = 0;
+  const char* const sec_begin = p;
+  while (p < end && is_digit(*p)) sec = sec * 10 + static_cast<std::uint64_t>(*p++ - '0');
+  if (p == sec_begin || p - sec_begin > 10 || sec > kMaxSeconds || end - p < 8 || *p != '.') return false;
+  ++p;
+  std::uint64_t usec = 0;
+  for (int k = 0; k < 6; ++k, ++p) {
+    if (!is_digit(*p)) return false;
+    usec = usec * 10 + static_cast<std::uint64_t>(*p - '0');
+  }
+  if (*p++ != ')' || p == end || *p++ != ' ') return false;
+  const char* const if_begin = p;
+  while (p < end && iface_char(*p)) ++p;
+  const auto if_len = static_cast<std::size_t>(p - if_begin);
+  if (if_len == 0 || if_len > kMaxIfaceLen || end - p < 5 || *p++ != ' ') return false;
+  const int h0 = hex_value(p[0]);
+  const int h1 = hex_value(p[1]);
+  const int h2 = hex_value(p[2]);
+  if ((h0 | h1 | h2) < 0 || h0 > 7 || p[3] != '#') return false;
+  CanFrame f;
+  f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
+  p += 4;
+  const auto data_chars = static_cast<std::size_t>(end - p);
+  if (data_chars > 2 * kMaxDataLen || (data_chars & 1u) != 0) return false;
+  for (std::size_t k = 0; k < data_chars / 2; ++k) {
+    const int hi = hex_value(p[2 * k]);
+    const int lo = hex_value(p[2 * k + 1]);
+    if ((hi | lo) < 0) return false;
+    f.data[k] = static_cast<std::uint8_t>((hi << 4) | lo);
+  }
+  f.len = static_cast<std::uint8_t>(data_chars / 2);
+  out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
+  out.frame.frame = f;
+  out.iface = std::string_view(if_begin, if_len);
+  out.direction = Direction::unspecified;
+  return true;
+}
+
 LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseError& why) noexcept {
+  if (parse_canonical(line, out)) {
+    why = ParseError{};
+    return LineKind::frame;
+  }
   auto fail = [&why](ParseFault fault, std::size_t index) {
     why.fault = fault;
     why.column = static_cast<std::uint32_t>(index + 1);

@@ -1,14 +1,76 @@
 #include "apps/ulc_decode/decode_log.hpp"
 
+#include <array>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <string_view>
 
 namespace ulc::apps {
 
 namespace {
+
+/// Writes |v| in decimal; returns the number of digits written into d (at most 20).
+inline int digits_of(std::uint64_t v, char (&d)[20]) {
+  char tmp[20];
+  int n = 0;
+  do {
+    tmp[n++] = static_cast<char>('0' + v % 10);
+    v /= 10;
+  } while (v != 0);
+  for (int i = 0; i < n; ++i) d[i] = tmp[n - 1 - i];
+  return n;
+}
+
+/// The exact decimal scaled / 10^k in the form std::to_chars(double) writes for the double
+/// nearest it: the shortest round-trip digits (the exact ones: at most 15 significant), fixed
+/// or scientific, whichever is shorter (fixed on a tie). Returns the end.
+char* put_decimal(char* p, std::int64_t scaled, int k) {
+  if (scaled == 0) {
+    *p++ = '0';
+    return p;
+  }
+  const bool neg = scaled < 0;
+  const std::uint64_t v = neg ? 0 - static_cast<std::uint64_t>(scaled) : static_cast<std::uint64_t>(scaled);
+  char d[20];
+  const int nd = digits_of(v, d);
+  int ns = nd;  // significant digits: trailing zeros dropped
+  while (ns > 1 && d[ns - 1] == '0') --ns;
+  const int e = nd - 1 - k;  // decimal exponent of the first digit
+  const int fixed_len = e >= 0 ? (e + 1) + (ns > e + 1 ? 1 + ns - (e + 1) : 0) : 2 + (-e - 1) + ns;
+  const int ae = e < 0 ? -e : e;
+  const int exp_digits = ae >= 100 ? 3 : 2;
+  const int sci_len = ns + (ns > 1 ? 1 : 0) + 2 + exp_digits;
+  if (neg) *p++ = '-';
+  if (sci_len < fixed_len) {
+    *p++ = d[0];
+    if (ns > 1) {
+      *p++ = '.';
+      for (int i = 1; i < ns; ++i) *p++ = d[i];
+    }
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    if (exp_digits == 3) *p++ = static_cast<char>('0' + ae / 100);
+    *p++ = static_cast<char>('0' + (ae / 10) % 10);
+    *p++ = static_cast<char>('0' + ae % 10);
+    return p;
+  }
+  if (e >= 0) {
+    for (int i = 0; i <= e; ++i) *p++ = d[i];
+    if (ns > e + 1) {
+      *p++ = '.';
+      for (int i = e + 1; i < ns; ++i) *p++ = d[i];
+    }
+  } else {
+    *p++ = '0';
+    *p++ = '.';
+    for (int i = 0; i < -e - 1; ++i) *p++ = '0';
+    for (int i = 0; i < ns; ++i) *p++ = d[i];
+  }
+  return p;
+}
 
 /// Appends to a fixed buffer; drops what does not fit (the buffer is sized so nothing does).
 class Line {
@@ -18,27 +80,54 @@ class Line {
   void put(char c) {
     if (n_ + 1 < kMaxLine) buf_[n_++] = c;
   }
-  void put(std::string_view s) {
-    for (char c : s) put(c);
+  void put(const char* s, std::size_t len) {
+    if (n_ + len < kMaxLine) {
+      std::memcpy(buf_ + n_, s, len);
+      n_ += len;
+    }
   }
+  void put(std::string_view s) { put(s.data(), s.size()); }
   void put(const char* s) { put(std::string_view(s)); }
-  void number(double v) {
-    char tmp[32];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);  // shortest round-trip form
-    put(std::string_view(tmp, static_cast<std::size_t>(r.ptr - tmp)));
+  /// The shortest round-trip form of a signal's value (what std::to_chars(double) writes),
+  /// made from the raw integer when the field's scale is decimal.
+  void number(const dbw::Signal& x) {
+    if (n_ + 32 >= kMaxLine) return;
+    char* const begin = buf_ + n_;
+    char* end = nullptr;
+    if (const dbw::FieldSpec* f = x.field; f != nullptr && !(x.special && f->special == dbw::Special::kNoLimit)) {
+      if (f->kind != dbw::FieldKind::kValue) {
+        end = put_decimal(begin, x.raw, 0);
+      } else if (f->decimal_digits >= 0) {
+        end = put_decimal(begin, x.raw * f->decimal_mult, f->decimal_digits);
+      }
+    }
+    if (end == nullptr) end = std::to_chars(begin, begin + 32, x.value).ptr;
+    n_ += static_cast<std::size_t>(end - begin);
   }
   /// The exact shortest form when it is short (at most 10 characters: 0.0078125, 25598.4375,
-  /// -0.1998848), otherwise 6 significant digits (a pedal fraction at 1/65535 per LSB).
-  void readable(double v) {
-    char tmp[32];
-    auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    if (r.ptr - tmp > 10) r = std::to_chars(tmp, tmp + sizeof tmp, v, std::chars_format::general, 6);
-    put(std::string_view(tmp, static_cast<std::size_t>(r.ptr - tmp)));
+  /// -0.1998848), otherwise 6 significant digits (a pedal fraction at 1/65535 per LSB, whose
+  /// shortest form is short only at k/5, where 6 digits give the same text).
+  void readable(const dbw::Signal& x) {
+    if (n_ + 32 >= kMaxLine) return;
+    const std::size_t at = n_;
+    const dbw::FieldSpec* f = x.field;
+    const bool decimal = f != nullptr && (f->kind != dbw::FieldKind::kValue || f->decimal_digits >= 0) &&
+                         !(x.special && f->special == dbw::Special::kNoLimit);
+    if (decimal) {
+      number(x);
+      if (n_ - at <= 10) return;
+      n_ = at;
+    } else if (x.special) {
+      number(x);
+      if (n_ - at <= 10) return;
+      n_ = at;
+    }
+    char* const begin = buf_ + n_;
+    n_ += static_cast<std::size_t>(std::to_chars(begin, begin + 32, x.value, std::chars_format::general, 6).ptr - begin);
   }
   void uint(std::uint64_t v) {
-    char tmp[24];
-    const auto r = std::to_chars(tmp, tmp + sizeof tmp, v);
-    put(std::string_view(tmp, static_cast<std::size_t>(r.ptr - tmp)));
+    char d[20];
+    put(d, static_cast<std::size_t>(digits_of(v, d)));
   }
   void hex(std::uint64_t v, int digits) {
     static constexpr char kDigits[] = "0123456789ABCDEF";
@@ -47,11 +136,15 @@ class Line {
   /// Seconds with microseconds, as candump writes them; exact from the integer nanoseconds.
   void seconds(std::int64_t t_ns) {
     uint(static_cast<std::uint64_t>(t_ns / 1'000'000'000));
-    put('.');
     const auto us = static_cast<std::uint64_t>((t_ns % 1'000'000'000) / 1000);
     char tmp[7];
-    for (int i = 5; i >= 0; --i) tmp[5 - i] = static_cast<char>('0' + (us / pow10(i)) % 10);
-    put(std::string_view(tmp, 6));
+    tmp[0] = '.';
+    std::uint64_t u = us;
+    for (int i = 6; i >= 1; --i) {
+      tmp[i] = static_cast<char>('0' + u % 10);
+      u /= 10;
+    }
+    put(tmp, 7);
   }
   void json_string(std::string_view s) {
     put('"');
@@ -78,11 +171,6 @@ class Line {
   std::size_t size() const { return n_; }
 
  private:
-  static constexpr std::uint64_t pow10(int i) {
-    std::uint64_t p = 1;
-    while (i-- > 0) p *= 10;
-    return p;
-  }
   char (&buf_)[kMaxLine];
   std::size_t n_ = 0;
 };
@@ -116,8 +204,6 @@ void put_reason(Line& l, const dbw::FrameSignals& s, const CanFrame& f) {
   }
 }
 
-bool printable(double v) { return v >= 0x20 && v < 0x7F; }
-
 }  // namespace
 
 std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
@@ -143,54 +229,54 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   while (first_value != s.end() && first_value->flag) ++first_value;
   for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
     if (x->flag) continue;
-    l.put(x == first_value ? " " : "  ");
-    if (std::strcmp(x->unit, "char") == 0) {
+    l.put(x == first_value ? " " : "  ", x == first_value ? 1 : 2);
+    if (x->kind == dbw::FieldKind::kChar) {
       const dbw::Signal* last = x;
-      while (last + 1 != s.end() && std::strcmp((last + 1)->unit, "char") == 0) ++last;
-      l.put(x->name);
+      while (last + 1 != s.end() && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
+      l.put(x->name, x->field->name_len);
       if (last != x) {
-        l.put("..");
+        l.put("..", 2);
         l.put(last->name + std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ"));
       }
-      l.put("=\"");
+      l.put("=\"", 2);
       for (const dbw::Signal* c = x; c <= last; ++c) {
-        if (printable(c->value)) {
-          l.put(static_cast<char>(c->value));
+        if (c->raw >= 0x20 && c->raw < 0x7F) {
+          l.put(static_cast<char>(c->raw));
         } else {
-          l.put("\\x");
-          l.hex(static_cast<std::uint64_t>(c->value), 2);
+          l.put("\\x", 2);
+          l.hex(static_cast<std::uint64_t>(c->raw), 2);
         }
       }
       l.put('"');
       x = last;
       continue;
     }
-    l.put(x->name);
+    l.put(x->name, x->field->name_len);
     l.put('=');
     if (x->label != nullptr) {
       l.put(x->label);
       continue;
     }
-    if (x->note != nullptr && std::strcmp(x->note, "invalid") == 0) {
-      l.put("invalid");
+    if (x->special && x->field->special == dbw::Special::kInvalid) {
+      l.put(x->note);
       continue;
     }
-    l.readable(x->value);
-    if (x->unit[0] != '\0') {
+    l.readable(*x);
+    if (x->kind == dbw::FieldKind::kValue && x->field->unit_len != 0) {
       l.put(' ');
-      l.put(x->unit);
+      l.put(x->field->unit, x->field->unit_len);
     }
     if (x->note != nullptr) {
-      l.put(" (");
+      l.put(" (", 2);
       l.put(x->note);
       l.put(')');
     }
   }
   bool any_flag = false;
   for (const dbw::Signal& x : s) {
-    if (!x.flag || x.value == 0.0) continue;
-    l.put(any_flag ? " " : "  [");
-    l.put(x.name);
+    if (!x.flag || x.raw == 0) continue;
+    l.put(any_flag ? " " : "  [", any_flag ? 1 : 3);
+    l.put(x.name, x.field->name_len);
     any_flag = true;
   }
   if (any_flag) l.put(']');
@@ -229,18 +315,62 @@ std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSig
   l.put(", \"signals\": {");
   for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
     if (x != s.begin()) l.put(", ");
-    l.json_string(x->name);
-    l.put(": ");
-    l.number(x->value);
+    l.put('"');
+    l.put(x->name, x->field->name_len);
+    l.put("\": ", 3);
+    l.number(*x);
   }
   l.put("}}");
   return l.finish();
 }
 
+namespace {
+
+/// Collects output lines and hands them to the stream in large blocks, so a frame costs one
+/// memcpy instead of a stdio call. Remembers the first failed write.
+class OutputBuffer {
+ public:
+  explicit OutputBuffer(std::FILE* out) : out_(out) {}
+  OutputBuffer(const OutputBuffer&) = delete;
+  OutputBuffer& operator=(const OutputBuffer&) = delete;
+
+  /// Room for one more line of at most kMaxLine characters and its newline.
+  char* line() { return data_.data() + used_; }
+  /// Keeps the n characters written at line(); false once writing has failed.
+  bool commit(std::size_t n) {
+    used_ += n;
+    return used_ + kMaxLine + 1 <= data_.size() || flush();
+  }
+  bool flush() {
+    if (used_ != 0 && !failed_) {
+      errno = 0;
+      if (std::fwrite(data_.data(), 1, used_, out_) != used_ || std::ferror(out_) != 0) {
+        failed_ = true;
+        errno_ = errno;
+      }
+    }
+    used_ = 0;
+    return !failed_;
+  }
+  bool failed() const { return failed_; }
+  int error() const { return errno_; }
+
+ private:
+  std::FILE* out_;
+  std::array<char, 256 * 1024> data_{};
+  std::size_t used_ = 0;
+  bool failed_ = false;
+  int errno_ = 0;
+};
+
+}  // namespace
+
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err) {
   DecodeLogSummary sum;
   can_io::CandumpRecord rec;
-  char line[kMaxLine];
+  // Large: on the heap, once per run (the frame loop itself allocates nothing).
+  const auto buffer = std::make_unique<OutputBuffer>(out);
+  dbw::FrameSignals s;
   for (;;) {
     const can_io::CandumpReader::Status st = reader.next(rec);
     if (st == can_io::CandumpReader::Status::end) break;
@@ -250,13 +380,14 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
       break;
     }
     if (st == can_io::CandumpReader::Status::malformed) {
-      std::fflush(out);  // keep the report next to the frames around it on a terminal
+      if (!buffer->flush()) break;  // keep the report next to the frames around it on a terminal
+      std::fflush(out);
       std::fprintf(err, "ulc_decode: malformed log line: %s\n", reader.error_message().c_str());
       continue;
     }
     ++sum.frames;
     const CanFrame& f = rec.frame.frame;
-    const dbw::FrameSignals s = dbw::decode_signals(f);
+    dbw::decode_signals(f, s);
     if (s.descriptor != nullptr) {
       const auto i = static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data());
       ++sum.frames_per_message[i];
@@ -276,13 +407,14 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
       ++sum.rejected_by_reason[static_cast<std::size_t>(s.status.error)];
     }
     if (format == OutputFormat::kNone) continue;
+    char (&line)[kMaxLine] = *reinterpret_cast<char(*)[kMaxLine]>(buffer->line());
     const std::size_t n = format == OutputFormat::kJson ? format_json(rec, s, line) : format_text(rec, s, line);
     line[n] = '\n';
-    if (std::fwrite(line, 1, n + 1, out) != n + 1 || std::ferror(out) != 0) {
-      sum.write_failed = true;
-      sum.write_errno = errno;
-      break;
-    }
+    if (!buffer->commit(n + 1)) break;
+  }
+  if (!buffer->flush() || buffer->failed()) {
+    sum.write_failed = true;
+    sum.write_errno = buffer->error();
   }
   sum.lines = reader.lines_read();
   sum.ignored_lines = reader.lines_ignored();

@@ -55,6 +55,7 @@ inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
   Signal& s = out.signals[out.count++];
   s = Signal{};
   s.name = f.name;
+  s.raw = raw;
   s.field = &f;
   s.kind = f.kind;
   if constexpr (f.kind == FieldKind::kValue) {

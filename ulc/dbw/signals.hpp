@@ -37,6 +37,7 @@ struct Signal {
   FieldKind kind = FieldKind::kValue;  ///< how the field is read (kChar for VIN/date characters)
   const FieldSpec* field = nullptr;    ///< the field's description (name_len, unit_len, ...)
   bool special = false;                ///< the raw value is the field's special one (note set)
+  std::int64_t raw = 0;                ///< the raw value on the wire (sign-extended)
 };
 
 /// The most signals any message has (0x069: TRNSTAT and 14 buttons).

@@ -88,6 +88,11 @@ struct FieldSpec {
   const char* notes = "";         ///< docs/protocol.md's Notes column
   std::uint8_t name_len = 0;      ///< strlen(name), for printers
   std::uint8_t unit_len = 0;      ///< strlen(unit)
+  /// The value as an exact decimal: raw * decimal_mult / 10^decimal_digits, when the scale's
+  /// denominator divides a power of ten (1/10, 1/128, 61/10^7, 25/16; not 1/65535: then -1).
+  /// Printers format numbers from it without floating point.
+  std::int8_t decimal_digits = -1;
+  std::int64_t decimal_mult = 0;
 
   constexpr std::uint64_t mask() const {
     return (len >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << len) - 1) << start;
@@ -167,6 +172,14 @@ constexpr FieldSpec make(const char* name, unsigned start, unsigned len, Sign si
               raw_min, raw_max, unit, kind};
   f.name_len = length_of(name);
   f.unit_len = length_of(unit);
+  std::int64_t pow10 = 1;
+  for (std::int8_t k = 0; k <= 12; ++k, pow10 *= 10) {
+    if ((pow10 * scale.num) % scale.den == 0) {
+      f.decimal_digits = k;
+      f.decimal_mult = pow10 * scale.num / scale.den;
+      break;
+    }
+  }
   return f;
 }
 constexpr std::int64_t raw_lo(unsigned len, Sign sign) {
