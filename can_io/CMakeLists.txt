@@ -14,3 +14,4 @@ add_library(ulc_can_io
 add_library(ulc::can_io ALIAS ulc_can_io)
 ulc_project_options(ulc_can_io)
 target_link_libraries(ulc_can_io PUBLIC ulc::common Threads::Threads)
+ulc_install_library(ulc_can_io can_io PC_REQUIRES "ulc-common" PC_LIBS "-pthread")

@@ -35,3 +35,34 @@ function(ulc_lcm_target target)
   endif()
   target_link_libraries(${target} PRIVATE PkgConfig::LCM)
 endfunction()
+
+# A library that `cmake --install` puts in place: exported as ulc::<name> in ulcTargets.cmake
+# (find_package(ulc)), with a pkg-config file ulc-<name>.pc.
+# Usage: ulc_install_library(ulc_core core [PC_REQUIRES "ulc-dbw ulc-params"] [PC_LIBS "-pthread"])
+function(ulc_install_library target name)
+  cmake_parse_arguments(L "" "PC_REQUIRES;PC_LIBS" "" ${ARGN})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT ulcTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  get_target_property(type ${target} TYPE)
+  set(ULC_PC_NAME ulc-${name})
+  set(ULC_PC_REQUIRES "${L_PC_REQUIRES}")
+  if(type STREQUAL "INTERFACE_LIBRARY")
+    set(ULC_PC_LIBS "")
+  else()
+    set(ULC_PC_LIBS "-L\${libdir} -l${target} ${L_PC_LIBS}")
+  endif()
+  configure_file(${PROJECT_SOURCE_DIR}/cmake/ulc.pc.in
+                 ${PROJECT_BINARY_DIR}/pkgconfig/ulc-${name}.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/pkgconfig/ulc-${name}.pc
+          DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  set_property(GLOBAL APPEND PROPERTY ULC_INSTALLED_LIBRARIES ulc::${name})
+endfunction()
+
+# A program that `cmake --install` puts in bin/.
+function(ulc_install_program target)
+  install(TARGETS ${target} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endfunction()

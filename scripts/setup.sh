@@ -14,6 +14,8 @@ APT_PACKAGES=(
   nlohmann-json3-dev               # ulc_node --summary JSON
   liblcm-dev liblcm-bin libglib2.0-dev   # telemetry (LCM's pkg-config needs glib)
   iproute2 util-linux              # ip + unshare for the private-network LCM test
+  can-utils                        # candump, canplayer, log2asc (docs/deployment.md, record test)
+  liblcm-java                      # lcm.jar: the Java LCM types for lcm-spy (built with a JDK)
   python3-pip python3-venv
 )
 PIP_PACKAGES=(cantools matplotlib)

@@ -6,6 +6,7 @@ target_link_libraries(ulc_decode_lib PUBLIC ulc::dbw ulc::can_io)
 
 add_executable(ulc_decode main.cpp)
 ulc_project_options(ulc_decode)
-target_link_libraries(ulc_decode PRIVATE ulc_decode_lib CLI11::CLI11)
+target_link_libraries(ulc_decode PRIVATE ulc_decode_lib ulc_app_common CLI11::CLI11)
+ulc_install_program(ulc_decode)
 # The program is build/<preset>/apps/ulc_decode, as scripts/demo.sh runs it.
 set_target_properties(ulc_decode PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <string>
 
+#include "apps/common/version_text.hpp"
 #include "apps/ulc_decode/decode_log.hpp"
 #include "can_io/candump.hpp"
 
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened,\n"
       "above 100 bad command line."};
   app.name("ulc_decode");
+  app.set_version_flag("--version", ulc::apps::version_text("ulc_decode"));
   std::string path = "-";
   bool json = false;
   bool summary_only = false;

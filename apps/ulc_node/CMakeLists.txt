@@ -1,9 +1,8 @@
 # ulc_node: the ULC on a CAN bus (SocketCAN or the virtual Pacifica), with LCM telemetry and
 # LCM command input.
 
-# The LCM types, telemetry publisher and command input (apps/lcm) are built from here, the only
-# user.
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../lcm ${CMAKE_CURRENT_BINARY_DIR}/../lcm)
+# The LCM types, telemetry publisher and command input are apps/lcm (added by the top level
+# with ULC_WITH_LCM).
 
 find_package(nlohmann_json 3 REQUIRED)
 
@@ -26,7 +25,7 @@ ulc_project_options(ulc_node_lib)
 ulc_lcm_target(ulc_node_lib)
 target_link_libraries(ulc_node_lib PUBLIC
   ulc::lcm_io ulc::bridge ulc::core ulc::sim ulc::scenario ulc::scenario_sim ulc::can_io ulc::params
-  CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
+  ulc_app_common CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json)
 
 add_executable(ulc_node main.cpp)
 ulc_project_options(ulc_node)
@@ -34,5 +33,6 @@ ulc_lcm_target(ulc_node)
 target_link_libraries(ulc_node PRIVATE ulc_node_lib)
 # The program is build/<preset>/apps/ulc_node, as scripts/demo.sh runs it.
 set_target_properties(ulc_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)
-# --params defaults to this source tree's params/ (the demo and the tests run from anywhere).
-target_compile_definitions(ulc_node PRIVATE ULC_DEFAULT_PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+# --params defaults to the installed data directory, else this source tree's params/
+# (apps/common/data_dir.hpp): the program runs from any working directory.
+ulc_install_program(ulc_node)

@@ -5,8 +5,9 @@
 //   (1734187530.020000) can0 064#...  T
 //
 // Times: the node's clock plus a fixed offset, chosen at start: with --can the offset turns
-// CLOCK_MONOTONIC into wall-clock seconds like candump's own logs; with --sim it is 0 and the
-// log starts at simulated time 0, so two runs of a scenario give identical logs.
+// CLOCK_MONOTONIC into wall-clock seconds like candump's own logs; with --sim it is
+// kSimRecordEpochNs, so the log starts at a realistic, fixed time (tools such as log2asc and
+// Vector's read a time near 0 as "no time") and two runs of a scenario give identical logs.
 //
 // Real-time rules: record() formats into the stream's buffer (no allocation); the buffer
 // reaches the kernel when it fills and at every flush(), which the node calls once per second
@@ -18,6 +19,10 @@
 #include "can_io/candump.hpp"
 
 namespace ulc::node {
+
+/// Where simulated time 0 lands in a --sim record: 1700000000 s after the Unix epoch,
+/// 2023-11-14 22:13:20 UTC (fixed, not the wall clock, so records stay reproducible).
+inline constexpr std::int64_t kSimRecordEpochNs = 1'700'000'000'000'000'000;
 
 class FrameRecorder {
  public:

@@ -16,6 +16,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "apps/common/data_dir.hpp"
 #include "apps/lcm/command_input.hpp"
 #include "apps/lcm/lcm_open.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
@@ -141,7 +142,7 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   std::unique_ptr<FrameRecorder> recorder;
   if (!o.record_path.empty()) {
     recorder = std::make_unique<FrameRecorder>(o.record_path, bus->name(),
-                                               o.sim ? 0 : realtime_minus_monotonic_ns());
+                                               o.sim ? kSimRecordEpochNs : realtime_minus_monotonic_ns());
   }
 
   if (o.lock_memory) report(o, lock_memory());
@@ -245,7 +246,7 @@ int main(int argc, char** argv) {
   try {
     // First, before LCM can start a thread: SIGINT/SIGTERM become a descriptor for the loop.
     ShutdownSignals signals;
-    const ParseResult parsed = parse_options(argc, argv, ULC_DEFAULT_PARAMS_DIR);
+    const ParseResult parsed = parse_options(argc, argv, apps::default_params_dir());
     if (!parsed.run) {
       std::fputs(parsed.out.c_str(), stdout);
       std::fputs(parsed.err.c_str(), stderr);

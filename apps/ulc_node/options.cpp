@@ -4,6 +4,8 @@
 
 #include <sstream>
 
+#include "apps/common/version_text.hpp"
+
 namespace ulc::node {
 
 namespace {
@@ -68,6 +70,7 @@ ParseResult parse_options(int argc, const char* const* argv, const std::string& 
       "its records and exits 0.",
       "ulc_node"};
   app.get_formatter()->column_width(34);
+  app.set_version_flag("--version", apps::version_text("ulc_node"));
 
   auto* can = app.add_option("--can", o.can_interface,
                              "Run on this SocketCAN interface (e.g. can0), in real time")
@@ -81,7 +84,8 @@ ParseResult parse_options(int argc, const char* const* argv, const std::string& 
   app.add_option("--params", o.params_path,
                  "Parameter directory (holding pacifica.yaml, controller.yaml and scenarios/) "
                  "or a single YAML file with the vehicle:, controller: and (for --sim) sim: "
-                 "sections")
+                 "sections (default: $ULC_DATA_DIR/params, else the installed "
+                 "share/ulc/params, else the source tree's params/)")
       ->type_name("DIR|FILE")
       ->check(CLI::ExistingPath)
       ->capture_default_str();

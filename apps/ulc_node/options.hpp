@@ -50,7 +50,7 @@ struct ParseResult {
   NodeOptions options;
 };
 
-/// `default_params` is the --params default shown in --help (the source tree's params/).
+/// `default_params` is the --params default shown in --help (apps/common/data_dir.hpp).
 ParseResult parse_options(int argc, const char* const* argv, const std::string& default_params);
 
 }  // namespace ulc::node

@@ -56,7 +56,7 @@ void print_summary_table(const RunSummary& s, std::ostream& out) {
     std::snprintf(buf, sizeof buf, "  %-28s %s\n", k.c_str(), v.c_str());
     out << buf;
   };
-  out << "ulc_node summary (" << s.mode << ": " << s.source << ")\n";
+  out << "ulc_node " << s.version << " summary (" << s.mode << ": " << s.source << ")\n";
   row("ended by", s.end_reason);
   row("duration", fmt("%.2f s", s.duration_s) + " (" + std::to_string(s.cycles) + " cycles, " +
                       fmt("%.2f s", s.wall_s) + " wall clock)");
@@ -140,6 +140,7 @@ void print_summary_table(const RunSummary& s, std::ostream& out) {
 
 std::string summary_json(const RunSummary& s) {
   nlohmann::json j;
+  j["version"] = s.version;
   j["mode"] = s.mode;
   j["source"] = s.source;
   j["end_reason"] = s.end_reason;

@@ -16,6 +16,7 @@
 #include "apps/ulc_node/loop_timing.hpp"
 #include "apps/ulc_node/telemetry_builder.hpp"
 #include "ulc/core/io.hpp"
+#include "ulc/version.hpp"
 
 namespace ulc::node {
 
@@ -34,6 +35,7 @@ class ErrorStats {
 };
 
 struct RunSummary {
+  std::string version = ULC_VERSION;  ///< the ULC that ran
   std::string mode;        ///< "sim (fast)", "sim (real time)" or "can"
   std::string source;      ///< scenario name, or the CAN interface
   std::string end_reason;  ///< "scenario end", "duration", "SIGINT", "SIGTERM"

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "ulc/version.hpp"
+
 namespace ulc::node {
 
 namespace {
@@ -25,6 +27,7 @@ void reserve(std::string& s) { s.reserve(kTextCapacity); }
 }  // namespace
 
 TelemetryBuilder::TelemetryBuilder() {
+  msg_.ulc_version = ULC_VERSION;
   auto& d = msg_.diagnostics;
   d.n_limits = static_cast<std::int16_t>(core::kLimitCount);
   d.limit_name.resize(core::kLimitCount);

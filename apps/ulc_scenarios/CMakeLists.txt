@@ -7,6 +7,8 @@ target_link_libraries(ulc_scenario_runner PUBLIC
 
 add_executable(ulc_scenarios main.cpp)
 ulc_project_options(ulc_scenarios)
-target_link_libraries(ulc_scenarios PRIVATE ulc_scenario_runner ulc::baseline ulc::core CLI11::CLI11)
+target_link_libraries(ulc_scenarios PRIVATE ulc_scenario_runner ulc::baseline ulc::core ulc_app_common
+                      CLI11::CLI11)
+ulc_install_program(ulc_scenarios)
 # The program is build/<preset>/apps/ulc_scenarios, like the other programs.
 set_target_properties(ulc_scenarios PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)

@@ -11,6 +11,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/common/data_dir.hpp"
+#include "apps/common/version_text.hpp"
 #include "apps/ulc_scenarios/closed_loop.hpp"
 #include "apps/ulc_scenarios/goal_exceptions.hpp"
 #include "apps/ulc_scenarios/results.hpp"
@@ -23,9 +25,10 @@ namespace {
 
 struct Options {
   std::vector<std::string> scenarios;
-  std::string scenarios_dir = "params/scenarios";
-  std::string vehicle_file = "params/pacifica.yaml";
-  std::string controller_file = "params/controller.yaml";
+  // Defaults under the data directory (apps/common/data_dir.hpp), set in main().
+  std::string scenarios_dir;
+  std::string vehicle_file;
+  std::string controller_file;
   std::vector<std::string> controllers = {"ulc", "baseline"};
   std::uint64_t seed = 1;
   std::string json_file;
@@ -159,12 +162,20 @@ int run(const Options& o) {
 
 int main(int argc, char** argv) {
   Options o;
+  const std::string params = ulc::apps::default_params_dir();
+  o.scenarios_dir = params + "/scenarios";
+  o.vehicle_file = params + "/pacifica.yaml";
+  o.controller_file = params + "/controller.yaml";
   CLI::App app{
       "Plays ULC scenarios through the ULC and the twist-controller baseline on the virtual\n"
       "Pacifica in simulated time and scores every run from the simulator's truth\n"
       "(docs/scenarios.md, \"Scores\"). Prints one line per run; --json, --results-md and\n"
       "--trace-dir write the results. Exit status: 0 done (with --goal: goal met), 1 goal\n"
-      "missed (--goal), 2 bad input."};
+      "missed (--goal), 2 bad input.\n"
+      "Parameter and scenario files default to $ULC_DATA_DIR/params, else the installed\n"
+      "share/ulc/params, else the source tree's params/."};
+  app.name("ulc_scenarios");
+  app.set_version_flag("--version", ulc::apps::version_text("ulc_scenarios"));
   app.add_option("scenarios", o.scenarios,
                  "Scenario names (looked up in --scenarios-dir) or files; default: every *.yaml there");
   app.add_option("--scenarios-dir", o.scenarios_dir, "Directory of scenario files")->capture_default_str();

@@ -1,7 +1,8 @@
 // Speed of the controllers' step and of the closed-loop scenario suite.
 //
 //   cmake --preset release && cmake --build --preset release --target bench_scenario
-//   ./build/release/bench/scenario/bench_scenario      (from the repository root)
+//   ./build/release/bench/scenario/bench_scenario      (from any directory: the parameter files
+//                                                       come from apps/common/data_dir.hpp)
 //
 // BM_ScenarioSuite reports sim_s_per_wall_s: simulated seconds of the whole suite (every
 // scenario in params/scenarios, one controller) per wall-clock second, traces off (the rate is
@@ -10,7 +11,9 @@
 #include <benchmark/benchmark.h>
 
 #include <memory>
+#include <string>
 
+#include "apps/common/data_dir.hpp"
 #include "apps/ulc_scenarios/closed_loop.hpp"
 #include "ulc/baseline/twist_controller.hpp"
 #include "ulc/core/controller.hpp"
@@ -23,10 +26,16 @@ namespace {
 
 constexpr std::int64_t kCycleNs = 20'000'000;
 
+const std::string& params_dir() {
+  static const std::string dir = ulc::apps::default_params_dir();
+  return dir;
+}
+
 struct Params {
-  ulc::params::VehicleParams vehicle = ulc::params::load_vehicle_file("params/pacifica.yaml");
-  ulc::params::SimParams sim = ulc::params::load_sim_file("params/pacifica.yaml");
-  ulc::params::ControllerParams controller = ulc::params::load_controller_file("params/controller.yaml");
+  ulc::params::VehicleParams vehicle = ulc::params::load_vehicle_file(params_dir() + "/pacifica.yaml");
+  ulc::params::SimParams sim = ulc::params::load_sim_file(params_dir() + "/pacifica.yaml");
+  ulc::params::ControllerParams controller =
+      ulc::params::load_controller_file(params_dir() + "/controller.yaml");
 };
 
 const Params& params() {
@@ -83,7 +92,7 @@ BENCHMARK(BM_BaselineStep);
 
 // One 20 ms cycle of the player: the frames due (0x076 every cycle, 0x077 every tenth).
 void BM_PlayerCycle(benchmark::State& state) {
-  const ulc::scenario::Scenario sc = ulc::scenario::load_scenario_file("params/scenarios/demo_drive.yaml");
+  const ulc::scenario::Scenario sc = ulc::scenario::load_scenario_file(params_dir() + "/scenarios/demo_drive.yaml");
   ulc::scenario::Player player(sc);
   ulc::scenario::PlayedFrame f;
   std::int64_t t = 0;
@@ -105,8 +114,8 @@ void run_suite(benchmark::State& state, bool ulc) {
   setup.score.lin_accel_table = params().controller.defaults.lin_accel;
   setup.keep_trace = false;
   std::vector<ulc::scenario::Scenario> suite;
-  for (const std::string& n : ulc::scenario::list_scenarios("params/scenarios")) {
-    suite.push_back(ulc::scenario::load_scenario_file("params/scenarios/" + n + ".yaml"));
+  for (const std::string& n : ulc::scenario::list_scenarios(params_dir() + "/scenarios")) {
+    suite.push_back(ulc::scenario::load_scenario_file(params_dir() + "/scenarios/" + n + ".yaml"));
   }
   std::unique_ptr<ulc::core::LatLonController> ctl;
   if (ulc) {

@@ -54,3 +54,8 @@ endforeach()
 foreach(case telemetry_netns lcm_commands_netns lcm_unreachable_netns)
   set_tests_properties(ulc_node_${case} PROPERTIES LABELS "node;e2e;netns")
 endforeach()
+
+# --sim records start at a realistic, fixed epoch and convert with log2asc (issue 11).
+add_test(NAME ulc_node_sim_record_epoch
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_record_epoch_test.sh $<TARGET_FILE:ulc_node>)
+set_tests_properties(ulc_node_sim_record_epoch PROPERTIES LABELS "node;e2e" TIMEOUT 120)

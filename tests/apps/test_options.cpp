@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "apps/ulc_node/options.hpp"
+#include "ulc/version.hpp"
 
 namespace ulc::node {
 namespace {
@@ -160,6 +161,19 @@ TEST(NodeOptions, HelpListsEveryOptionAndExitsZero) {
                           "--quiet"}) {
     EXPECT_NE(r.out.find(opt), std::string::npos) << opt << " missing from\n" << r.out;
   }
+}
+
+}  // namespace
+}  // namespace ulc::node
+
+namespace ulc::node {
+namespace {
+
+TEST(NodeOptions, VersionPrintsTheUlcVersionAndExitsZero) {
+  const ParseResult r = parse({"--version"});
+  EXPECT_FALSE(r.run);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_EQ(r.out.rfind(std::string("ulc_node ") + ULC_VERSION + "\n", 0), 0U) << r.out;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "apps/ulc_node/run_summary.hpp"
+#include "ulc/version.hpp"
 
 namespace ulc::node {
 namespace {
@@ -42,6 +43,7 @@ RunSummary sample() {
 
 TEST(RunSummary, JsonCarriesEveryNumberOfTheTable) {
   const nlohmann::json j = nlohmann::json::parse(summary_json(sample()));
+  EXPECT_EQ(j["version"], ULC_VERSION);
   EXPECT_EQ(j["source"], "demo_drive");
   EXPECT_EQ(j["cycles"], 2505);
   EXPECT_DOUBLE_EQ(j["distance_m"].get<double>(), 512.5);
@@ -101,6 +103,26 @@ TEST(RunSummary, WithoutLcmTheLcmPartIsNull) {
   const nlohmann::json j = nlohmann::json::parse(summary_json(sample()));
   EXPECT_EQ(j["commands"]["source"], "can");
   EXPECT_TRUE(j["commands"]["lcm"].is_null());
+}
+
+}  // namespace
+}  // namespace ulc::node
+
+namespace ulc::node {
+namespace {
+
+TEST(RunSummary, TheTableNamesTheVersion) {
+  std::ostringstream out;
+  print_summary_table(sample(), out);
+  EXPECT_NE(out.str().find(std::string("ulc_node ") + ULC_VERSION + " summary"), std::string::npos)
+      << out.str();
+}
+
+TEST(TelemetryBuilder, EveryMessageCarriesTheVersion) {
+  TelemetryBuilder builder;
+  const ulc_lcm::telemetry_t& m =
+      builder.build(0, 0, core::Inputs{}, core::Outputs{}, CycleTiming{}, BusCounts{}, CommandCounts{});
+  EXPECT_EQ(m.ulc_version, ULC_VERSION);
 }
 
 }  // namespace

@@ -6,3 +6,4 @@ add_library(ulc_bridge
 add_library(ulc::bridge ALIAS ulc_bridge)
 ulc_project_options(ulc_bridge)
 target_link_libraries(ulc_bridge PUBLIC ulc::core ulc::dbw)
+ulc_install_library(ulc_bridge bridge PC_REQUIRES "ulc-core ulc-dbw")

@@ -13,3 +13,4 @@ add_library(ulc_core
 add_library(ulc::core ALIAS ulc_core)
 ulc_project_options(ulc_core)
 target_link_libraries(ulc_core PUBLIC ulc::dbw ulc::params)
+ulc_install_library(ulc_core core PC_REQUIRES "ulc-dbw ulc-params")

@@ -10,3 +10,4 @@ add_library(ulc_dbw STATIC
 add_library(ulc::dbw ALIAS ulc_dbw)
 ulc_project_options(ulc_dbw)
 target_link_libraries(ulc_dbw PUBLIC ulc::common)
+ulc_install_library(ulc_dbw dbw PC_REQUIRES "ulc-common")

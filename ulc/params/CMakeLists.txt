@@ -7,3 +7,4 @@ add_library(ulc_params
 add_library(ulc::params ALIAS ulc_params)
 ulc_project_options(ulc_params)
 target_link_libraries(ulc_params PUBLIC yaml-cpp)
+ulc_install_library(ulc_params params PC_REQUIRES "yaml-cpp")

@@ -11,3 +11,4 @@ add_library(ulc_sim STATIC
 add_library(ulc::sim ALIAS ulc_sim)
 ulc_project_options(ulc_sim)
 target_link_libraries(ulc_sim PUBLIC ulc::dbw ulc::params Eigen3::Eigen)
+ulc_install_library(ulc_sim sim PC_REQUIRES "ulc-dbw ulc-params eigen3")
