@@ -48,6 +48,10 @@ function(ulc_install_library target name)
     RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   get_target_property(type ${target} TYPE)
+  # prefix relative to the .pc file, so the files stay right wherever the tree is installed
+  # (cmake --install --prefix DIR, DESTDIR, a moved tree).
+  file(RELATIVE_PATH ULC_PC_TO_PREFIX ${CMAKE_INSTALL_FULL_LIBDIR}/pkgconfig ${CMAKE_INSTALL_PREFIX})
+  string(REGEX REPLACE "/$" "" ULC_PC_TO_PREFIX "${ULC_PC_TO_PREFIX}")
   set(ULC_PC_NAME ulc-${name})
   set(ULC_PC_REQUIRES "${L_PC_REQUIRES}")
   if(type STREQUAL "INTERFACE_LIBRARY")

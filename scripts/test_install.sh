@@ -55,6 +55,9 @@ for pc in ulc-common ulc-dbw ulc-params ulc-core ulc-bridge ulc-client ulc-sim u
   [ "$(pkg-config --modversion "$pc")" = "$version" ] || fail "pkg-config $pc version"
 done
 pkg-config --libs ulc-core | grep -q -- "-lulc_core .*-lulc_dbw" || fail "pkg-config --libs ulc-core: $(pkg-config --libs ulc-core)"
+# shellcheck disable=SC2046  # the flags are words
+c++ -std=c++17 -o "$tmp/decode_log_pc" "$src/examples/decode_log.cpp" \
+  $(pkg-config --cflags --libs ulc-dbw ulc-can_io) || fail "building decode_log with pkg-config"
 
 step "installed programs, run from /"
 for p in ulc_node ulc_decode ulc_scenarios; do
@@ -77,6 +80,7 @@ command -v ninja >/dev/null && gen=(-G Ninja)
 cmake -S "$src/examples" -B "$tmp/examples" "${gen[@]}" -DCMAKE_PREFIX_PATH="$prefix" >/dev/null
 cmake --build "$tmp/examples" >"$tmp/examples.log" 2>&1 || { tail -40 "$tmp/examples.log"; fail "examples build"; }
 "$tmp/examples/decode_log" "$tmp/drive.log" >"$tmp/decoded.txt" || fail "decode_log exit $?"
+"$tmp/decode_log_pc" "$tmp/drive.log" | cmp -s - "$tmp/decoded.txt" || fail "decode_log (pkg-config) differs"
 grep -q ' UlcReport SPEED_REF=' "$tmp/decoded.txt" || fail "decode_log printed no 0x078"
 "$tmp/examples/link_controller" || fail "link_controller exit $?"
 "$tmp/examples/own_transport" || fail "own_transport exit $?"
