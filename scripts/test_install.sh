@@ -92,7 +92,7 @@ for pkg in Eigen3 CLI11 PkgConfig nlohmann_json GTest benchmark Java; do
   hidden+=("-DCMAKE_DISABLE_FIND_PACKAGE_$pkg=ON")
 done
 cmake -S "$src/examples/subproject" -B "$tmp/subproject" "${gen[@]}" -DULC_SOURCE_DIR="$src" \
-  "${hidden[@]}" >"$tmp/subproject.log" || { cat "$tmp/subproject.log"; fail "configure"; }
+  --no-warn-unused-cli "${hidden[@]}" >"$tmp/subproject.log" || { cat "$tmp/subproject.log"; fail "configure"; }
 cmake --build "$tmp/subproject" --target link_controller >"$tmp/subproject-build.log" 2>&1 ||
   { tail -40 "$tmp/subproject-build.log"; fail "subproject build"; }
 "$tmp/subproject/link_controller" || fail "subproject link_controller exit $?"
