@@ -59,3 +59,6 @@ endforeach()
 add_test(NAME ulc_node_sim_record_epoch
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim_record_epoch_test.sh $<TARGET_FILE:ulc_node>)
 set_tests_properties(ulc_node_sim_record_epoch PROPERTIES LABELS "node;e2e" TIMEOUT 120)
+
+# Where programs find their data, and --version (apps/common).
+ulc_add_test(NAME test_app_common SOURCES test_data_dir.cpp LIBS ulc_app_common LABELS apps)
