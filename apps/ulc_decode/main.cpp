@@ -18,6 +18,7 @@
 #include <exception>
 #include <string>
 
+#include "apps/common/version_text.hpp"
 #include "apps/ulc_decode/dbc.hpp"
 #include "apps/ulc_decode/decode_log.hpp"
 #include "can_io/candump.hpp"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
       "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened,\n"
       "3 output cannot be written, above 100 bad command line."};
   app.name("ulc_decode");
+  app.set_version_flag("--version", ulc::apps::version_text("ulc_decode"));
   std::string path = "-";
   bool json = false;
   bool summary_only = false;
