@@ -7,3 +7,10 @@ add_subdirectory(apps)
 add_subdirectory(scenario)
 add_subdirectory(baseline)
 add_subdirectory(bridge)
+
+# Behaviour golden: every scenario's trace, scores and `ulc_node --sim --record` log, compared
+# by checksum with tests/data/behaviour_golden.txt (scripts/behaviour_golden.sh says how to
+# regenerate it when behaviour changes on purpose: scripts/behaviour_golden.sh --update).
+add_test(NAME behaviour_golden
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/behaviour_golden.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600)
