@@ -19,9 +19,9 @@ void RunObserver::after_cycle(std::int64_t now_ns, const UlcNode& node, bool let
   const core::Diagnostics& d = node.outputs().diag;
   if (world_ != nullptr) {
     const sim::Truth& truth = world_->car().truth();
-    if (d.pedals.active) speed_.add(truth.speed_mps - d.speed_ref_mps);
-    if (d.steering.active) {
-      yaw_.add(truth.yaw_rate_radps - d.curvature_ramped_1pm * truth.speed_mps);
+    if (d.supervisor.pedals.active) speed_.add(truth.speed_mps - d.reference.speed_mps);
+    if (d.supervisor.steering.active) {
+      yaw_.add(truth.yaw_rate_radps - d.steering.curvature_ramped_1pm * truth.speed_mps);
     }
   }
   if (progress_) draw(now_ns, node, letting_go);
@@ -44,9 +44,9 @@ void RunObserver::draw(std::int64_t now_ns, const UlcNode& node, bool letting_go
   std::fprintf(stderr,
                "%st %6.1f%s s | v %5.2f ref %5.2f m/s | yaw %+6.3f rad/s | steer %-8s pedals %-8s"
                " %s | rx %llu tx %llu rej %llu%s",
-               tty_ ? "\r" : "", t_s, total, d.speed_meas_mps, d.speed_ref_mps,
-               d.yaw_rate_meas_radps, d.steering.active ? "active" : "off",
-               d.pedals.active ? "active" : "off", core::to_string(d.mode),
+               tty_ ? "\r" : "", t_s, total, d.measurements.speed.speed_mps, d.reference.speed_mps,
+               d.measurements.speed.yaw_rate_radps, d.supervisor.steering.active ? "active" : "off",
+               d.supervisor.pedals.active ? "active" : "off", core::to_string(d.reference.mode),
                static_cast<unsigned long long>(b.frames_received),
                static_cast<unsigned long long>(b.frames_sent),
                static_cast<unsigned long long>(b.frames_rejected),

@@ -123,11 +123,11 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
       row.throttle_cmd = out.send_throttle ? out.throttle.pcmd : 0.0;
       row.brake_cmd_nm = out.send_brake ? out.brake.pcmd : 0.0;
       row.gear = truth.gear;
-      row.loose_reason = out.diag.loose_reason;
-      row.lon_state = out.diag.lon_state;
-      row.accel_feedback_mps2 = out.diag.accel_feedback_mps2;
-      row.integrator_mps2 = out.diag.integrator_mps2;
-      row.grade_accel_mps2 = out.diag.grade_accel_mps2;
+      row.loose_reason = out.diag.reference.loose_reason;
+      row.lon_state = out.diag.speed.state;
+      row.accel_feedback_mps2 = out.diag.speed.feedback_mps2;
+      row.integrator_mps2 = out.diag.speed.integrator_mps2;
+      row.grade_accel_mps2 = out.diag.grade.grade_accel_mps2;
       result.trace.push_back(row);
     }
   }

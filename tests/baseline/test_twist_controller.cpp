@@ -50,7 +50,7 @@ TEST(TwistSpeedLoop, ThrottleIsPiOnTwiceTheSpeedError) {
   EXPECT_TRUE(o.throttle.en);
   EXPECT_NEAR(o.throttle.pcmd, 0.8, 1e-12);
   EXPECT_DOUBLE_EQ(o.brake.pcmd, 0.0);
-  EXPECT_NEAR(o.diag.accel_ref_mps2, 2.0, 1e-12);
+  EXPECT_NEAR(o.diag.reference.accel_mps2, 2.0, 1e-12);
   o = r.step();  // same speed: raw accel 0; u = 0.8 + 0.1 * 0.04 = 0.804
   EXPECT_NEAR(o.throttle.pcmd, 0.804, 1e-12);
   o = r.step();  // I = 0.08: u = 0.808
@@ -61,9 +61,9 @@ TEST(TwistSpeedLoop, AccelerationCommandIsClampedToThreeMps2) {
   Rig r;
   r.speed(5.0);
   r.command(25.0);  // 2.0 * 20 = 40 -> 3.0
-  EXPECT_NEAR(r.step().diag.accel_ref_mps2, 3.0, 1e-12);
+  EXPECT_NEAR(r.step().diag.reference.accel_mps2, 3.0, 1e-12);
   r.command(-10.0 + 5.0);  // 2.0 * -10 = -20 -> -3.0 (also under the stop rule)
-  EXPECT_NEAR(r.step().diag.accel_ref_mps2, -3.0, 1e-12);
+  EXPECT_NEAR(r.step().diag.reference.accel_mps2, -3.0, 1e-12);
 }
 
 TEST(TwistSpeedLoop, IntegralHoldsWhileTheThrottleIsClipped) {
@@ -82,13 +82,13 @@ TEST(TwistSpeedLoop, MeasuredAccelerationIsLowPassedWithTauHalfASecondAt50Hz) {
   r.command(20.0);
   r.speed(0.0);
   core::Outputs o = r.step();  // first step: filter starts at 0
-  EXPECT_DOUBLE_EQ(o.diag.accel_meas_mps2, 0.0);
+  EXPECT_DOUBLE_EQ(o.diag.measurements.speed.accel_mps2, 0.0);
   r.speed(0.02);  // raw accel 1 m/s^2; alpha = 1 / (0.5 / 0.02 + 1) = 1/26
   o = r.step();
-  EXPECT_NEAR(o.diag.accel_meas_mps2, 1.0 / 26.0, 1e-12);
+  EXPECT_NEAR(o.diag.measurements.speed.accel_mps2, 1.0 / 26.0, 1e-12);
   r.speed(0.04);  // a_f = 1/26 + (1 - 1/26) / 26
   o = r.step();
-  EXPECT_NEAR(o.diag.accel_meas_mps2, 1.0 / 26.0 + (25.0 / 26.0) / 26.0, 1e-12);
+  EXPECT_NEAR(o.diag.measurements.speed.accel_mps2, 1.0 / 26.0 + (25.0 / 26.0) / 26.0, 1e-12);
 }
 
 TEST(TwistBrake, TorqueIsMinusAccelTimesMassTimesWheelRadius) {
@@ -198,7 +198,7 @@ TEST(TwistEnables, StaleCommandSendsNothingAndResetsTheIntegral) {
   EXPECT_FALSE(o.send_brake);
   EXPECT_FALSE(o.send_steering);
   EXPECT_TRUE(o.report.tmout);
-  EXPECT_EQ(o.diag.pedals.reason, core::AxisReason::kCommandTimeout);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, core::AxisReason::kCommandTimeout);
   r.in.command.age_s = 0.0;
   EXPECT_NEAR(r.step().throttle.pcmd, 0.8, 1e-12);  // integral started again from 0
 }
@@ -268,7 +268,7 @@ TEST(TwistGear, ReverseDrivesAlongTheDirectionOfTravel) {
   EXPECT_FALSE(o.send_gear);
   EXPECT_DOUBLE_EQ(o.brake.pcmd, 0.0);
   EXPECT_GT(o.throttle.pcmd, 0.0);
-  EXPECT_NEAR(o.diag.accel_ref_mps2, -2.0, 1e-12);  // reported in the vehicle's frame
+  EXPECT_NEAR(o.diag.reference.accel_mps2, -2.0, 1e-12);  // reported in the vehicle's frame
 }
 
 TEST(TwistController, ResetForgetsEverything) {

@@ -33,7 +33,7 @@ TEST_F(ClosedLoop, ReachesAndHoldsTenMetresPerSecond) {
   int n = 0;
   double v_max = 0.0;
   loop.run(20.0, [&](Loop& l) {
-    const double e = l.out.diag.speed_ref_mps - l.plant.v;
+    const double e = l.out.diag.reference.speed_mps - l.plant.v;
     sq += e * e;
     ++n;
     v_max = std::max(v_max, l.plant.v);
@@ -41,7 +41,7 @@ TEST_F(ClosedLoop, ReachesAndHoldsTenMetresPerSecond) {
   EXPECT_NEAR(loop.plant.v, 10.0, 0.05);
   EXPECT_LT(std::sqrt(sq / n), 0.1) << "RMS of SPEED_REF - v";
   EXPECT_LT(v_max, 10.25) << "overshoot";
-  EXPECT_EQ(loop.out.diag.mode, TrackingMode::kTight);
+  EXPECT_EQ(loop.out.diag.reference.mode, TrackingMode::kTight);
   // Holding it: 5 s more within 5 cm/s.
   loop.run(5.0, [&](Loop& l) { EXPECT_NEAR(l.plant.v, 10.0, 0.05); });
 }
@@ -52,7 +52,7 @@ TEST_F(ClosedLoop, StopsAndHoldsWithoutCreeping) {
   loop.command.lin_vel_mps = 0.0;
   loop.run(10.0);
   EXPECT_EQ(loop.plant.v, 0.0);
-  EXPECT_EQ(loop.out.diag.lon_state, LonState::kHolding);
+  EXPECT_EQ(loop.out.diag.speed.state, LonState::kHolding);
   const double x = loop.plant.x;
   loop.run(5.0);
   EXPECT_LT(std::fabs(loop.plant.x - x), 0.005) << "creep against the hold";

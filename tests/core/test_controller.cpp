@@ -24,8 +24,8 @@ class ControllerTest : public ::testing::Test {
 TEST_F(ControllerTest, HealthyInputsEngageBothAxes) {
   Inputs in = healthy(10.0, 10.0);
   const Outputs o = s.step(in);
-  EXPECT_TRUE(o.diag.steering.active);
-  EXPECT_TRUE(o.diag.pedals.active);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
+  EXPECT_TRUE(o.diag.supervisor.pedals.active);
   EXPECT_TRUE(o.send_steering && o.steering.en);
   EXPECT_TRUE(o.send_brake && o.brake.en);
   EXPECT_TRUE(o.send_throttle && o.throttle.en);
@@ -43,7 +43,7 @@ TEST_F(ControllerTest, NothingIsSentBeforeTheFirstCommand) {
   const Outputs o = s.step(in);
   EXPECT_FALSE(o.send_steering || o.send_brake || o.send_throttle || o.send_gear);
   EXPECT_TRUE(o.report.tmout);
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kCommandTimeout);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kCommandTimeout);
 }
 
 TEST_F(ControllerTest, CommandTimeoutReleasesBothAxesWithinOneCycle) {
@@ -54,8 +54,8 @@ TEST_F(ControllerTest, CommandTimeoutReleasesBothAxesWithinOneCycle) {
   EXPECT_TRUE(o.report.tmout);
   EXPECT_FALSE(o.report.steer);
   EXPECT_FALSE(o.report.pedals);
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kCommandTimeout);
-  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kCommandTimeout);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kCommandTimeout);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kCommandTimeout);
   // The streams go on, disabled: an intended release with a live COUNT.
   EXPECT_TRUE(o.send_steering && !o.steering.en);
   EXPECT_TRUE(o.send_brake && !o.brake.en);
@@ -73,29 +73,29 @@ TEST_F(ControllerTest, NotRequestedAxesStayOff) {
   Inputs in = healthy(5.0, 5.0);
   in.command.msg.steer = false;
   const Outputs o = s.step(in);
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kNotRequested);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kNotRequested);
   EXPECT_FALSE(o.send_steering);
-  EXPECT_TRUE(o.diag.pedals.active);
+  EXPECT_TRUE(o.diag.supervisor.pedals.active);
 }
 
 TEST_F(ControllerTest, ConfigTimeoutRestoresTheDefaults) {
   Inputs in = healthy(10.0, 10.0);
   in.config.msg = {2.5, 5.0, 8.0, 3.0};
   Outputs o = s.step(in);
-  EXPECT_DOUBLE_EQ(o.diag.lat_accel_mps2, 8.0);
+  EXPECT_DOUBLE_EQ(o.diag.intake.config.lat_accel_mps2, 8.0);
   in.config.age_s = 1.01;
   o = s.step(in);
-  EXPECT_TRUE(o.diag.config_timed_out);
-  EXPECT_DOUBLE_EQ(o.diag.lin_decel_mps2, 1.5);
-  EXPECT_DOUBLE_EQ(o.diag.lat_accel_mps2, 4.0);
-  EXPECT_DOUBLE_EQ(o.diag.ang_accel_radps2, 1.0);
+  EXPECT_FALSE(o.diag.supervisor.config_fresh);
+  EXPECT_DOUBLE_EQ(o.diag.intake.config.lin_decel_mps2, 1.5);
+  EXPECT_DOUBLE_EQ(o.diag.intake.config.lat_accel_mps2, 4.0);
+  EXPECT_DOUBLE_EQ(o.diag.intake.config.ang_accel_radps2, 1.0);
   EXPECT_EQ(o.diag.counters.config_timeouts, 1u);
 }
 
 TEST_F(ControllerTest, LinVelIsSaturatedAndCounted) {
   Inputs in = healthy(10.0, 60.0);
   const Outputs o = s.step(in);
-  EXPECT_DOUBLE_EQ(o.diag.lin_vel_mps, 45.0);
+  EXPECT_DOUBLE_EQ(o.diag.intake.lin_vel_mps, 45.0);
   EXPECT_TRUE(o.diag.limits[Limit::kLinVelSaturated]);
   EXPECT_EQ(o.diag.counters.limits[static_cast<std::size_t>(Limit::kLinVelSaturated)], 1u);
 }
@@ -110,8 +110,8 @@ TEST_F(ControllerTest, EachStaleReportDisablesTheAxisThatNeedsIt) {
     Inputs in = healthy(5.0, 5.0);
     (in.*member).age_s = age;
     const Outputs o = st.step(in);
-    EXPECT_EQ(o.diag.steering.reason, steer) << to_string(o.diag.steering.reason);
-    EXPECT_EQ(o.diag.pedals.reason, pedals) << to_string(o.diag.pedals.reason);
+    EXPECT_EQ(o.diag.supervisor.steering.reason, steer) << to_string(o.diag.supervisor.steering.reason);
+    EXPECT_EQ(o.diag.supervisor.pedals.reason, pedals) << to_string(o.diag.supervisor.pedals.reason);
   };
   check(&Inputs::steering, AxisReason::kStaleSteeringReport, AxisReason::kActive, 0.11);
   check(&Inputs::wheel_speed, AxisReason::kActive, AxisReason::kStaleWheelSpeed, 0.051);
@@ -127,9 +127,9 @@ TEST_F(ControllerTest, SteeringRunsOnTheSteeringReportSpeedWithoutWheelSpeeds) {
   in.wheel_speed.age_s = kNeverReceived;
   in.command.msg.yaw_cmd = 0.1;
   const Outputs o = s.step(in);
-  EXPECT_TRUE(o.diag.steering.active);
-  EXPECT_NEAR(o.diag.speed_meas_mps, 20.0, 1e-9);
-  EXPECT_NEAR(o.diag.curvature_requested_1pm, 0.1 / 20.0, 1e-12);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
+  EXPECT_NEAR(o.diag.measurements.speed.speed_mps, 20.0, 1e-9);
+  EXPECT_NEAR(o.diag.steering.curvature_requested_1pm, 0.1 / 20.0, 1e-12);
 }
 
 TEST_F(ControllerTest, StaleGearReportDisablesShiftingAndDriving) {
@@ -137,8 +137,8 @@ TEST_F(ControllerTest, StaleGearReportDisablesShiftingAndDriving) {
   in.command.msg.shift = true;
   in.gear.age_s = 0.2;
   const Outputs o = s.step(in);
-  EXPECT_EQ(o.diag.shift.reason, AxisReason::kStaleGearReport);
-  EXPECT_EQ(o.diag.speed_target_mps, 0.0);  // gear unknown: stop and hold
+  EXPECT_EQ(o.diag.supervisor.shift.reason, AxisReason::kStaleGearReport);
+  EXPECT_EQ(o.diag.gear.target_mps, 0.0);  // gear unknown: stop and hold
   EXPECT_TRUE(o.diag.limits[Limit::kTargetGatedByGear]);
 }
 
@@ -147,8 +147,8 @@ TEST_F(ControllerTest, ModuleFaultsDisableTheirAxis) {
     Inputs in = healthy(5.0, 5.0);
     in.steering.msg.fltcal = true;
     const Outputs o = s.step(in);
-    EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringFault);
-    EXPECT_TRUE(o.diag.pedals.active);
+    EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kSteeringFault);
+    EXPECT_TRUE(o.diag.supervisor.pedals.active);
   }
   for (int which = 0; which < 2; ++which) {
     Controller c(test::pacifica(), test::shipped());
@@ -156,8 +156,8 @@ TEST_F(ControllerTest, ModuleFaultsDisableTheirAxis) {
     Inputs in = healthy(5.0, 5.0);
     (which == 0 ? in.brake.msg.flt1 : in.throttle.msg.fltwdc) = true;
     const Outputs o = st.step(in);
-    EXPECT_EQ(o.diag.pedals.reason, which == 0 ? AxisReason::kBrakeFault : AxisReason::kThrottleFault);
-    EXPECT_TRUE(o.diag.steering.active);
+    EXPECT_EQ(o.diag.supervisor.pedals.reason, which == 0 ? AxisReason::kBrakeFault : AxisReason::kThrottleFault);
+    EXPECT_TRUE(o.diag.supervisor.steering.active);
     EXPECT_EQ(o.diag.counters.module_faults, 1u);
   }
 }
@@ -167,34 +167,34 @@ TEST_F(ControllerTest, WatchdogFaultFromThePedalsLeavesSteeringActive) {
   in.steering.msg.fltwdc = in.brake.msg.fltwdc = in.throttle.msg.fltwdc = true;
   in.brake.msg.wdcsrc = in.throttle.msg.wdcsrc = 4;  // BRAKE_COUNTER
   Outputs o = s.step(in);
-  EXPECT_TRUE(o.diag.steering.active);
-  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kBrakeFault);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kBrakeFault);
   in.brake.msg.wdcsrc = in.throttle.msg.wdcsrc = 12;  // STEERING_COUNTER
   o = s.step(in);
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringFault);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kSteeringFault);
 }
 
 TEST_F(ControllerTest, ModuleTimeoutWhileSendingLatchesUntilTheRequestIsCleared) {
   Inputs in = healthy(5.0, 5.0);
   in.steering.msg.tmout = true;  // expected at first: nothing was sent before
   Outputs o = s.step(in);
-  EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
   o = s.steps(in, 10);  // 0.2 s of sending and the module still says TMOUT
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kSteeringModuleTimeout);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kSteeringModuleTimeout);
   in.steering.msg.tmout = false;
-  EXPECT_EQ(s.step(in).diag.steering.reason, AxisReason::kSteeringModuleTimeout);
+  EXPECT_EQ(s.step(in).diag.supervisor.steering.reason, AxisReason::kSteeringModuleTimeout);
   in.command.msg.steer = false;
   s.step(in);
   in.command.msg.steer = true;
-  EXPECT_TRUE(s.step(in).diag.steering.active);
+  EXPECT_TRUE(s.step(in).diag.supervisor.steering.active);
 }
 
 TEST_F(ControllerTest, NonFiniteCommandReleasesAndIsCounted) {
   Inputs in = healthy(5.0, 5.0);
   in.command.msg.yaw_cmd = std::nan("");
   const Outputs o = s.step(in);
-  EXPECT_EQ(o.diag.steering.reason, AxisReason::kInvalidCommand);
-  EXPECT_EQ(o.diag.pedals.reason, AxisReason::kInvalidCommand);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kInvalidCommand);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kInvalidCommand);
   EXPECT_EQ(o.diag.counters.invalid_inputs, 1u);
 }
 
@@ -216,8 +216,8 @@ TEST_F(ControllerTest, AnyModulesOverrideLatchesAndReleasesEveryAxis) {
     Outputs o = st.step(in);
     EXPECT_TRUE(o.report.override) << which;
     EXPECT_FALSE(o.steering.en || o.brake.en || o.throttle.en) << which;
-    EXPECT_EQ(o.diag.steering.reason, AxisReason::kOverride);
-    EXPECT_EQ(o.diag.pedals.reason, AxisReason::kOverride);
+    EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kOverride);
+    EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kOverride);
     // The module lets go of its flag: the ULC's latch holds.
     (which == 0 ? in.steering.msg.override
                 : which == 1 ? in.brake.msg.override
@@ -236,7 +236,7 @@ TEST_F(ControllerTest, ClearInANewFreshCommandClearsAndIsForwarded) {
   in.command.msg.clear = true;  // the module still reports OVERRIDE: the grace ignores it
   const Outputs o = s.step(in);
   EXPECT_FALSE(o.report.override);
-  EXPECT_TRUE(o.diag.clear_forwarded);
+  EXPECT_TRUE(o.diag.supervisor.clear_forward);
   EXPECT_TRUE(o.send_steering && o.steering.clear);
   EXPECT_TRUE(o.send_brake && o.brake.clear);
   EXPECT_TRUE(o.send_throttle && o.throttle.clear);
@@ -260,7 +260,7 @@ TEST_F(ControllerTest, ClearInARepeatedFrameDoesNothing) {
   // Same COUNT as the last step: not a new frame.
   o = ulc.step(in, s.now_ns() + test::kPeriodNs);
   EXPECT_TRUE(o.report.override);
-  EXPECT_FALSE(o.diag.clear_forwarded);
+  EXPECT_FALSE(o.diag.supervisor.clear_forward);
 }
 
 TEST_F(ControllerTest, ClearInATimedOutCommandDoesNothing) {
@@ -286,7 +286,7 @@ TEST_F(ControllerTest, ForeignSteeringPreemptsWithinOneCycleAndRecoversAfterSile
   EXPECT_FALSE(o.report.pre_pd);
   EXPECT_FALSE(o.send_steering);
   EXPECT_FALSE(o.report.steer);
-  EXPECT_TRUE(o.diag.pedals.active);
+  EXPECT_TRUE(o.diag.supervisor.pedals.active);
   EXPECT_EQ(o.diag.counters.steering_preemptions, 1u);
   // The other sender stops; its last frame ages. Preempted until 100 ms after it.
   for (int k = 1; k <= 4; ++k) {
@@ -312,7 +312,7 @@ TEST_F(ControllerTest, ForeignSenderThatDisablesEndsThePreemptionAtOnce) {
     const Outputs o = s.step(in);
     EXPECT_FALSE(o.report.pre_st) << i;
     EXPECT_FALSE(o.send_steering) << "silent while another sender is on 0x064";
-    EXPECT_EQ(o.diag.steering.reason, AxisReason::kForeignSender);
+    EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kForeignSender);
   }
 }
 
@@ -330,7 +330,7 @@ TEST_F(ControllerTest, AfterTheOtherSendersDisablingFrameTheIdIsFreeOnceSilentFo
   EXPECT_FALSE(s.step(in).send_steering);
   in.foreign.steering.age_s = 0.06;
   const Outputs o = s.step(in);
-  EXPECT_TRUE(o.diag.steering.active);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
   EXPECT_TRUE(o.send_steering && o.steering.en);
 }
 
@@ -415,9 +415,9 @@ TEST_F(ControllerTest, ReverseRequestStopsHoldsThenShifts) {
   Inputs in = healthy(0.0, -2.0);
   in.command.msg.shift = true;
   Outputs o = s.step(in);
-  EXPECT_EQ(o.diag.lon_state, LonState::kHolding);
-  EXPECT_EQ(o.diag.gear_target, dbw::Gear::kReverse);
-  EXPECT_EQ(o.diag.speed_target_mps, 0.0);
+  EXPECT_EQ(o.diag.speed.state, LonState::kHolding);
+  EXPECT_EQ(o.diag.gear.pending, dbw::Gear::kReverse);
+  EXPECT_EQ(o.diag.gear.target_mps, 0.0);
   EXPECT_FALSE(o.send_gear) << "waits for the brake to settle";
   o = s.steps(in, 11);
   EXPECT_TRUE(o.send_gear);
@@ -425,7 +425,7 @@ TEST_F(ControllerTest, ReverseRequestStopsHoldsThenShifts) {
   in.gear.msg.state = dbw::Gear::kReverse;
   o = s.step(in);
   EXPECT_FALSE(o.send_gear);
-  EXPECT_EQ(o.diag.speed_target_mps, -2.0);
+  EXPECT_EQ(o.diag.gear.target_mps, -2.0);
   EXPECT_EQ(o.diag.counters.shifts_completed, 1u);
 }
 
@@ -447,22 +447,22 @@ TEST_F(ControllerTest, ParkNeedsTheParkBitToShift) {
 TEST_F(ControllerTest, DtComesFromConsecutiveTimestamps) {
   Inputs in = healthy(5.0, 5.0);
   Outputs o = ulc.step(in, 1'000'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kFirst);
-  EXPECT_DOUBLE_EQ(o.diag.dt_s, 0.02);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kFirst);
+  EXPECT_DOUBLE_EQ(o.diag.time.dt_s, 0.02);
   o = ulc.step(in, 1'025'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kNominal);
-  EXPECT_NEAR(o.diag.dt_s, 0.025, 1e-12);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kNominal);
+  EXPECT_NEAR(o.diag.time.dt_s, 0.025, 1e-12);
   o = ulc.step(in, 1'025'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kRepeated);
-  EXPECT_EQ(o.diag.dt_s, 0.0);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kRepeated);
+  EXPECT_EQ(o.diag.time.dt_s, 0.0);
   o = ulc.step(in, 1'000'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kBackwards);
-  EXPECT_EQ(o.diag.dt_s, 0.0);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kBackwards);
+  EXPECT_EQ(o.diag.time.dt_s, 0.0);
   o = ulc.step(in, 3'000'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kGap);
-  EXPECT_DOUBLE_EQ(o.diag.dt_s, 0.02);
-  EXPECT_EQ(o.diag.mode, TrackingMode::kLoose);
-  EXPECT_EQ(o.diag.loose_reason, LooseReason::kEngaging);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kGap);
+  EXPECT_DOUBLE_EQ(o.diag.time.dt_s, 0.02);
+  EXPECT_EQ(o.diag.reference.mode, TrackingMode::kLoose);
+  EXPECT_EQ(o.diag.reference.loose_reason, LooseReason::kEngaging);
   EXPECT_EQ(o.diag.counters.time_anomalies, 3u);
 }
 
@@ -471,8 +471,8 @@ TEST_F(ControllerTest, RepeatedTimestampMovesNoReference) {
   ulc.step(in, 1'000'000'000);
   const Outputs a = ulc.step(in, 1'020'000'000);
   const Outputs b = ulc.step(in, 1'020'000'000);
-  EXPECT_EQ(a.diag.speed_ref_mps, b.diag.speed_ref_mps);
-  EXPECT_EQ(a.diag.steering_wheel_angle_deg, b.diag.steering_wheel_angle_deg);
+  EXPECT_EQ(a.diag.reference.speed_mps, b.diag.reference.speed_mps);
+  EXPECT_EQ(a.diag.steering.swa_deg, b.diag.steering.swa_deg);
 }
 
 TEST_F(ControllerTest, ResetForgetsEverything) {
@@ -480,7 +480,7 @@ TEST_F(ControllerTest, ResetForgetsEverything) {
   s.steps(in, 50);
   ulc.reset();
   const Outputs o = ulc.step(in, 5'000'000'000);
-  EXPECT_EQ(o.diag.time_step, TimeStep::kFirst);
+  EXPECT_EQ(o.diag.time.step, TimeStep::kFirst);
   EXPECT_EQ(o.steering.count, 0);
   EXPECT_EQ(o.diag.counters.steps, 1u);
 }
@@ -509,12 +509,12 @@ TEST_F(ControllerTest, ReportCarriesTheState) {
 TEST_F(ControllerTest, LooseModeReanchorsTheReferenceToTheCar) {
   Inputs in = healthy(10.0, 10.0);
   s.steps(in, 40);
-  ASSERT_EQ(s.step(in).diag.mode, TrackingMode::kTight);
+  ASSERT_EQ(s.step(in).diag.reference.mode, TrackingMode::kTight);
   // The car is suddenly 3 m/s slower than the reference (a hill, a tow): loose, re-anchored.
   in = healthy(7.0, 10.0);
   const Outputs o = s.step(in);
-  EXPECT_EQ(o.diag.mode, TrackingMode::kLoose);
-  EXPECT_EQ(o.diag.loose_reason, LooseReason::kSpeedError);
+  EXPECT_EQ(o.diag.reference.mode, TrackingMode::kLoose);
+  EXPECT_EQ(o.diag.reference.loose_reason, LooseReason::kSpeedError);
   EXPECT_NEAR(o.report.speed_ref_mps, 7.0, 0.05);
 }
 

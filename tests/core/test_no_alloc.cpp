@@ -98,8 +98,8 @@ TEST(NoAlloc, StepNeverAllocatesOrFreesInAnyState) {
     const Outputs o = ulc.step(in, now);
     ASSERT_TRUE(std::isfinite(o.steering.scmd));
     seen = o.diag.counters;
-    held |= o.diag.lon_state == LonState::kHolding;
-    launched |= o.diag.lon_state == LonState::kLaunching;
+    held |= o.diag.speed.state == LonState::kHolding;
+    launched |= o.diag.speed.state == LonState::kLaunching;
   }
   EXPECT_EQ(g_allocations, allocs);
   EXPECT_EQ(g_frees, frees);

@@ -22,17 +22,17 @@ namespace ulc::core {
 namespace {
 
 bool finite_outputs(const Outputs& o) {
-  const Diagnostics& d = o.diag;
+  const Diagnostics& diag = o.diag;
   for (double x : {o.steering.scmd, o.steering.svel_degps, o.brake.pcmd, o.throttle.pcmd,
                    o.report.speed_ref_mps, o.report.speed_meas_mps, o.report.accel_ref_mps2,
                    o.report.accel_meas_mps2, o.report.max_ang_deg, o.report.max_rate_degps,
-                   d.dt_s, d.lin_accel_mps2, d.lin_decel_mps2, d.lat_accel_mps2, d.ang_accel_radps2,
-                   d.speed_target_mps, d.speed_error_mps, d.accel_feedback_mps2, d.integrator_mps2,
-                   d.grade_accel_mps2, d.wheel_force_n, d.drive_torque_nm, d.drive_torque_max_nm,
-                   d.throttle_fraction, d.brake_torque_nm, d.yaw_rate_meas_radps,
-                   d.curvature_requested_1pm, d.curvature_max_1pm, d.curvature_limited_1pm,
-                   d.curvature_ramped_1pm, d.curvature_feedback_1pm, d.curvature_cmd_1pm,
-                   d.steering_wheel_angle_deg}) {
+                   diag.time.dt_s, diag.intake.config.lin_accel_mps2, diag.intake.config.lin_decel_mps2, diag.intake.config.lat_accel_mps2, diag.intake.config.ang_accel_radps2,
+                   diag.gear.target_mps, diag.speed.speed_error_mps, diag.speed.feedback_mps2, diag.speed.integrator_mps2,
+                   diag.grade.grade_accel_mps2, diag.speed.wheel_force_n, diag.speed.drive_torque_nm, diag.speed.drive_torque_max_nm,
+                   diag.speed.throttle_fraction, diag.speed.brake_torque_nm, diag.measurements.speed.yaw_rate_radps,
+                   diag.steering.curvature_requested_1pm, diag.steering.curvature_max_1pm, diag.steering.curvature_limited_1pm,
+                   diag.steering.curvature_ramped_1pm, diag.steering.curvature_feedback_1pm, diag.steering.curvature_cmd_1pm,
+                   diag.steering.swa_deg}) {
     if (!std::isfinite(x)) return false;
   }
   return true;
@@ -148,7 +148,7 @@ void run_properties(std::uint32_t seed, int cycles) {
     else now_ns += 500'000'000;
 
     const Outputs o = ulc.step(in, now_ns);
-    const Diagnostics& d = o.diag;
+    const Diagnostics& diag = o.diag;
     SCOPED_TRACE("seed " + std::to_string(seed) + " cycle " + std::to_string(k));
 
     // --- No NaN.
@@ -158,28 +158,28 @@ void run_properties(std::uint32_t seed, int cycles) {
     ASSERT_LE(o.report.max_ang_deg, vehicle.max_steering_wheel_angle_deg);
     ASSERT_LE(o.report.max_rate_degps, 500.0);
     ASSERT_GE(o.report.max_rate_degps, 0.0);
-    ASSERT_GE(d.lin_accel_mps2, 0.3);
-    ASSERT_LE(d.lin_accel_mps2, 3.0);
-    ASSERT_GE(d.lin_decel_mps2, 0.3);
-    ASSERT_LE(d.lin_decel_mps2, 6.0);
-    ASSERT_GE(d.lat_accel_mps2, 1.0);
-    ASSERT_LE(d.lat_accel_mps2, 12.75);
-    ASSERT_GE(d.ang_accel_radps2, 0.5);
-    ASSERT_LE(d.ang_accel_radps2, 5.1);
-    ASSERT_GE(d.lin_vel_mps, -7.0);
-    ASSERT_LE(d.lin_vel_mps, 45.0);
+    ASSERT_GE(diag.intake.config.lin_accel_mps2, 0.3);
+    ASSERT_LE(diag.intake.config.lin_accel_mps2, 3.0);
+    ASSERT_GE(diag.intake.config.lin_decel_mps2, 0.3);
+    ASSERT_LE(diag.intake.config.lin_decel_mps2, 6.0);
+    ASSERT_GE(diag.intake.config.lat_accel_mps2, 1.0);
+    ASSERT_LE(diag.intake.config.lat_accel_mps2, 12.75);
+    ASSERT_GE(diag.intake.config.ang_accel_radps2, 0.5);
+    ASSERT_LE(diag.intake.config.ang_accel_radps2, 5.1);
+    ASSERT_GE(diag.intake.lin_vel_mps, -7.0);
+    ASSERT_LE(diag.intake.lin_vel_mps, 45.0);
     ASSERT_LE(std::fabs(o.report.accel_ref_mps2),
-              std::max(d.lin_accel_mps2, d.lin_decel_mps2) + 1e-9);
+              std::max(diag.intake.config.lin_accel_mps2, diag.intake.config.lin_decel_mps2) + 1e-9);
     if (o.send_steering && o.steering.en) {
       ASSERT_EQ(o.steering.cmd_type, dbw::SteerCmdType::kAngle);
       ASSERT_LE(std::fabs(o.steering.scmd), o.report.max_ang_deg + 1e-9);
       ASSERT_EQ(o.steering.svel_degps, o.report.max_rate_degps);
-      const bool bound_moved = d.limits[Limit::kCurvatureLatAccel] || d.limits[Limit::kSteeringAngleCap];
+      const bool bound_moved = diag.limits[Limit::kCurvatureLatAccel] || diag.limits[Limit::kSteeringAngleCap];
       // From the last command, or from the measured angle on engagement: no step.
       const double from = last_steer_enabled ? last_enabled_swa
                                              : std::clamp(in.steering.msg.angle_deg, -550.0, 550.0);
-      if (!bound_moved && (d.time_step == TimeStep::kNominal || !last_steer_enabled)) {
-        ASSERT_LE(std::fabs(o.steering.scmd - from), o.steering.svel_degps * d.dt_s + 1e-9);
+      if (!bound_moved && (diag.time.step == TimeStep::kNominal || !last_steer_enabled)) {
+        ASSERT_LE(std::fabs(o.steering.scmd - from), o.steering.svel_degps * diag.time.dt_s + 1e-9);
       }
     }
     if (o.send_throttle) {
@@ -192,34 +192,34 @@ void run_properties(std::uint32_t seed, int cycles) {
       ASSERT_LE(o.brake.pcmd, vehicle.max_brake_torque_nm);
       ASSERT_EQ(o.brake.cmd_type, dbw::BrakeCmdType::kTorque);
     }
-    if (have_prev && prev.diag.pedals.active && d.pedals.active && prev.diag.mode == TrackingMode::kTight &&
-        d.mode == TrackingMode::kTight && d.time_step == TimeStep::kNominal) {
-      const double a_max = std::max({d.lin_accel_mps2, d.lin_decel_mps2, prev.diag.lin_accel_mps2,
-                                     prev.diag.lin_decel_mps2});
-      const double settle = params.speed_reference.jerk_mps3 * d.dt_s * d.dt_s;
-      ASSERT_LE(std::fabs(d.speed_ref_mps - prev.diag.speed_ref_mps), a_max * d.dt_s + settle + 1e-9);
+    if (have_prev && prev.diag.supervisor.pedals.active && diag.supervisor.pedals.active && prev.diag.reference.mode == TrackingMode::kTight &&
+        diag.reference.mode == TrackingMode::kTight && diag.time.step == TimeStep::kNominal) {
+      const double a_max = std::max({diag.intake.config.lin_accel_mps2, diag.intake.config.lin_decel_mps2, prev.diag.intake.config.lin_accel_mps2,
+                                     prev.diag.intake.config.lin_decel_mps2});
+      const double settle = params.speed_reference.jerk_mps3 * diag.time.dt_s * diag.time.dt_s;
+      ASSERT_LE(std::fabs(diag.reference.speed_mps - prev.diag.reference.speed_mps), a_max * diag.time.dt_s + settle + 1e-9);
     }
 
     // --- No enabled command unless the axis is active, and never when timed out, overridden
     //     or preempted.
     const bool steer_on = o.send_steering && o.steering.en;
     const bool pedals_on = (o.send_brake && o.brake.en) || (o.send_throttle && o.throttle.en);
-    ASSERT_EQ(steer_on, d.steering.active);
-    ASSERT_EQ(pedals_on, d.pedals.active);
+    ASSERT_EQ(steer_on, diag.supervisor.steering.active);
+    ASSERT_EQ(pedals_on, diag.supervisor.pedals.active);
     ASSERT_EQ(o.report.steer, steer_on);
     ASSERT_EQ(o.report.pedals, pedals_on);
     if (o.report.tmout || o.report.override) {
       ASSERT_FALSE(steer_on || pedals_on || (o.send_gear && o.gear.gcmd != dbw::Gear::kNone));
     }
-    if (d.steering_preempted || o.report.pre_st) {
+    if (diag.supervisor.steering_preempted || o.report.pre_st) {
       ASSERT_FALSE(o.send_steering);
     }
-    if (d.pedals_preempted || o.report.pre_pd) {
+    if (diag.supervisor.pedals_preempted || o.report.pre_pd) {
       ASSERT_FALSE(o.send_brake || o.send_throttle);
     }
     if (o.send_gear && o.gear.gcmd != dbw::Gear::kNone) {
-      ASSERT_TRUE(d.shift.active);
-      ASSERT_EQ(d.lon_state, LonState::kHolding);
+      ASSERT_TRUE(diag.supervisor.shift.active);
+      ASSERT_EQ(diag.speed.state, LonState::kHolding);
     }
 
     // --- COUNT: +1 per frame sent, per message, continuing another sender's sequence.

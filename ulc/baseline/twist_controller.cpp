@@ -176,27 +176,26 @@ core::Outputs TwistController::step(const core::Inputs& in, std::int64_t now_ns)
 
   // Report and diagnostics: what the baseline has, nothing it does not.
   const core::AxisReason off = !fresh ? core::AxisReason::kCommandTimeout : core::AxisReason::kNotRequested;
-  d.dt_s = p_.period_s;
-  d.time_step = core::TimeStep::kNominal;
-  d.steering = {steer, steer ? core::AxisReason::kActive : off};
-  d.pedals = {pedals, pedals ? core::AxisReason::kActive : off};
-  d.command_timed_out = !fresh;
-  d.lin_vel_mps = cmd.lin_vel_mps;
-  d.speed_target_mps = cmd.lin_vel_mps;
-  d.speed_ref_mps = cmd.lin_vel_mps;
-  d.accel_ref_mps2 = (dir < 0.0 ? -1.0 : 1.0) * a_cmd;
-  d.speed_meas_mps = v;
-  d.accel_meas_mps2 = accel_filtered_mps2_;
-  d.speed_error_mps = cmd.lin_vel_mps - v;
-  d.integrator_mps2 = throttle_integral_;
-  d.braking = brake_nm > 0.0;
-  d.throttle_fraction = throttle;
-  d.brake_torque_nm = brake_nm;
-  d.steering_wheel_angle_deg = angle_rad * kRadToDeg;
-  d.max_ang_deg = p_.steering_wheel_angle_max_rad * kRadToDeg;
-  d.max_rate_degps = 500.0;
-  d.gear = gear;
-  d.gear_target = out.send_gear ? wanted : dbw::Gear::kNone;
+  d.time = {p_.period_s, core::TimeStep::kNominal};
+  d.supervisor.command_fresh = fresh;
+  d.supervisor.steering = {steer, steer ? core::AxisReason::kActive : off};
+  d.supervisor.pedals = {pedals, pedals ? core::AxisReason::kActive : off};
+  d.intake.lin_vel_mps = cmd.lin_vel_mps;
+  d.gear.target_mps = cmd.lin_vel_mps;
+  d.gear.pending = out.send_gear ? wanted : dbw::Gear::kNone;
+  d.reference.speed_mps = cmd.lin_vel_mps;
+  d.reference.accel_mps2 = (dir < 0.0 ? -1.0 : 1.0) * a_cmd;
+  d.measurements.speed.speed_mps = v;
+  d.measurements.speed.accel_mps2 = accel_filtered_mps2_;
+  d.measurements.gear = gear;
+  d.speed.speed_error_mps = cmd.lin_vel_mps - v;
+  d.speed.integrator_mps2 = throttle_integral_;
+  d.speed.braking = brake_nm > 0.0;
+  d.speed.throttle_fraction = throttle;
+  d.speed.brake_torque_nm = brake_nm;
+  d.steering.swa_deg = angle_rad * kRadToDeg;
+  d.steering.max_ang_deg = p_.steering_wheel_angle_max_rad * kRadToDeg;
+  d.steering.max_rate_degps = 500.0;
   d.counters = counters_;
 
   dbw::UlcReport& r = out.report;
@@ -207,10 +206,10 @@ core::Outputs TwistController::step(const core::Inputs& in, std::int64_t now_ns)
   r.speed_meas_mps = v;
   r.steer = steer;
   r.curv = cmd.curv;
-  r.accel_ref_mps2 = d.accel_ref_mps2;
+  r.accel_ref_mps2 = d.reference.accel_mps2;
   r.accel_meas_mps2 = accel_filtered_mps2_;
-  r.max_ang_deg = d.max_ang_deg;
-  r.max_rate_degps = d.max_rate_degps;
+  r.max_ang_deg = d.steering.max_ang_deg;
+  r.max_rate_degps = d.steering.max_rate_degps;
   return out;
 }
 

@@ -13,7 +13,7 @@
 
 #include <cmath>
 
-#include "ulc/core/io.hpp"
+#include "ulc/core/types.hpp"
 #include "ulc/core/limits.hpp"
 #include "ulc/params/controller.hpp"
 
@@ -65,5 +65,11 @@ struct EffectiveConfig {
 EffectiveConfig intake_config(const dbw::UlcCfg& cfg, bool fresh,
                               const params::ConfigDefaults& defaults, double table_speed_mps,
                               LimitFlags& limits) noexcept;
+
+/// The intake stage's result: LIN_VEL and the four limits in force.
+struct Intake {
+  double lin_vel_mps = 0.0;  ///< LIN_VEL after saturation (0 without a fresh, valid command)
+  EffectiveConfig config;    ///< LIN_ACCEL, LIN_DECEL, LAT_ACCEL, ANG_ACCEL in force
+};
 
 }  // namespace ulc::core

@@ -187,116 +187,163 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   Outputs out;
   Diagnostics& d = out.diag;
   LimitFlags& lim = d.limits;
-  Counters& c = s_.counters;
-  ++c.steps;
+  d.time = advance_time(now_ns);
+  const double dt = d.time.dt_s;
+  d.supervisor = supervisor_.update(in, now_ns, dt);
+  const SupervisorResult& sup = d.supervisor;
+  d.measurements = measure(in, sup, dt);
+  const Engagement engaged = engagement(sup, d.time);
+  d.intake = take_in(in, sup, lim);
+  d.gear = select_gear(in, sup, d.intake, d.measurements, dt, lim);
+  d.grade = estimate_grade(in, sup, d.measurements, d.gear, dt, lim);
+  d.reference = track_and_reference(sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
+  d.speed = control_speed(in, sup, engaged, d.measurements, d.intake, d.gear, d.grade, d.reference,
+                          dt, lim);
+  d.steering = control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
+  make_frames(in, d, out);
+  out.report = make_report(in, d);
+  count(d, out);
+  d.counters = s_.counters;
+  return out;
+}
 
-  // --- Time.
-  double dt = params_.timing.period_s;
+// --- 1. Time: dt from consecutive now_ns.
+StepTiming Controller::advance_time(std::int64_t now_ns) noexcept {
+  StepTiming t;
+  t.dt_s = params_.timing.period_s;
   if (!s_.have_time) {
-    d.time_step = TimeStep::kFirst;
+    t.step = TimeStep::kFirst;
   } else if (now_ns == s_.last_ns) {
-    d.time_step = TimeStep::kRepeated;
-    dt = 0.0;
+    t.step = TimeStep::kRepeated;
+    t.dt_s = 0.0;
   } else if (now_ns < s_.last_ns) {
-    d.time_step = TimeStep::kBackwards;
-    dt = 0.0;
+    t.step = TimeStep::kBackwards;
+    t.dt_s = 0.0;
   } else {
-    dt = static_cast<double>(now_ns - s_.last_ns) * 1e-9;
-    d.time_step = TimeStep::kNominal;
-    if (dt > params_.timing.max_dt_s) {
-      d.time_step = TimeStep::kGap;
-      dt = params_.timing.period_s;
+    t.dt_s = static_cast<double>(now_ns - s_.last_ns) * 1e-9;
+    t.step = TimeStep::kNominal;
+    if (t.dt_s > params_.timing.max_dt_s) {
+      t.step = TimeStep::kGap;
+      t.dt_s = params_.timing.period_s;
     }
   }
   s_.have_time = true;
   s_.last_ns = now_ns;
-  d.dt_s = dt;
-  const bool reanchor = d.time_step == TimeStep::kGap;
-  if (d.time_step != TimeStep::kNominal && d.time_step != TimeStep::kFirst) ++c.time_anomalies;
+  return t;
+}
 
-  // --- Supervisor.
-  const SupervisorResult sup = supervisor_.update(in, now_ns, dt);
-  const dbw::UlcCmd& cmd = in.command.msg;
-  if (sup.invalid_input) ++c.invalid_inputs;
-  const dbw::Gear gear = sup.gear_report_fresh ? in.gear.msg.state : dbw::Gear::kNone;
-
-  // --- Measurements.
-  const SpeedMeasurement meas = estimator_.update(in.wheel_speed.msg, sup.wheel_speed_fresh,
-                                                  in.steering.msg, sup.steering_report_fresh,
-                                                  gear, dt);
-  const double v = meas.speed_mps;
+// --- 3. Measurements: speed, acceleration and yaw rate; the reported gear; BRKTRQA.
+Measurements Controller::measure(const Inputs& in, const SupervisorResult& sup, double dt) noexcept {
+  Measurements m;
+  m.gear = sup.gear_report_fresh ? in.gear.msg.state : dbw::Gear::kNone;
+  m.speed = estimator_.update(in.wheel_speed.msg, sup.wheel_speed_fresh, in.steering.msg,
+                              sup.steering_report_fresh, m.gear, dt);
   if (sup.brake_info_fresh && in.brake_info.msg.brktrqa_valid) {
     s_.last_brake_actual_nm = in.brake_info.msg.brktrqa_nm;
   }
-  const bool steer_engaged = sup.steering.active && (!s_.steering_active || reanchor);
-  const bool pedals_engaged = sup.pedals.active && (!s_.pedals_active || reanchor);
+  m.brake_actual_nm = s_.last_brake_actual_nm;
+  return m;
+}
 
-  // --- Intake.
-  const Limited lin_vel = sup.command_fresh && sup.command_valid ? saturate_lin_vel(cmd.lin_vel_mps)
-                                                                  : Limited{0.0, false};
+Controller::Engagement Controller::engagement(const SupervisorResult& sup,
+                                              const StepTiming& time) const noexcept {
+  const bool reanchor = time.step == TimeStep::kGap;
+  return {sup.steering.active && (!s_.steering_active || reanchor),
+          sup.pedals.active && (!s_.pedals_active || reanchor)};
+}
+
+// --- 4. Intake: LIN_VEL and the config, saturated and defaulted.
+Intake Controller::take_in(const Inputs& in, const SupervisorResult& sup, LimitFlags& lim) const noexcept {
+  const Limited lin_vel = sup.command_fresh && sup.command_valid
+                              ? saturate_lin_vel(in.command.msg.lin_vel_mps)
+                              : Limited{0.0, false};
   lim.set(Limit::kLinVelSaturated, lin_vel.acted);
-  const EffectiveConfig cfg = intake_config(in.config.msg, sup.config_fresh, params_.defaults,
-                                            reference_.speed_mps(), lim);
+  Intake r;
+  r.lin_vel_mps = lin_vel.value;
+  r.config = intake_config(in.config.msg, sup.config_fresh, params_.defaults, reference_.speed_mps(), lim);
+  return r;
+}
 
-  // --- Gear and grade.
-  const GearOutput gm = gear_.update({sup.shift.active, sup.command_fresh && cmd.park,
-                                      lin_vel.value, gear, s_.held},
-                                     dt);
+// --- 5. Gear: the target gated by the gear; shifts at standstill.
+GearOutput Controller::select_gear(const Inputs& in, const SupervisorResult& sup, const Intake& intake,
+                                   const Measurements& meas, double dt, LimitFlags& lim) noexcept {
+  const GearOutput gm = gear_.update(
+      {sup.shift.active, sup.command_fresh && in.command.msg.park, intake.lin_vel_mps, meas.gear, s_.held},
+      dt);
   lim.set(Limit::kTargetGatedByGear, gm.gated);
-  if (gm.started) ++c.shifts_requested;
-  if (gm.completed) ++c.shifts_completed;
-  if (gm.timed_out) ++c.shifts_timed_out;
-  const double grade_before = grade_.grade_accel_mps2();
+  return gm;
+}
+
+// --- 5. Grade: g sin(theta) from the model's residual.
+GradeEstimator::Result Controller::estimate_grade(const Inputs& in, const SupervisorResult& sup,
+                                                  const Measurements& meas, const GearOutput& gear,
+                                                  double dt, LimitFlags& lim) noexcept {
+  s_.grade_before_mps2 = grade_.grade_accel_mps2();
   GradeEstimator::Input gi;
-  gi.speed_mps = v;
-  gi.accel_meas_mps2 = meas.accel_mps2;
+  gi.speed_mps = meas.speed.speed_mps;
+  gi.accel_meas_mps2 = meas.speed.accel_mps2;
   gi.axle_torque_nm = in.throttle_info.msg.axltrq_nm;
-  gi.brake_torque_nm = s_.last_brake_actual_nm;
-  gi.direction = gm.direction;
-  gi.in_gear = gm.drive_allowed;
+  gi.brake_torque_nm = meas.brake_actual_nm;
+  gi.direction = gear.direction;
+  gi.in_gear = gear.drive_allowed;
   gi.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
-  gi.valid = meas.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  gi.valid = meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
   const GradeEstimator::Result grade = grade_.update(gi, dt);
   lim.set(Limit::kGradeClamp, grade.clamped);
+  return grade;
+}
 
-  // --- Tracking mode and speed reference.
-  const TrackingMode mode = tracking_.update(
-      {sup.pedals.active, pedals_engaged, s_.saturated_against_error, reference_.speed_mps() - v},
-      dt);
-  if (mode == TrackingMode::kLoose && s_.mode == TrackingMode::kTight) ++c.loose_entries;
-  s_.mode = mode;
-  if (!sup.pedals.active || pedals_engaged) {
+// --- 6. Tracking mode and speed reference.
+Reference Controller::track_and_reference(const SupervisorResult& sup, const Engagement& engaged,
+                                          const Measurements& meas, const Intake& intake,
+                                          const GearOutput& gear, double dt, LimitFlags& lim) noexcept {
+  const double v = meas.speed.speed_mps;
+  Reference r;
+  r.mode = tracking_.update(
+      {sup.pedals.active, engaged.pedals, s_.saturated_against_error, reference_.speed_mps() - v}, dt);
+  r.loose_reason = tracking_.reason();
+  if (!sup.pedals.active || engaged.pedals) {
     reference_.reset(v, 0.0);
-  } else if (mode == TrackingMode::kLoose && dt > 0.0) {
+  } else if (r.mode == TrackingMode::kLoose && dt > 0.0) {
     reference_.reset(v, reference_.accel_mps2());
   }
   if (sup.pedals.active) {
-    const SpeedRefActed ra = reference_.update(
-        gm.target_mps, {cfg.lin_accel_mps2, cfg.lin_decel_mps2, params_.speed_reference.jerk_mps3,
-                        params_.speed_reference.approach_jerk_mps3},
-        dt);
-    lim.set(Limit::kSpeedRefAccel, ra.accel);
-    lim.set(Limit::kSpeedRefDecel, ra.decel);
-    lim.set(Limit::kSpeedRefJerk, ra.jerk);
+    r.acted = reference_.update(gear.target_mps,
+                                {intake.config.lin_accel_mps2, intake.config.lin_decel_mps2,
+                                 params_.speed_reference.jerk_mps3,
+                                 params_.speed_reference.approach_jerk_mps3},
+                                dt);
+    lim.set(Limit::kSpeedRefAccel, r.acted.accel);
+    lim.set(Limit::kSpeedRefDecel, r.acted.decel);
+    lim.set(Limit::kSpeedRefJerk, r.acted.jerk);
   }
+  r.speed_mps = reference_.speed_mps();
+  r.accel_mps2 = reference_.accel_mps2();
+  return r;
+}
 
-  // --- Speed control.
+// --- 7. Speed control: brake and throttle.
+SpeedControlOutput Controller::control_speed(const Inputs& in, const SupervisorResult& sup,
+                                             const Engagement& engaged, const Measurements& meas,
+                                             const Intake& intake, const GearOutput& gear,
+                                             const GradeEstimator::Result& grade, const Reference& ref,
+                                             double dt, LimitFlags& lim) noexcept {
   SpeedControlInput sci;
   sci.active = sup.pedals.active;
-  sci.engaged = pedals_engaged;
-  sci.target_mps = gm.target_mps;
-  sci.speed_ref_mps = reference_.speed_mps();
-  sci.accel_ref_mps2 = reference_.accel_mps2();
-  sci.speed_mps = v;
+  sci.engaged = engaged.pedals;
+  sci.target_mps = gear.target_mps;
+  sci.speed_ref_mps = ref.speed_mps;
+  sci.accel_ref_mps2 = ref.accel_mps2;
+  sci.speed_mps = meas.speed.speed_mps;
   sci.axle_torque_nm = in.throttle_info.msg.axltrq_nm;
   sci.grade_accel_mps2 = grade.grade_accel_mps2;
-  sci.grade_change_mps2 = grade.grade_accel_mps2 - grade_before;
+  sci.grade_change_mps2 = grade.grade_accel_mps2 - s_.grade_before_mps2;
   sci.grade_known = grade.known;
-  sci.direction = gm.direction;
-  sci.drive_allowed = gm.drive_allowed;
-  sci.brake_actual_nm = s_.last_brake_actual_nm;
-  sci.lin_accel_mps2 = cfg.lin_accel_mps2;
-  sci.lin_decel_mps2 = cfg.lin_decel_mps2;
+  sci.direction = gear.direction;
+  sci.drive_allowed = gear.drive_allowed;
+  sci.brake_actual_nm = meas.brake_actual_nm;
+  sci.lin_accel_mps2 = intake.config.lin_accel_mps2;
+  sci.lin_decel_mps2 = intake.config.lin_decel_mps2;
   const SpeedControlOutput sc = speed_.update(sci, dt);
   lim.set(Limit::kAccelCommandClamp, sc.accel_clamped);
   lim.set(Limit::kThrottleSaturated, sc.throttle_saturated);
@@ -304,18 +351,27 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   lim.set(Limit::kAntiWindup, sc.anti_windup);
   s_.saturated_against_error = sc.saturated_against_error;
   s_.held = sc.state == LonState::kHolding && sc.hold_s >= params_.shift.brake_settle_s;
+  return sc;
+}
 
-  // --- Steering.
+// --- 8. Steering: curvature within LAT_ACCEL and ANG_ACCEL, steering-wheel angle; MAX_ANG and
+// MAX_RATE also while the axis is off (the report carries them).
+SteeringOutput Controller::control_steering(const Inputs& in, const SupervisorResult& sup,
+                                            const Engagement& engaged, const Measurements& meas,
+                                            const Intake& intake, const GearOutput& gear, double dt,
+                                            LimitFlags& lim) noexcept {
+  const double v = meas.speed.speed_mps;
+  const EffectiveConfig& cfg = intake.config;
   SteeringOutput so;
   if (sup.steering.active) {
-    if (steer_engaged) steering_.engage(in.steering.msg.angle_deg, v);
+    if (engaged.steering) steering_.engage(in.steering.msg.angle_deg, v);
     SteeringInput si;
-    si.yaw_cmd = cmd.yaw_cmd;
-    si.curvature_mode = cmd.curv;
+    si.yaw_cmd = in.command.msg.yaw_cmd;
+    si.curvature_mode = in.command.msg.curv;
     si.speed_mps = v;
-    si.direction = gm.direction;
-    si.yaw_rate_meas_radps = meas.yaw_rate_radps;
-    si.yaw_rate_valid = meas.from_wheels;
+    si.direction = gear.direction;
+    si.yaw_rate_meas_radps = meas.speed.yaw_rate_radps;
+    si.yaw_rate_valid = meas.speed.from_wheels;
     si.lat_accel_mps2 = cfg.lat_accel_mps2;
     si.ang_accel_radps2 = cfg.ang_accel_radps2;
     so = steering_.update(si, dt);
@@ -325,14 +381,17 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
     lim.set(Limit::kSteeringRateCap, so.rate_capped);
     lim.set(Limit::kYawFeedbackClamp, so.feedback_clamped);
   } else {
-    const SteeringBounds b =
-        steering_.bounds(v, gm.direction, cfg.lat_accel_mps2, cfg.ang_accel_radps2);
+    const SteeringBounds b = steering_.bounds(v, gear.direction, cfg.lat_accel_mps2, cfg.ang_accel_radps2);
     so.curvature_max_1pm = b.curvature_max_1pm;
     so.max_ang_deg = b.max_ang_deg;
     so.max_rate_degps = b.max_rate_degps;
   }
+  return so;
+}
 
-  // --- Frames.
+// --- 9. Frames: which command frames go out, EN, COUNT, CLEAR.
+void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& out) noexcept {
+  const SupervisorResult& sup = d.supervisor;
   const bool clear = sup.clear_forward;
   const CommandChannel::Decision sd = steering_channel_.decide(
       sup.steering.active, sup.steering_preempted || sup.foreign_steering_present, clear);
@@ -352,65 +411,80 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
     dbw::SteeringCmd& m = out.steering;
     m.cmd_type = dbw::SteerCmdType::kAngle;
     m.en = sd.enable;
-    m.scmd = sd.enable ? so.swa_deg : 0.0;
-    m.svel_degps = so.max_rate_degps;
+    m.scmd = sd.enable ? d.steering.swa_deg : 0.0;
+    m.svel_degps = d.steering.max_rate_degps;
     m.clear = clear;
     m.count = steering_channel_.next_count();
     out.send_steering = true;
-    ++c.steering_frames;
   }
   if (bd.send) {
     dbw::BrakeCmd& m = out.brake;
     m.cmd_type = dbw::BrakeCmdType::kTorque;
     m.en = bd.enable;
-    m.pcmd = bd.enable ? sc.brake_torque_nm : 0.0;
+    m.pcmd = bd.enable ? d.speed.brake_torque_nm : 0.0;
     m.clear = clear;
     m.count = brake_channel_.next_count();
     out.send_brake = true;
-    ++c.brake_frames;
   }
   if (td.send) {
     dbw::ThrottleCmd& m = out.throttle;
     m.cmd_type = dbw::ThrottleCmdType::kPercent;
     m.en = td.enable;
-    m.pcmd = td.enable ? sc.throttle_fraction : 0.0;
+    m.pcmd = td.enable ? d.speed.throttle_fraction : 0.0;
     m.clear = clear;
     m.count = throttle_channel_.next_count();
     out.send_throttle = true;
-    ++c.throttle_frames;
   }
-  if (gm.send || clear) {
-    out.gear.gcmd = gm.send ? gm.command : dbw::Gear::kNone;
+  if (d.gear.send || clear) {
+    out.gear.gcmd = d.gear.send ? d.gear.command : dbw::Gear::kNone;
     out.gear.clear = clear;
     out.send_gear = true;
-    ++c.gear_frames;
   }
+}
 
-  // --- Report 0x078.
-  const bool pre_st = sup.steering.reason == AxisReason::kPreempted;
-  const bool pre_pd = sup.pedals.reason == AxisReason::kPreempted;
-  dbw::UlcReport& r = out.report;
-  r.speed_ref_mps = reference_.speed_mps();
+// --- 10. Report 0x078.
+dbw::UlcReport Controller::make_report(const Inputs& in, const Diagnostics& d) noexcept {
+  const SupervisorResult& sup = d.supervisor;
+  dbw::UlcReport r;
+  r.speed_ref_mps = d.reference.speed_mps;
   r.tmout = !sup.command_fresh;
   r.pedals = sup.pedals.active;
-  r.mode = mode == TrackingMode::kTight;
-  r.speed_meas_mps = v;
+  r.mode = d.reference.mode == TrackingMode::kTight;
+  r.speed_meas_mps = d.measurements.speed.speed_mps;
   r.override = sup.override_latched;
   r.steer = sup.steering.active;
-  r.curv = cmd.curv;
-  r.accel_ref_mps2 = reference_.accel_mps2();
-  r.accel_meas_mps2 = meas.accel_mps2;
-  r.max_ang_deg = so.max_ang_deg;
-  r.max_rate_degps = so.max_rate_degps;
-  r.pre_st = pre_st;
-  r.pre_pd = pre_pd;
+  r.curv = in.command.msg.curv;
+  r.accel_ref_mps2 = d.reference.accel_mps2;
+  r.accel_meas_mps2 = d.measurements.speed.accel_mps2;
+  r.max_ang_deg = d.steering.max_ang_deg;
+  r.max_rate_degps = d.steering.max_rate_degps;
+  r.pre_st = sup.steering.reason == AxisReason::kPreempted;
+  r.pre_pd = sup.pedals.reason == AxisReason::kPreempted;
+  return r;
+}
 
-  // --- Counters (transitions).
+// --- 11. Counters: events (transitions) and totals; the state the next step compares with.
+void Controller::count(const Diagnostics& d, const Outputs& out) noexcept {
+  const SupervisorResult& sup = d.supervisor;
+  Counters& c = s_.counters;
+  ++c.steps;
+  if (sup.invalid_input) ++c.invalid_inputs;
+  if (d.time.step != TimeStep::kNominal && d.time.step != TimeStep::kFirst) ++c.time_anomalies;
+  if (d.gear.started) ++c.shifts_requested;
+  if (d.gear.completed) ++c.shifts_completed;
+  if (d.gear.timed_out) ++c.shifts_timed_out;
+  if (d.reference.mode == TrackingMode::kLoose && s_.mode == TrackingMode::kTight) ++c.loose_entries;
+  if (out.send_steering) ++c.steering_frames;
+  if (out.send_brake) ++c.brake_frames;
+  if (out.send_throttle) ++c.throttle_frames;
+  if (out.send_gear) ++c.gear_frames;
+  const bool pre_st = out.report.pre_st;
+  const bool pre_pd = out.report.pre_pd;
   if (s_.command_fresh && !sup.command_fresh) ++c.command_timeouts;
   if (s_.config_fresh && !sup.config_fresh) ++c.config_timeouts;
   if (sup.override_latched_now) ++c.overrides_latched;
   if (sup.override_cleared_now) ++c.overrides_cleared;
-  if (clear) ++c.clears_forwarded;
+  if (sup.clear_forward) ++c.clears_forwarded;
   if (pre_st && !s_.pre_st) ++c.steering_preemptions;
   if (pre_pd && !s_.pre_pd) ++c.pedal_preemptions;
   for (const auto& [now, before] : {std::pair<AxisReason, AxisReason>{sup.steering.reason, s_.steering_reason},
@@ -420,8 +494,9 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
     if (now != before && is_module_fault(now)) ++c.module_faults;
   }
   for (std::size_t i = 0; i < kLimitCount; ++i) {
-    if (lim.acted[i]) ++c.limits[i];
+    if (d.limits.acted[i]) ++c.limits[i];
   }
+  s_.mode = d.reference.mode;
   s_.command_fresh = sup.command_fresh;
   s_.config_fresh = sup.config_fresh;
   s_.pre_st = pre_st;
@@ -431,55 +506,6 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   s_.steering_reason = sup.steering.reason;
   s_.pedals_reason = sup.pedals.reason;
   s_.shift_reason = sup.shift.reason;
-
-  // --- Diagnostics.
-  d.steering = sup.steering;
-  d.pedals = sup.pedals;
-  d.shift = sup.shift;
-  d.command_timed_out = !sup.command_fresh;
-  d.config_timed_out = !sup.config_fresh;
-  d.override_latched = sup.override_latched;
-  d.clear_forwarded = clear;
-  d.steering_preempted = sup.steering_preempted;
-  d.pedals_preempted = sup.pedals_preempted;
-  d.lin_accel_mps2 = cfg.lin_accel_mps2;
-  d.lin_decel_mps2 = cfg.lin_decel_mps2;
-  d.lat_accel_mps2 = cfg.lat_accel_mps2;
-  d.ang_accel_radps2 = cfg.ang_accel_radps2;
-  d.mode = mode;
-  d.loose_reason = tracking_.reason();
-  d.lon_state = sc.state;
-  d.braking = sc.braking;
-  d.coasting = sc.coasting;
-  d.lin_vel_mps = lin_vel.value;
-  d.speed_target_mps = gm.target_mps;
-  d.speed_ref_mps = reference_.speed_mps();
-  d.accel_ref_mps2 = reference_.accel_mps2();
-  d.speed_meas_mps = v;
-  d.accel_meas_mps2 = meas.accel_mps2;
-  d.speed_error_mps = sc.speed_error_mps;
-  d.accel_feedback_mps2 = sc.feedback_mps2;
-  d.integrator_mps2 = sc.integrator_mps2;
-  d.grade_accel_mps2 = grade.grade_accel_mps2;
-  d.wheel_force_n = sc.wheel_force_n;
-  d.drive_torque_nm = sc.drive_torque_nm;
-  d.drive_torque_max_nm = sc.drive_torque_max_nm;
-  d.throttle_fraction = sc.throttle_fraction;
-  d.brake_torque_nm = sc.brake_torque_nm;
-  d.yaw_rate_meas_radps = meas.yaw_rate_radps;
-  d.curvature_requested_1pm = so.curvature_requested_1pm;
-  d.curvature_max_1pm = so.curvature_max_1pm;
-  d.curvature_limited_1pm = so.curvature_limited_1pm;
-  d.curvature_ramped_1pm = so.curvature_ramped_1pm;
-  d.curvature_feedback_1pm = so.curvature_feedback_1pm;
-  d.curvature_cmd_1pm = so.curvature_cmd_1pm;
-  d.steering_wheel_angle_deg = so.swa_deg;
-  d.max_ang_deg = so.max_ang_deg;
-  d.max_rate_degps = so.max_rate_degps;
-  d.gear = gear;
-  d.gear_target = gm.pending;
-  d.counters = c;
-  return out;
 }
 
 }  // namespace ulc::core

@@ -104,6 +104,39 @@ class Controller final : public LatLonController {
     std::uint8_t count_ = 0;
   };
 
+  /// Which axes (re)engaged this step: active now, and inactive last step or after a time gap.
+  struct Engagement {
+    bool steering = false;
+    bool pedals = false;
+  };
+
+  // The stages of step(), in order (docs/controller.md, "One step"). Each takes the results of
+  // the stages before it and returns its own; those that limit record it in `lim`.
+  StepTiming advance_time(std::int64_t now_ns) noexcept;
+  Measurements measure(const Inputs& in, const SupervisorResult& sup, double dt) noexcept;
+  Engagement engagement(const SupervisorResult& sup, const StepTiming& time) const noexcept;
+  Intake take_in(const Inputs& in, const SupervisorResult& sup, LimitFlags& lim) const noexcept;
+  GearOutput select_gear(const Inputs& in, const SupervisorResult& sup, const Intake& intake,
+                         const Measurements& meas, double dt, LimitFlags& lim) noexcept;
+  GradeEstimator::Result estimate_grade(const Inputs& in, const SupervisorResult& sup,
+                                        const Measurements& meas, const GearOutput& gear, double dt,
+                                        LimitFlags& lim) noexcept;
+  Reference track_and_reference(const SupervisorResult& sup, const Engagement& engaged,
+                                const Measurements& meas, const Intake& intake,
+                                const GearOutput& gear, double dt, LimitFlags& lim) noexcept;
+  SpeedControlOutput control_speed(const Inputs& in, const SupervisorResult& sup,
+                                   const Engagement& engaged, const Measurements& meas,
+                                   const Intake& intake, const GearOutput& gear,
+                                   const GradeEstimator::Result& grade, const Reference& ref,
+                                   double dt, LimitFlags& lim) noexcept;
+  SteeringOutput control_steering(const Inputs& in, const SupervisorResult& sup,
+                                  const Engagement& engaged, const Measurements& meas,
+                                  const Intake& intake, const GearOutput& gear, double dt,
+                                  LimitFlags& lim) noexcept;
+  void make_frames(const Inputs& in, const Diagnostics& d, Outputs& out) noexcept;
+  static dbw::UlcReport make_report(const Inputs& in, const Diagnostics& d) noexcept;
+  void count(const Diagnostics& d, const Outputs& out) noexcept;
+
   params::VehicleParams vehicle_;
   params::ControllerParams params_;
 
@@ -135,6 +168,7 @@ class Controller final : public LatLonController {
     bool saturated_against_error = false;
     bool held = false;
     double last_brake_actual_nm = 0.0;
+    double grade_before_mps2 = 0.0;  // the grade estimate before this step's update
     Counters counters;
   };
   State s_;

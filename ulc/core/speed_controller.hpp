@@ -58,7 +58,7 @@
 // rejects hold_brake_torque_nm < 1.2 m g sin(atan 0.1) r.
 
 #include "ulc/core/grade_estimator.hpp"
-#include "ulc/core/io.hpp"
+#include "ulc/core/types.hpp"
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 

@@ -35,7 +35,7 @@
 
 #include <cstdint>
 
-#include "ulc/core/io.hpp"
+#include "ulc/core/types.hpp"
 #include "ulc/params/controller.hpp"
 
 namespace ulc::core {

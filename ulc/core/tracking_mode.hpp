@@ -14,7 +14,7 @@
 // after any disturbance the reference restarts from where the car is, instead of lunging to
 // catch up with where it should have been.
 
-#include "ulc/core/io.hpp"
+#include "ulc/core/types.hpp"
 #include "ulc/params/controller.hpp"
 
 namespace ulc::core {
