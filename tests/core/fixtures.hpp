@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers for the core tests: the shipped parameters and a healthy set of Inputs.
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -34,7 +35,7 @@ inline Inputs healthy(double speed_mps = 0.0, double lin_vel_mps = 0.0) {
   const double w = speed_mps / 0.365;
   in.wheel_speed.msg = {w, w, w, w};
   in.wheel_speed.age_s = 0.002;
-  in.steering.msg.speed_kph = speed_mps * 3.6;
+  in.steering.msg.speed_kph = std::fabs(speed_mps) * 3.6;  // SPEED is unsigned
   in.steering.age_s = 0.01;
   in.brake_info.age_s = 0.01;
   in.throttle_info.age_s = 0.005;

@@ -1,6 +1,7 @@
 # ulc::core: the controller (issue 3). Pure: no I/O, no clocks, no allocation in step().
 add_library(ulc_core
   command_intake.cpp
+  output_guard.cpp
   controller.cpp
   gear_manager.cpp
   grade_estimator.cpp

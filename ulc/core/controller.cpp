@@ -166,7 +166,9 @@ Controller::Controller(const params::VehicleParams& vehicle, const params::Contr
       gear_(params_.shift),
       tracking_(params_.tracking),
       speed_(vehicle_, params_),
-      steering_(vehicle_, params_.steering) {}
+      steering_(vehicle_, params_.steering),
+      guard_bounds_({vehicle_.max_brake_torque_nm, params_.standstill.hold_brake_torque_nm,
+              vehicle_.max_steering_wheel_angle_deg, vehicle_.max_steering_wheel_rate_degps}) {}
 
 void Controller::reset() noexcept {
   supervisor_.reset();
@@ -201,6 +203,7 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
                           dt, lim);
   d.steering = control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
   make_frames(in, d, out);
+  d.guard = guard(d.speed, out, lim);
   out.report = make_report(in, d);
   count(d, out);
   d.counters = s_.counters;
@@ -220,7 +223,8 @@ StepTiming Controller::advance_time(std::int64_t now_ns) noexcept {
     t.step = TimeStep::kBackwards;
     t.dt_s = 0.0;
   } else {
-    t.dt_s = static_cast<double>(now_ns - s_.last_ns) * 1e-9;
+    // In uint64: now_ns > last_ns, so the difference fits, even where int64 would overflow.
+    t.dt_s = static_cast<double>(static_cast<std::uint64_t>(now_ns) - static_cast<std::uint64_t>(s_.last_ns)) * 1e-9;
     t.step = TimeStep::kNominal;
     if (t.dt_s > params_.timing.max_dt_s) {
       t.step = TimeStep::kGap;
@@ -442,7 +446,15 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
   }
 }
 
-// --- 10. Report 0x078.
+// --- 10. Output guard: every enabled command within its physical and configured bounds.
+GuardResult Controller::guard(const SpeedControlOutput& speed, Outputs& out, LimitFlags& lim) const noexcept {
+  const GuardResult g = guard_frames(out.steering, out.send_steering, out.brake, out.send_brake, out.throttle,
+                                     out.send_throttle, speed.state == LonState::kLaunching, guard_bounds_);
+  lim.set(Limit::kOutputGuard, g.any());
+  return g;
+}
+
+// --- 11. Report 0x078.
 dbw::UlcReport Controller::make_report(const Inputs& in, const Diagnostics& d) noexcept {
   const SupervisorResult& sup = d.supervisor;
   dbw::UlcReport r;
@@ -463,7 +475,7 @@ dbw::UlcReport Controller::make_report(const Inputs& in, const Diagnostics& d) n
   return r;
 }
 
-// --- 11. Counters: events (transitions) and totals; the state the next step compares with.
+// --- 12. Counters: events (transitions) and totals; the state the next step compares with.
 void Controller::count(const Diagnostics& d, const Outputs& out) noexcept {
   const SupervisorResult& sup = d.supervisor;
   Counters& c = s_.counters;

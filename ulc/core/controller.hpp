@@ -8,6 +8,7 @@
 #include "ulc/core/gear_manager.hpp"
 #include "ulc/core/grade_estimator.hpp"
 #include "ulc/core/io.hpp"
+#include "ulc/core/output_guard.hpp"
 #include "ulc/core/lat_lon_controller.hpp"
 #include "ulc/core/speed_controller.hpp"
 #include "ulc/core/speed_estimator.hpp"
@@ -134,6 +135,7 @@ class Controller final : public LatLonController {
                                   const Intake& intake, const GearOutput& gear, double dt,
                                   LimitFlags& lim) noexcept;
   void make_frames(const Inputs& in, const Diagnostics& d, Outputs& out) noexcept;
+  GuardResult guard(const SpeedControlOutput& speed, Outputs& out, LimitFlags& lim) const noexcept;
   static dbw::UlcReport make_report(const Inputs& in, const Diagnostics& d) noexcept;
   void count(const Diagnostics& d, const Outputs& out) noexcept;
 
@@ -151,6 +153,7 @@ class Controller final : public LatLonController {
   CommandChannel steering_channel_;
   CommandChannel brake_channel_;
   CommandChannel throttle_channel_;
+  GuardBounds guard_bounds_;
 
   struct State {
     bool have_time = false;

@@ -12,6 +12,7 @@
 #include "ulc/core/command_intake.hpp"
 #include "ulc/core/gear_manager.hpp"
 #include "ulc/core/grade_estimator.hpp"
+#include "ulc/core/output_guard.hpp"
 #include "ulc/core/speed_controller.hpp"
 #include "ulc/core/speed_estimator.hpp"
 #include "ulc/core/speed_reference.hpp"
@@ -49,6 +50,7 @@ struct Diagnostics {
   Reference reference;           ///< 6 tracking mode, SPEED_REF, ACCEL_REF
   SpeedControlOutput speed;      ///< 7 pedal commands and the speed law's terms
   SteeringOutput steering;       ///< 8 curvature through each limit, SCMD, MAX_ANG, MAX_RATE
+  GuardResult guard;             ///< 10 which bounds the output guard enforced on the frames
   LimitFlags limits;             ///< which limits acted this step
   Counters counters;             ///< totals since construction or reset()
 };

@@ -1,11 +1,35 @@
 #include "ulc/core/supervisor.hpp"
 
 #include <cmath>
+#include <limits>
+#include <utility>
 
 namespace ulc::core {
 namespace {
 
 bool fresh(double age_s, double limit_s) noexcept { return age_s >= 0.0 && age_s <= limit_s; }
+
+// Inside [lo, hi]; false for NaN.
+bool within(double v, double lo, double hi) noexcept { return v >= lo && v <= hi; }
+
+// The physical ranges of the report values the core reads: what their wire fields can carry.
+bool plausible_angle(const dbw::SteeringReport& r) noexcept { return within(r.angle_deg, -3276.8, 3276.7); }
+bool plausible_speed(const dbw::SteeringReport& r) noexcept { return within(r.speed_kph, 0.0, 655.35); }
+bool plausible(const dbw::WheelSpeedReport& r) noexcept {
+  constexpr double lo = -327.68;
+  constexpr double hi = 327.67;
+  return within(r.fl_radps, lo, hi) && within(r.fr_radps, lo, hi) && within(r.rl_radps, lo, hi) &&
+         within(r.rr_radps, lo, hi);
+}
+bool plausible(const dbw::BrakeInfoReport& r) noexcept { return within(r.brktrqa_nm, 0.0, 12282.0); }
+bool plausible(const dbw::ThrottleInfoReport& r) noexcept { return within(r.axltrq_nm, -25600.0, 25598.4375); }
+
+// now + d without signed overflow (saturating at the int64 limits).
+std::int64_t add_ns(std::int64_t now_ns, std::int64_t d_ns) noexcept {
+  if (d_ns > 0 && now_ns > std::numeric_limits<std::int64_t>::max() - d_ns) return std::numeric_limits<std::int64_t>::max();
+  if (d_ns < 0 && now_ns < std::numeric_limits<std::int64_t>::min() - d_ns) return std::numeric_limits<std::int64_t>::min();
+  return now_ns + d_ns;
+}
 
 // Sums of 20 ms steps are not exact in binary: 10 steps are 0.2 s, not 0.19999999999999998.
 constexpr double kTimeEps_s = 1e-9;
@@ -20,9 +44,9 @@ template <class Cmd>
 bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::int64_t now_ns,
                    Supervisor::ForeignWindow& w) noexcept {
   if (!fresh(f.age_s, t.foreign_command_s)) return false;
-  const std::int64_t received_ns = now_ns - seconds_to_ns(f.age_s);
+  const std::int64_t received_ns = add_ns(now_ns, -seconds_to_ns(f.age_s));
   if (f.msg.en) {
-    const std::int64_t until = received_ns + seconds_to_ns(t.foreign_command_s);
+    const std::int64_t until = add_ns(received_ns, seconds_to_ns(t.foreign_command_s));
     if (!w.seen || until > w.until_ns) w.until_ns = until;
     w.seen = true;
     return true;
@@ -86,26 +110,29 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
 
   // --- Vehicle reports: fresh and holding finite numbers where the core reads them.
   const bool steer_rep_recent = fresh(in.steering.age_s, t_.steering_report_s);
-  const bool steer_rep_finite =
-      std::isfinite(in.steering.msg.angle_deg) && std::isfinite(in.steering.msg.speed_kph);
-  r.steering_report_fresh = steer_rep_recent && steer_rep_finite;
+  const bool steer_rep_plausible = plausible_angle(in.steering.msg) && plausible_speed(in.steering.msg);
+  r.steering_report_fresh = steer_rep_recent && steer_rep_plausible;
   const bool wheels_recent = fresh(in.wheel_speed.age_s, t_.wheel_speed_s);
-  const bool wheels_finite =
-      std::isfinite(in.wheel_speed.msg.rl_radps) && std::isfinite(in.wheel_speed.msg.rr_radps);
-  r.wheel_speed_fresh = wheels_recent && wheels_finite;
+  const bool wheels_plausible = plausible(in.wheel_speed.msg);
+  r.wheel_speed_fresh = wheels_recent && wheels_plausible;
   const bool brake_info_recent = fresh(in.brake_info.age_s, t_.brake_info_s);
-  const bool brake_info_finite = std::isfinite(in.brake_info.msg.brktrqa_nm);
-  r.brake_info_fresh = brake_info_recent && brake_info_finite;
+  const bool brake_info_plausible = plausible(in.brake_info.msg);
+  r.brake_info_fresh = brake_info_recent && brake_info_plausible;
   const bool throttle_info_recent = fresh(in.throttle_info.age_s, t_.throttle_info_s);
-  const bool throttle_info_finite = std::isfinite(in.throttle_info.msg.axltrq_nm);
-  r.throttle_info_fresh = throttle_info_recent && throttle_info_finite;
+  const bool throttle_info_plausible = plausible(in.throttle_info.msg);
+  r.throttle_info_fresh = throttle_info_recent && throttle_info_plausible;
   const bool brake_rep_fresh = fresh(in.brake.age_s, t_.brake_report_s);
   const bool throttle_rep_fresh = fresh(in.throttle.age_s, t_.throttle_report_s);
   r.gear_report_fresh = fresh(in.gear.age_s, t_.gear_report_s);
-  r.invalid_input = (r.command_fresh && !r.command_valid) ||
-                    (steer_rep_recent && !steer_rep_finite) || (wheels_recent && !wheels_finite) ||
-                    (brake_info_recent && !brake_info_finite) ||
-                    (throttle_info_recent && !throttle_info_finite);
+  for (const auto& [bad, field] :
+       {std::pair<bool, InputField>{steer_rep_recent && !plausible_angle(in.steering.msg), InputField::kSteeringAngle},
+        {steer_rep_recent && !plausible_speed(in.steering.msg), InputField::kSteeringSpeed},
+        {wheels_recent && !wheels_plausible, InputField::kWheelSpeed},
+        {brake_info_recent && !brake_info_plausible, InputField::kBrakeTorque},
+        {throttle_info_recent && !throttle_info_plausible, InputField::kAxleTorque}}) {
+    if (bad && r.implausible == InputField::kNone) r.implausible = field;
+  }
+  r.invalid_input = (r.command_fresh && !r.command_valid) || r.implausible != InputField::kNone;
 
   // --- CLEAR, then the override latch (module bits ignored during the grace after a CLEAR).
   if (r.command_new && r.command_valid && cmd.clear) {
@@ -113,7 +140,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     r.override_cleared_now = s_.override_latched;
     s_.override_latched = false;
     s_.grace_active = true;
-    s_.grace_until_ns = now_ns + seconds_to_ns(clear_grace_s_);
+    s_.grace_until_ns = add_ns(now_ns, seconds_to_ns(clear_grace_s_));
   }
   if (s_.grace_active && now_ns >= s_.grace_until_ns) s_.grace_active = false;
   const bool module_override = (steer_rep_recent && in.steering.msg.override) ||
@@ -158,7 +185,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   st.check(r.steering_preempted, AxisReason::kPreempted);
   st.check(r.foreign_steering_present, AxisReason::kForeignSender);
   st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
-  st.check(!steer_rep_finite, AxisReason::kInvalidVehicleReport);
+  st.check(!steer_rep_plausible, AxisReason::kInvalidVehicleReport);
   const bool watchdog_from_pedals = (brake_rep_fresh && pedal_watchdog_source(in.brake.msg.wdcsrc)) ||
                                     (throttle_rep_fresh && pedal_watchdog_source(in.throttle.msg.wdcsrc));
   st.check(steering_fault(in.steering.msg, watchdog_from_pedals), AxisReason::kSteeringFault);
@@ -178,7 +205,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   p.check(!throttle_info_recent, AxisReason::kStaleThrottleInfo);
   p.check(!brake_rep_fresh, AxisReason::kStaleBrakeReport);
   p.check(!throttle_rep_fresh, AxisReason::kStaleThrottleReport);
-  p.check(!wheels_finite || !brake_info_finite || !throttle_info_finite,
+  p.check(!wheels_plausible || !brake_info_plausible || !throttle_info_plausible,
           AxisReason::kInvalidVehicleReport);
   p.check(pedal_fault(in.brake.msg), AxisReason::kBrakeFault);
   p.check(pedal_fault(in.throttle.msg), AxisReason::kThrottleFault);

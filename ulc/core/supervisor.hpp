@@ -31,6 +31,13 @@
 // has sent enabled frames for module_timeout_grace_s, TMOUT means its frames are not arriving:
 // the axis is released and stays so until its request bit is cleared or CLEAR arrives.
 //
+// Plausibility: every vehicle report value the core reads must lie in the physical range its
+// wire field can carry (core::InputField lists them with their ranges), so a decoded frame always
+// passes and a library caller's absurd value (+-1e300, NaN, inf) cannot reach the arithmetic: a
+// fresh report outside it releases the axes that need it (kInvalidVehicleReport) and names the
+// field (SupervisorResult::implausible). The command's LIN_VEL and YAW_CMD need only be finite:
+// they are requests, saturated by the intake and the curvature limits.
+//
 // Reasons are checked in the order of core::AxisReason; the first that applies is reported.
 
 #include <cstdint>
@@ -57,7 +64,8 @@ struct SupervisorResult {
   bool brake_info_fresh = false;
   bool throttle_info_fresh = false;
   bool gear_report_fresh = false;
-  bool invalid_input = false;   ///< some fresh input held a non-finite number
+  bool invalid_input = false;   ///< some fresh input held a non-finite or implausible number
+  InputField implausible = InputField::kNone;  ///< the first implausible report value
   AxisStatus steering;
   AxisStatus pedals;
   AxisStatus shift;

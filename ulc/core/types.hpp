@@ -69,7 +69,8 @@ enum class AxisReason : std::uint8_t {
   kStaleBrakeReport,      ///< 0x061 older than its staleness limit
   kStaleThrottleReport,   ///< 0x063 older than its staleness limit
   kStaleGearReport,       ///< 0x067 older than its staleness limit
-  kInvalidVehicleReport,  ///< a fresh report holds a non-finite number (library callers only)
+  kInvalidVehicleReport,  ///< a fresh report holds a value outside its physical range, or a
+                          ///< non-finite one (library callers only; InputField names it)
   kSteeringFault,         ///< 0x065 FLTPWR, FLTWDC, FLT1, FLT2 or FLTCAL
   kBrakeFault,            ///< 0x061 FLTWDC, FLT1, FLT2 or FLTPWR
   kThrottleFault,         ///< 0x063 FLTWDC, FLT1, FLT2 or FLTPWR
@@ -96,7 +97,7 @@ constexpr const char* to_string(AxisReason r) noexcept {
     case AxisReason::kStaleBrakeReport: return "stale brake report 0x061";
     case AxisReason::kStaleThrottleReport: return "stale throttle report 0x063";
     case AxisReason::kStaleGearReport: return "stale gear report 0x067";
-    case AxisReason::kInvalidVehicleReport: return "invalid vehicle report";
+    case AxisReason::kInvalidVehicleReport: return "implausible vehicle report";
     case AxisReason::kSteeringFault: return "steering module fault";
     case AxisReason::kBrakeFault: return "brake module fault";
     case AxisReason::kThrottleFault: return "throttle module fault";
@@ -105,6 +106,29 @@ constexpr const char* to_string(AxisReason r) noexcept {
     case AxisReason::kBrakeModuleTimeout: return "brake module timeout";
     case AxisReason::kThrottleModuleTimeout: return "throttle module timeout";
     case AxisReason::kPedalsInactive: return "pedals inactive";
+  }
+  return "unknown";
+}
+
+/// A vehicle report value the core reads, for naming the one found implausible (outside the
+/// physical range its wire field can carry, or not finite: supervisor.hpp).
+enum class InputField : std::uint8_t {
+  kNone = 0,
+  kSteeringAngle,  ///< 0x065 ANGLE, [-3276.8, 3276.7] deg
+  kSteeringSpeed,  ///< 0x065 SPEED, [0, 655.35] km/h
+  kWheelSpeed,     ///< 0x06A FL, FR, RL, RR, [-327.68, 327.67] rad/s
+  kBrakeTorque,    ///< 0x074 BRKTRQA, [0, 12282] N-m
+  kAxleTorque,     ///< 0x075 AXLTRQ, [-25600, 25598.4375] N-m
+};
+
+constexpr const char* to_string(InputField f) noexcept {
+  switch (f) {
+    case InputField::kNone: return "none";
+    case InputField::kSteeringAngle: return "0x065 ANGLE";
+    case InputField::kSteeringSpeed: return "0x065 SPEED";
+    case InputField::kWheelSpeed: return "0x06A wheel speed";
+    case InputField::kBrakeTorque: return "0x074 BRKTRQA";
+    case InputField::kAxleTorque: return "0x075 AXLTRQ";
   }
   return "unknown";
 }
@@ -209,6 +233,8 @@ enum class Limit : std::uint8_t {
   kBrakeSaturated,        ///< wanted brake torque above max_brake_torque_nm
   kAntiWindup,            ///< speed integrator held (saturation or its own limit)
   kGradeClamp,            ///< grade estimate at +-max_grade
+  kOutputGuard,           ///< the output guard changed a command frame (output_guard.hpp): a
+                          ///< bound the stages before it missed
   kCount
 };
 inline constexpr std::size_t kLimitCount = static_cast<std::size_t>(Limit::kCount);
@@ -238,6 +264,7 @@ constexpr const char* to_string(Limit l) noexcept {
     case Limit::kBrakeSaturated: return "brake saturated";
     case Limit::kAntiWindup: return "anti-windup";
     case Limit::kGradeClamp: return "grade clamp";
+    case Limit::kOutputGuard: return "output guard";
     case Limit::kCount: break;
   }
   return "unknown";
