@@ -17,3 +17,10 @@ if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install.consumers PROPERTIES LABELS "install" TIMEOUT 600)
 endif()
+
+# Behaviour golden: every scenario's trace, scores and `ulc_node --sim --record` log, compared
+# by checksum with tests/data/behaviour_golden.txt (scripts/behaviour_golden.sh says how to
+# regenerate it when behaviour changes on purpose: scripts/behaviour_golden.sh --update).
+add_test(NAME behaviour_golden
+  COMMAND ${PROJECT_SOURCE_DIR}/scripts/behaviour_golden.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600)
