@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ULC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ULC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ULC_BUILD_PYTHON "Build the ulc Python package (pybind11; docs/python.md)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(UlcTargets)
@@ -41,4 +42,9 @@ endif()
 if(ULC_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+# After enable_testing(): python/ registers its pytest run with ctest.
+if(ULC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -15,8 +15,9 @@ APT_PACKAGES=(
   liblcm-dev liblcm-bin libglib2.0-dev   # telemetry (LCM's pkg-config needs glib)
   iproute2 util-linux              # ip + unshare for the private-network LCM test
   python3-pip python3-venv
+  pybind11-dev python3-dev         # the ulc Python package (python/)
 )
-PIP_PACKAGES=(cantools matplotlib)
+PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest)
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -38,7 +39,7 @@ VENV="${ULC_VENV:-$(cd "$(dirname "$0")/.." && pwd)/.venv}"
 if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import cantools, matplotlib" 2>/dev/null; then
+if ! "$VENV/bin/python" -c "import cantools, matplotlib, numpy, dask.distributed, pytest" 2>/dev/null; then
   "$VENV/bin/pip" install -q "${PIP_PACKAGES[@]}"
 fi
 echo "setup: done (python tools in $VENV)"

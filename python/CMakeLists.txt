@@ -1,0 +1,79 @@
+# The `ulc` Python package (docs/python.md): the pybind11 extension ulc._ulc built from the
+# project's libraries, next to the package's pure-Python files, in build/<preset>/python/ulc/.
+# scripts/test.sh points the venv at build/<preset>/python with a .pth file; ctest runs pytest
+# and the sweep example with PYTHONPATH set to it.
+
+# The interpreter the extension is built for is the project's venv (scripts/setup.sh): it has
+# numpy, dask and pytest. ULC_VENV overrides its place, as in scripts/setup.sh.
+if(NOT DEFINED Python3_EXECUTABLE)
+  if(DEFINED ENV{ULC_VENV})
+    set(Python3_EXECUTABLE "$ENV{ULC_VENV}/bin/python")
+  elseif(EXISTS "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+    set(Python3_EXECUTABLE "${PROJECT_SOURCE_DIR}/.venv/bin/python")
+  endif()
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG REQUIRED)
+
+# The closed-loop runner is the library target of apps/ulc_scenarios.
+if(NOT TARGET ulc_scenario_runner)
+  message(FATAL_ERROR "ULC_BUILD_PYTHON needs the scenario runner target ulc_scenario_runner "
+                      "(apps/ulc_scenarios)")
+endif()
+
+set(ULC_PYTHON_DIR ${CMAKE_CURRENT_BINARY_DIR})
+
+pybind11_add_module(ulc_python MODULE
+  src/module.cpp
+  src/dbw_bindings.cpp
+  src/core_bindings.cpp
+  src/sim_bindings.cpp
+  src/run_bindings.cpp
+  src/params_bindings.cpp)
+ulc_project_options(ulc_python)
+target_link_libraries(ulc_python PRIVATE
+  ulc_scenario_runner ulc::baseline ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim
+  ulc::params ulc::dbw)
+target_compile_definitions(ulc_python PRIVATE ULC_PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
+set_target_properties(ulc_python PROPERTIES
+  OUTPUT_NAME _ulc
+  LIBRARY_OUTPUT_DIRECTORY ${ULC_PYTHON_DIR}/ulc)
+
+# The extension links the project's static libraries into a shared object.
+foreach(lib ulc_scenario_runner ulc_baseline ulc_scenario ulc_scenario_sim ulc_bridge ulc_core
+            ulc_sim ulc_params ulc_dbw ulc_common)
+  if(TARGET ${lib})
+    get_target_property(type ${lib} TYPE)
+    if(NOT type STREQUAL "INTERFACE_LIBRARY")
+      set_property(TARGET ${lib} PROPERTY POSITION_INDEPENDENT_CODE ON)
+    endif()
+  endif()
+endforeach()
+
+# The package's Python files, copied next to the extension (configure_file re-copies on change).
+file(GLOB ULC_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ulc/*.py)
+foreach(f ${ULC_PY_FILES})
+  get_filename_component(name ${f} NAME)
+  configure_file(${f} ${ULC_PYTHON_DIR}/ulc/${name} COPYONLY)
+endforeach()
+
+if(ULC_BUILD_TESTS)
+  set(env "PYTHONPATH=${ULC_PYTHON_DIR}" "ULC_PARAMS_DIR=${PROJECT_SOURCE_DIR}/params")
+  # Under the sanitizer preset the extension needs their runtimes loaded first.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                    OUTPUT_VARIABLE ubsan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND env "LD_PRELOAD=${asan_rt}:${ubsan_rt}" "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  add_test(NAME python_pytest
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME python_sweep_example
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/python_sweep.py
+                   --masses 2000 2600 --scenario speed_steps --duration 20 --out ${CMAKE_CURRENT_BINARY_DIR}/python_sweep.png
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(python_pytest python_sweep_example PROPERTIES
+                       ENVIRONMENT "${env}" LABELS python TIMEOUT 300)
+endif()
