@@ -3,6 +3,13 @@
 # scripts/test.sh points the venv at build/<preset>/python with a .pth file; ctest runs pytest
 # and the sweep example with PYTHONPATH set to it.
 
+# A sanitizer build's module could only load into a Python started with the sanitizer runtimes
+# preloaded; the package is built and tested in the plain presets (dev, release) only.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  message(STATUS "ulc Python package: skipped in a sanitizer build (built and tested in dev and release)")
+  return()
+endif()
+
 # The interpreter the extension is built for is the project's venv (scripts/setup.sh): it has
 # numpy, dask and pytest. ULC_VENV overrides its place, as in scripts/setup.sh.
 if(NOT DEFINED Python3_EXECUTABLE)
@@ -59,14 +66,6 @@ endforeach()
 
 if(ULC_BUILD_TESTS)
   set(env "PYTHONPATH=${ULC_PYTHON_DIR}" "ULC_PARAMS_DIR=${PROJECT_SOURCE_DIR}/params")
-  # Under the sanitizer preset the extension needs their runtimes loaded first.
-  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
-                    OUTPUT_VARIABLE asan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
-    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
-                    OUTPUT_VARIABLE ubsan_rt OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND env "LD_PRELOAD=${asan_rt}:${ubsan_rt}" "ASAN_OPTIONS=detect_leaks=0")
-  endif()
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

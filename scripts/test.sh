@@ -8,9 +8,9 @@ bash scripts/setup.sh
 export PATH="$PWD/.venv/bin:$PATH"   # cantools for the cross-check tests
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset"
-# The venv imports the ulc Python package from this build (python/CMakeLists.txt); the
-# sanitizer build's module needs its runtimes preloaded, so the venv keeps the plain one.
-if [ "$preset" != asan ] && [ -d "build/$preset/python/ulc" ]; then
+# The venv imports the ulc Python package from this build (python/CMakeLists.txt; the
+# sanitizer build has none).
+if [ -d "build/$preset/python/ulc" ]; then
   site="$("${ULC_VENV:-$PWD/.venv}/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
   echo "$PWD/build/$preset/python" > "$site/ulc-build.pth"
 fi

@@ -13,6 +13,14 @@ namespace ulc::python {
 
 namespace py = pybind11;
 
+/// The parts one after another (error messages built inside loops, without temporaries).
+template <class... Parts>
+std::string cat(const Parts&... parts) {
+  std::string s;
+  (s.append(parts), ...);
+  return s;
+}
+
 /// Frame payload from Python bytes: at most 8 bytes, DLC = its length. Throws ValueError
 /// naming the id and the length otherwise.
 CanFrame make_frame(std::uint32_t can_id, const py::bytes& data);

@@ -81,7 +81,7 @@ class MessageBinder {
       std::string s = msg_name + "(";
       bool first = true;
       for (const std::string& f : registry().at(msg_name).fields) {
-        s += (first ? "" : ", ") + f + "=" + py::repr(self.attr(f.c_str())).cast<std::string>();
+        s.append(cat(first ? "" : ", ", f, "=", py::repr(self.attr(f.c_str())).cast<std::string>()));
         first = false;
       }
       return s + ")";
@@ -104,7 +104,7 @@ const MessageEntry& entry(const std::string& name) {
   const auto it = registry().find(name);
   if (it == registry().end()) {
     std::string known;
-    for (const auto& [n, e] : registry()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& [n, e] : registry()) known.append(cat(known.empty() ? "" : ", ", n));
     throw py::key_error("unknown message '" + name + "' (known: " + known + ")");
   }
   return it->second;
@@ -120,14 +120,13 @@ py::object message_from(const std::string& name, const py::dict& fields) {
     for (const std::string& f : e.fields) known = known || f == key;
     if (!known) {
       std::string list;
-      for (const std::string& f : e.fields) list += (list.empty() ? "" : ", ") + f;
-      throw py::key_error(name + " has no field '" + key + "' (fields: " + list + ")");
+      for (const std::string& f : e.fields) list.append(cat(list.empty() ? "" : ", ", f));
+      throw py::key_error(cat(name, " has no field '", key, "' (fields: ", list, ")"));
     }
     try {
       msg.attr(key.c_str()) = v;
     } catch (py::error_already_set& err) {
-      throw py::type_error(name + "." + key + ": cannot take " + py::repr(v).cast<std::string>() + ": " +
-                           err.what());
+      throw py::type_error(cat(name, ".", key, ": cannot take ", py::repr(v).cast<std::string>(), ": ", err.what()));
     }
   }
   return msg;
@@ -250,6 +249,7 @@ void bind_dbw(py::module_& m) {
 
   m.def("message_names", [] {
     std::vector<std::string> names;
+    names.reserve(kDescriptors.size());
     for (const MessageDescriptor& d : kDescriptors) names.emplace_back(d.name);
     return names;
   }, "Every message name, in identifier order.");

@@ -26,30 +26,30 @@ void apply(YAML::Node root, const std::string& file, const std::string& path, co
   while (true) {
     const std::size_t dot = path.find('.', start);
     const std::string part = path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    walked += (walked.empty() ? "" : ".") + part;
+    walked.append(cat(walked.empty() ? "" : ".", part));
     YAML::Node next;
     if (cur.IsSequence()) {
       std::size_t index = 0;
       try {
         index = std::stoul(part);
       } catch (const std::exception&) {
-        throw py::value_error("override " + path + ": " + walked + " is a list, index it with a number");
+        throw py::value_error(cat("override ", path, ": ", walked, " is a list, index it with a number"));
       }
       if (index >= cur.size()) {
-        throw py::value_error("override " + path + ": " + walked + " is out of range (the list has " +
-                              std::to_string(cur.size()) + " items in " + file + ")");
+        throw py::value_error(cat("override ", path, ": ", walked, " is out of range (the list has ",
+                                  std::to_string(cur.size()), " items in ", file, ")"));
       }
       next = cur[index];
     } else {
       const YAML::Node& const_cur = cur;
       if (!cur.IsMap() || !const_cur[part]) {
-        throw py::value_error("override " + path + ": no field " + walked + " in " + file);
+        throw py::value_error(cat("override ", path, ": no field ", walked, " in ", file));
       }
       next = cur[part];
     }
     if (dot == std::string::npos) {
       if (!next.IsScalar()) {
-        throw py::value_error("override " + path + ": " + walked + " is not a single value in " + file);
+        throw py::value_error(cat("override ", path, ": ", walked, " is not a single value in ", file));
       }
       next = value;
       return;
@@ -65,8 +65,8 @@ void check_allowed(const std::vector<Override>& overrides, const std::vector<std
     for (const std::string& a : allowed) ok = ok || prefix_of(o.path) == a;
     if (!ok || rest_of(o.path).empty()) {
       std::string list;
-      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a + ".<field>";
-      throw py::value_error("override '" + o.path + "' is not one of " + list);
+      for (const std::string& a : allowed) list.append(cat(list.empty() ? "" : ", ", a, ".<field>"));
+      throw py::value_error(cat("override '", o.path, "' is not one of ", list));
     }
   }
 }
@@ -88,8 +88,8 @@ std::vector<Override> overrides_from(const py::object& overrides) {
     } else if (py::isinstance<py::str>(v)) {
       o.value = YAML::Node(v.cast<std::string>());
     } else {
-      throw py::type_error("override " + o.path + ": " + py::repr(v).cast<std::string>() +
-                           " is not a number, bool or string");
+      throw py::type_error(cat("override ", o.path, ": ", py::repr(v).cast<std::string>(),
+                               " is not a number, bool or string"));
     }
     out.push_back(o);
   }
@@ -139,12 +139,12 @@ scenario::Scenario load_scenario(const std::string& name_or_file, const std::str
     if (prefix_of(o.path) != "config") continue;
     const std::string field = rest_of(o.path);
     if (sc.configs.empty()) {
-      throw py::value_error("override " + o.path + ": scenario " + sc.name + " sends no config 0x077");
+      throw py::value_error(cat("override ", o.path, ": scenario ", sc.name, " sends no config 0x077"));
     }
     double v = 0.0;
     if (!YAML::convert<double>::decode(o.value, v) || !std::isfinite(v) || v < 0.0) {
-      throw py::value_error("override " + o.path + " = " + o.value.as<std::string>() +
-                            ": must be a finite number >= 0 (0 = the ULC's default)");
+      throw py::value_error(cat("override ", o.path, " = ", o.value.as<std::string>(),
+                                ": must be a finite number >= 0 (0 = the ULC's default)"));
     }
     for (scenario::Scenario::ConfigEntry& e : sc.configs) {
       if (field == "lin_accel_mps2") {
@@ -156,9 +156,9 @@ scenario::Scenario load_scenario(const std::string& name_or_file, const std::str
       } else if (field == "ang_accel_radps2") {
         e.cfg.ang_accel_radps2 = v;
       } else {
-        throw py::value_error("override " + o.path +
-                              ": config fields are lin_accel_mps2, lin_decel_mps2, lat_accel_mps2, "
-                              "ang_accel_radps2");
+        throw py::value_error(cat("override ", o.path,
+                                  ": config fields are lin_accel_mps2, lin_decel_mps2, lat_accel_mps2, "
+                                  "ang_accel_radps2"));
       }
     }
   }
