@@ -5,10 +5,10 @@ The controller keeps its nominal model (params/pacifica.yaml, vehicle.mass_kg); 
 simulated car (sim.longitudinal.mass_kg) gets heavier or lighter, as a loaded van would.
 One Dask task per mass; a LocalCluster by default, or a running scheduler with --address.
 
-    python python/examples/python_sweep.py                              # 1800..3400 kg
-    python python/examples/python_sweep.py --masses 2000 2600 --scenario speed_steps \\
+    .venv/bin/python python/examples/python_sweep.py                              # 1800..3400 kg
+    .venv/bin/python python/examples/python_sweep.py --masses 2000 2600 --scenario speed_steps \\
         --duration 20 --out sweep.png
-    python python/examples/python_sweep.py --address tcp://scheduler:8786
+    .venv/bin/python python/examples/python_sweep.py --address tcp://scheduler:8786
 
 Writes a PNG: speed against time for every mass (top), the speed error against the ideal
 reference (middle), and the RMS and peak speed errors against the mass (bottom).
