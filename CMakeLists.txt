@@ -15,6 +15,7 @@ option(ULC_BUILD_BENCH "Build the Google Benchmark programs (needs the apps and 
 option(ULC_BUILD_APPS "Build the programs ulc_decode, ulc_scenarios and (with LCM) ulc_node" ON)
 option(ULC_BUILD_SIM "Build the virtual Pacifica ulc::sim and ulc::scenario_sim (needs Eigen)" ON)
 option(ULC_WITH_LCM "Build the LCM telemetry and command types (needs LCM; ulc_node needs it)" ON)
+option(ULC_BUILD_PYTHON "Build the ulc Python package (pybind11; docs/python.md; needs the apps and the simulator)" ${PROJECT_IS_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -24,6 +25,10 @@ include(UlcVersion)
 if(ULC_BUILD_TESTS AND NOT (ULC_BUILD_APPS AND ULC_BUILD_SIM AND ULC_WITH_LCM))
   message(FATAL_ERROR "ULC_BUILD_TESTS needs ULC_BUILD_APPS, ULC_BUILD_SIM and ULC_WITH_LCM; "
                       "pass -DULC_BUILD_TESTS=OFF for a smaller build")
+endif()
+if(ULC_BUILD_PYTHON AND NOT (ULC_BUILD_APPS AND ULC_BUILD_SIM))
+  message(FATAL_ERROR "ULC_BUILD_PYTHON needs ULC_BUILD_APPS and ULC_BUILD_SIM; "
+                      "pass -DULC_BUILD_PYTHON=OFF for a smaller build")
 endif()
 if(ULC_BUILD_BENCH AND NOT (ULC_BUILD_APPS AND ULC_BUILD_SIM AND ULC_WITH_LCM))
   message(FATAL_ERROR "ULC_BUILD_BENCH needs ULC_BUILD_APPS, ULC_BUILD_SIM and ULC_WITH_LCM; "
@@ -75,6 +80,11 @@ endif()
 if(ULC_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+# After enable_testing(): python/ registers its pytest run with ctest.
+if(ULC_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 include(UlcInstall)

@@ -17,8 +17,9 @@ APT_PACKAGES=(
   can-utils                        # candump, canplayer, log2asc (docs/deployment.md, record test)
   liblcm-java                      # lcm.jar: the Java LCM types for lcm-spy (built with a JDK)
   python3-pip python3-venv
+  pybind11-dev python3-dev         # the ulc Python package (python/)
 )
-PIP_PACKAGES=(cantools matplotlib)
+PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest)
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -40,7 +41,7 @@ VENV="${ULC_VENV:-$(cd "$(dirname "$0")/.." && pwd)/.venv}"
 if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import cantools, matplotlib" 2>/dev/null; then
+if ! "$VENV/bin/python" -c "import cantools, matplotlib, numpy, dask.distributed, pytest" 2>/dev/null; then
   "$VENV/bin/pip" install -q "${PIP_PACKAGES[@]}"
 fi
 echo "setup: done (python tools in $VENV)"
