@@ -145,9 +145,15 @@ void enable_receive_metadata(int fd, const std::string& iface, int receive_buffe
   set_option(fd, SOL_SOCKET, SO_TIMESTAMPNS, &one, sizeof one, iface, "setsockopt(SO_TIMESTAMPNS)");
   set_option(fd, SOL_SOCKET, SO_RXQ_OVFL, &one, sizeof one, iface, "setsockopt(SO_RXQ_OVFL)");
   if (receive_buffer_bytes > 0) {
-    set_option(fd, SOL_SOCKET, SO_RCVBUF, &receive_buffer_bytes, sizeof receive_buffer_bytes, iface,
-               "setsockopt(SO_RCVBUF)");
+    const int request = (receive_buffer_bytes + 1) / 2;  // the kernel doubles it
+    set_option(fd, SOL_SOCKET, SO_RCVBUF, &request, sizeof request, iface, "setsockopt(SO_RCVBUF)");
   }
+}
+
+int receive_buffer_bytes(int fd) noexcept {
+  int bytes = 0;
+  socklen_t size = sizeof bytes;
+  return ::getsockopt(fd, SOL_SOCKET, SO_RCVBUF, &bytes, &size) == 0 ? bytes : -1;
 }
 
 int open_can_raw_socket(const std::string& iface, const SocketCanOptions& options) {

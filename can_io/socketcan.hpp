@@ -8,7 +8,7 @@
 //   CAN_RAW_FILTER      the IdFilter's ids (kernel drops everything else)
 //   CAN_RAW_ERR_FILTER  error classes to report (all by default)
 //   CAN_RAW_RECV_OWN_MSGS = 0   never receive our own frames (the kernel default, made explicit)
-//   SO_TIMESTAMPNS, SO_RXQ_OVFL, optional SO_RCVBUF   (enable_receive_metadata)
+//   SO_TIMESTAMPNS, SO_RXQ_OVFL, SO_RCVBUF (sized below)   (enable_receive_metadata)
 //   bind to the interface index
 // I/O (receive/send, on the already-open descriptor; never blocks, throws or allocates):
 //   receive: recvmmsg in batches of kBatch; each datagram is one struct can_frame; the kernel
@@ -74,10 +74,47 @@ enum class TimeBase : std::uint8_t {
   realtime,   ///< CLOCK_REALTIME, the kernel's own stamps (what candump logs)
 };
 
+// Receive-buffer sizing. ulc_node drains its socket once per 20 ms cycle (apps/ulc_node/
+// node_loop.hpp), so the socket must hold every frame that can arrive between two drains, with
+// room for a late wake-up. The kernel queues a frame while the bytes already queued are below
+// the socket's receive buffer (sk_rcvbuf, what getsockopt(SO_RCVBUF) reports: twice the value
+// given to setsockopt, capped by net.core.rmem_max), each frame costing its sk_buff's truesize.
+// Worst case, every frame passes the filter (a babbling sender on one of our ids) and is as
+// short as a frame can be:
+//   shortest frame      47 bits on the wire (standard id, no data, no stuff bits, 3-bit IFS)
+//   frames per second   500,000 / 47 = 10,638 (a full bus of 8-byte frames is 111 bits: 4,505)
+//   cost per frame      768 bytes (x86-64: sk_buff 256 + skb_shared_info 320 + 192 of data
+//                       head, the smallest slab a CAN skb fits)
+//   window              50 ms: the 20 ms cycle, plus one wake-up up to 30 ms late
+//   buffer              ceil(10,638 * 0.050) = 532 frames * 768 = 408,576 bytes
+// That fits the kernel's default cap (rmem_max 212,992, doubled: 425,984), so no privilege is
+// needed. At 4,505 frames/s the same buffer holds 118 ms. A smaller buffer granted (a lower
+// rmem_max) is visible in SocketCanTransport::receive_buffer_bytes(); what overflows anyway is
+// counted (SO_RXQ_OVFL -> TransportCounters::rx_dropped).
+inline constexpr std::int64_t kBusBitrate = 500'000;
+inline constexpr std::int64_t kShortestFrameBits = 47;
+inline constexpr std::int64_t kWorstCaseFramesPerSecond = kBusBitrate / kShortestFrameBits;
+inline constexpr std::int64_t kQueuedFrameBytes = 768;
+inline constexpr std::int64_t kReceiveWindowNs = 50'000'000;
+
+/// The receive buffer (sk_rcvbuf bytes) that holds `window_ns` of the worst-case bus.
+constexpr int receive_buffer_for(std::int64_t window_ns) noexcept {
+  const std::int64_t frames = (kWorstCaseFramesPerSecond * window_ns + 999'999'999) / 1'000'000'000;
+  return static_cast<int>(frames * kQueuedFrameBytes);
+}
+/// How many worst-case frames a receive buffer of `sk_rcvbuf_bytes` holds.
+constexpr std::int64_t frames_held(int sk_rcvbuf_bytes) noexcept {
+  return sk_rcvbuf_bytes / kQueuedFrameBytes;
+}
+inline constexpr int kReceiveBufferBytes = receive_buffer_for(kReceiveWindowNs);
+static_assert(kReceiveBufferBytes == 408'576, "the sizing documented above");
+
 struct SocketCanOptions {
   IdFilter filter;                           ///< ids to receive (kernel and user space); default all
   can_err_mask_t error_mask = CAN_ERR_MASK;  ///< CAN_RAW_ERR_FILTER classes; default all
-  int receive_buffer_bytes = 0;              ///< SO_RCVBUF; 0 keeps the kernel default
+  /// The receive buffer wanted, as getsockopt(SO_RCVBUF) reports it (sizing above); 0 keeps the
+  /// kernel default.
+  int receive_buffer_bytes = kReceiveBufferBytes;
   TimeBase time_base = TimeBase::monotonic;
 };
 
@@ -114,10 +151,14 @@ inline constexpr std::size_t kMaxKernelFilters = 512;
 /// the descriptor, owned by the caller. Throws CanSetupError.
 int open_can_raw_socket(const std::string& iface, const SocketCanOptions& options);
 
-/// The SOL_SOCKET options the receive path reads: SO_TIMESTAMPNS, SO_RXQ_OVFL, and SO_RCVBUF
-/// if receive_buffer_bytes > 0. Works on any socket (the tests use a socketpair). Throws
-/// CanSetupError(system_call).
+/// The SOL_SOCKET options the receive path reads: SO_TIMESTAMPNS, SO_RXQ_OVFL, and, if
+/// receive_buffer_bytes > 0, SO_RCVBUF = half of it (the kernel doubles it for its overhead, so
+/// getsockopt then reports receive_buffer_bytes, or less where net.core.rmem_max caps it). Works
+/// on any socket (the tests use a socketpair). Throws CanSetupError(system_call).
 void enable_receive_metadata(int fd, const std::string& iface, int receive_buffer_bytes);
+
+/// getsockopt(SO_RCVBUF): the receive buffer the kernel granted, in bytes; -1 if it fails.
+int receive_buffer_bytes(int fd) noexcept;
 
 class SocketCanTransport final : public Transport {
  public:
@@ -138,6 +179,8 @@ class SocketCanTransport final : public Transport {
   /// Error frames and frames failing check_frame() are refused as invalid_frame.
   SendResult send(const CanFrame& frame) noexcept override;
   int poll_fd() const noexcept override { return fd_; }
+  /// The receive buffer the kernel granted (getsockopt(SO_RCVBUF)); -1 if it cannot say.
+  int receive_buffer_bytes() const noexcept { return can_io::receive_buffer_bytes(fd_); }
 
  private:
   // Room for SO_TIMESTAMPNS (or SO_TIMESTAMP) plus SO_RXQ_OVFL, with slack for the kernel

@@ -51,10 +51,23 @@ void VirtualBus::Endpoint::deliver_locked(const TimedFrame& tf) noexcept {
     return;
   }
   ring_[(head_ + count_) % ring_.size()] = tf;
-  if (count_++ == 0) {
-    const std::uint64_t one = 1;
-    [[maybe_unused]] const ssize_t n = ::write(event_fd_, &one, sizeof one);  // cannot fail: counter is 0
+  ++count_;
+  if (armed_ && !signalled_) signal_locked();
+}
+
+void VirtualBus::Endpoint::signal_locked() const noexcept {
+  const std::uint64_t one = 1;
+  [[maybe_unused]] const ssize_t n = ::write(event_fd_, &one, sizeof one);  // cannot fail: counter is 0
+  signalled_ = true;
+}
+
+int VirtualBus::Endpoint::poll_fd() const noexcept {
+  const std::lock_guard<std::mutex> lock(bus_.mutex_);
+  if (!armed_) {
+    armed_ = true;
+    if (count_ > 0) signal_locked();
   }
+  return event_fd_;
 }
 
 SendResult VirtualBus::Endpoint::send(const CanFrame& frame) noexcept {
@@ -78,7 +91,6 @@ std::size_t VirtualBus::Endpoint::receive(TimedFrame* out, std::size_t capacity)
   counters_.rx_dropped += dropped_pending_;
   dropped_pending_ = 0;
   std::size_t n = 0;
-  const bool was_signalled = count_ > 0;
   while (n < capacity && count_ > 0) {
     const TimedFrame& tf = ring_[head_];
     if (tf.frame.error) {
@@ -90,9 +102,10 @@ std::size_t VirtualBus::Endpoint::receive(TimedFrame* out, std::size_t capacity)
     --count_;
   }
   counters_.rx_frames += n;
-  if (was_signalled && count_ == 0) {
+  if (signalled_ && count_ == 0) {
     std::uint64_t value = 0;
     [[maybe_unused]] const ssize_t r = ::read(event_fd_, &value, sizeof value);  // resets to 0
+    signalled_ = false;
   }
   return n;
 }

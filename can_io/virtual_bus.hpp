@@ -12,7 +12,11 @@
 //  - Each endpoint's IdFilter works like a kernel filter: rejected frames are never queued.
 //  - An error frame sent on the bus plays a controller's error report: the other endpoints
 //    count it in bus_errors(), never receive it as data. (SocketCAN refuses to send them.)
-//  - poll_fd() is an eventfd that is readable while the endpoint's queue is not empty.
+//  - poll_fd() is an eventfd that is readable while the endpoint's queue is not empty, from the
+//    first poll_fd() call on ("arming" the endpoint). An endpoint nobody has asked for its
+//    descriptor is never signalled, so a single-threaded user that only calls receive() (the
+//    simulator, ulc_node --sim --fast, which drains at its deadlines) costs no system call per
+//    frame: send() and receive() are then plain memory operations under the mutex.
 //  - send() never reports queue_full: the bus has no transmit queue.
 //
 // Threads: the bus is guarded by one mutex held for the O(endpoints) work of one send or one
@@ -70,7 +74,9 @@ class VirtualBus::Endpoint final : public Transport {
   std::size_t receive(TimedFrame* out, std::size_t capacity) noexcept override;
   /// Delivers to every other endpoint; invalid_frame if check_frame() fails, else sent.
   SendResult send(const CanFrame& frame) noexcept override;
-  int poll_fd() const noexcept override { return event_fd_; }
+  /// Arms the endpoint (see above): from now on the eventfd is readable exactly while frames
+  /// wait, including frames already waiting at this call.
+  int poll_fd() const noexcept override;
 
   /// Frames waiting in this endpoint's queue.
   std::size_t waiting() const noexcept;
@@ -79,6 +85,7 @@ class VirtualBus::Endpoint final : public Transport {
   friend class VirtualBus;
   Endpoint(VirtualBus& bus, std::string name, EndpointOptions options);
   void deliver_locked(const TimedFrame& frame) noexcept;
+  void signal_locked() const noexcept;  ///< makes the eventfd readable (under the mutex)
 
   VirtualBus& bus_;
   IdFilter filter_;
@@ -87,6 +94,9 @@ class VirtualBus::Endpoint final : public Transport {
   std::size_t count_ = 0;  ///< frames waiting
   std::uint64_t dropped_pending_ = 0;  ///< drops not yet moved into counters_ (under the mutex)
   int event_fd_ = -1;
+  // Under the bus mutex. mutable: poll_fd() is const in the Transport interface.
+  mutable bool armed_ = false;      ///< poll_fd() has been called: signal the eventfd
+  mutable bool signalled_ = false;  ///< the eventfd's counter is non-zero
 };
 
 }  // namespace ulc::can_io

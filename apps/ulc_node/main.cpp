@@ -13,6 +13,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include <lcm/lcm-cpp.hpp>
 
@@ -131,7 +132,18 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   } else {
     can_io::SocketCanOptions can_options;
     can_options.filter = controller_id_filter();
-    socketcan = can_io::SocketCanTransport::open(o.can_interface, can_options);
+    auto can = can_io::SocketCanTransport::open(o.can_interface, can_options);
+    // The loop drains the socket once per cycle: its buffer must hold a full bus until then.
+    const int granted = can->receive_buffer_bytes();
+    if (granted >= 0 && granted < can_options.receive_buffer_bytes) {
+      warn("the receive buffer of " + o.can_interface + " is " + std::to_string(granted) +
+           " bytes, not " + std::to_string(can_options.receive_buffer_bytes) + ": it holds " +
+           std::to_string(can_io::frames_held(granted) * 1000 / can_io::kWorstCaseFramesPerSecond) +
+           " ms of a full bus, not " + std::to_string(can_io::kReceiveWindowNs / 1'000'000) +
+           " (sysctl -w net.core.rmem_max=" +
+           std::to_string((can_options.receive_buffer_bytes + 1) / 2) + ")");
+    }
+    socketcan = std::move(can);
     bus = socketcan.get();
   }
 
@@ -209,6 +221,11 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
     }
   }
   s.bus = node.bus_counts();
+  if (s.bus.rx_dropped > 0) {
+    warn(std::to_string(s.bus.rx_dropped) + " frames were dropped before the node could read them" +
+         (o.sim ? " (the node's virtual-bus queue was full)"
+                : " (the socket's receive buffer overflowed, SO_RXQ_OVFL)"));
+  }
   s.commands = node.command_counts();
   if (const lcm_io::LcmCommandInput* in = node.lcm_commands()) {
     s.lcm_input = true;

@@ -81,11 +81,15 @@ void BM_ReadCandumpLog(benchmark::State& state) {
 }
 BENCHMARK(BM_ReadCandumpLog)->Unit(benchmark::kMillisecond);
 
+// One frame through the virtual bus. Arg 0: the receiver is never polled (the simulator, ulc_node
+// --sim): no system call. Arg 1: the receiver is armed (poll_fd() called): an eventfd write and
+// read per frame.
 void BM_VirtualBusSendReceive(benchmark::State& state) {
   std::int64_t now = 0;
   VirtualBus bus([&now] { return now; });
   auto& a = bus.attach("a");
   auto& b = bus.attach("b");
+  if (state.range(0) == 1) benchmark::DoNotOptimize(b.poll_fd());
   CanFrame f;
   f.id = 0x064;
   f.len = 8;
@@ -96,7 +100,7 @@ void BM_VirtualBusSendReceive(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations());
 }
-BENCHMARK(BM_VirtualBusSendReceive);
+BENCHMARK(BM_VirtualBusSendReceive)->ArgName("polled")->Arg(0)->Arg(1);
 
 // SocketCAN I/O path (send syscall, recvmmsg, control messages) over an AF_UNIX socketpair.
 void BM_SocketCanIoOverSocketpair(benchmark::State& state) {

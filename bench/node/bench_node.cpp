@@ -4,19 +4,28 @@
 //                 carries in 20 ms (the car's reports at their rates, the stack's 0x076/0x077,
 //                 other ECUs' traffic), decode what the controller reads, step the real
 //                 controller, encode and send. Manual time: the node's work only.
-//   BM_LoadRun    the node loop (run_loop, real time, CLOCK_MONOTONIC) for 60 s while another
-//                 thread feeds the same traffic at 4,500 frames/s in 1 ms batches: CPU share of
-//                 the node thread, dropped frames, loop-period jitter, receive-to-transmit
-//                 latency (newest 0x076 received -> the cycle's frames sent).
-// Both run on the in-process virtual bus (this machine's kernel has no CAN); no telemetry
-// publisher and no record, so they measure the node itself.
+//   BM_LoadRun    the node loop (run_loop, real time, CLOCK_MONOTONIC) for N s while another
+//                 thread feeds the same traffic at 4,505 frames/s (a full 500 kbit/s bus of
+//                 8-byte frames) in 1 ms batches: CPU share, voluntary context switches (wake-ups)
+//                 per second of the node thread, dropped frames, loop-period jitter, latency
+//                 from the cycle's deadline to the end of its sends, and from the newest 0x076's
+//                 receive to the end of the sends. Args: seconds, bus (0 = the in-process virtual
+//                 bus; 1 = the SocketCAN transport over an AF_UNIX datagram socketpair, which
+//                 carries struct can_frame datagrams with SO_TIMESTAMPNS as a raw CAN socket does:
+//                 the node's real receive path, recvmmsg included).
+// This machine's kernel has no CAN; no telemetry publisher and no record, so they measure the
+// node itself.
 
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
+#include <sys/socket.h>
 #include <time.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -24,6 +33,7 @@
 #include "apps/ulc_node/node_loop.hpp"
 #include "apps/ulc_node/node_params.hpp"
 #include "apps/ulc_node/ulc_node.hpp"
+#include "can_io/socketcan.hpp"
 #include "can_io/virtual_bus.hpp"
 #include "ulc/core/controller.hpp"
 
@@ -33,7 +43,7 @@ using namespace ulc;
 using namespace ulc::node;
 
 constexpr std::int64_t kMs = 1'000'000;
-constexpr int kFramesPer20Ms = 90;  // 4,500 frames/s
+constexpr int kFramesPer20Ms = 90;  // 4,500 frames/s; the load run adds one per 200 ms: 4,505
 
 template <class Msg>
 CanFrame enc(const Msg& m) {
@@ -130,16 +140,26 @@ std::int64_t thread_cpu_ns() {
   return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
 }
 
-// Receive-to-transmit latency: the newest 0x076's receive time to the end of the cycle's sends.
+// Latency to the end of the cycle's sends: from the cycle's deadline (on the 20 ms grid from the
+// first deadline), and from the newest 0x076's receive time.
 class LatencyObserver final : public CycleObserver {
  public:
+  explicit LatencyObserver(std::int64_t first_deadline_ns) : first_ns_(first_deadline_ns) {}
   void after_cycle(std::int64_t now_ns, const UlcNode& node, bool) override {
+    const std::int64_t sent = monotonic_now_ns();
+    const std::int64_t deadline =
+        first_ns_ + (now_ns - first_ns_) / kCyclePeriodNs * kCyclePeriodNs;
+    deadline_ns.push_back(sent - deadline);
     const double age_s = node.inputs().command.age_s;
     if (!std::isfinite(age_s)) return;
     const std::int64_t received = now_ns - static_cast<std::int64_t>(age_s * 1e9);
-    latency_ns.push_back(monotonic_now_ns() - received);
+    latency_ns.push_back(sent - received);
   }
   std::vector<std::int64_t> latency_ns;
+  std::vector<std::int64_t> deadline_ns;
+
+ private:
+  std::int64_t first_ns_;
 };
 
 double quantile_us(std::vector<std::int64_t> v, double q) {
@@ -149,32 +169,110 @@ double quantile_us(std::vector<std::int64_t> v, double q) {
   return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1000.0;
 }
 
+struct ThreadUsage {
+  std::int64_t cpu_ns;
+  long voluntary_switches;
+  long involuntary_switches;
+};
+
+ThreadUsage thread_usage() {
+  rusage ru{};
+  getrusage(RUSAGE_THREAD, &ru);
+  return {thread_cpu_ns(), ru.ru_nvcsw, ru.ru_nivcsw};
+}
+
+/// The far end of the node's bus, for the feeder thread.
+class FeedEnd {
+ public:
+  virtual ~FeedEnd() = default;
+  virtual void send(const CanFrame& f) = 0;
+  virtual void discard_received() = 0;  ///< what the node sent
+};
+
+class VirtualFeed final : public FeedEnd {
+ public:
+  explicit VirtualFeed(can_io::Transport& ep) : ep_(ep) {}
+  void send(const CanFrame& f) override { ep_.send(f); }
+  void discard_received() override {
+    while (ep_.receive(sink_.data(), sink_.size()) == sink_.size()) {
+    }
+  }
+
+ private:
+  can_io::Transport& ep_;
+  std::vector<TimedFrame> sink_ = std::vector<TimedFrame>(64);
+};
+
+class SocketpairFeed final : public FeedEnd {
+ public:
+  explicit SocketpairFeed(int fd) : fd_(fd) {}
+  ~SocketpairFeed() override { ::close(fd_); }
+  SocketpairFeed(const SocketpairFeed&) = delete;
+  SocketpairFeed& operator=(const SocketpairFeed&) = delete;
+  void send(const CanFrame& f) override {
+    const can_frame raw = can_io::to_can_frame(f);
+    if (::send(fd_, &raw, sizeof raw, MSG_DONTWAIT) != static_cast<ssize_t>(sizeof raw)) ++refused;
+  }
+  void discard_received() override {
+    can_frame raw{};
+    while (::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT) > 0) {
+    }
+  }
+  std::uint64_t refused = 0;
+
+ private:
+  int fd_;
+};
+
 void BM_LoadRun(benchmark::State& state) {
   const double seconds = static_cast<double>(state.range(0));
+  const bool socketpair_bus = state.range(1) == 1;
   const NodeParams p = params();
   for (auto _ : state) {
     core::Controller controller(p.vehicle, p.controller);
     can_io::VirtualBus bus(monotonic_now_ns);
-    auto& feeder = bus.attach("car");
-    auto& node_ep = bus.attach("vcan0", can_io::VirtualEndpointOptions{1024, {}});
-    UlcNode node(node_ep, controller, nullptr, nullptr);
+    std::unique_ptr<can_io::Transport> pair_transport;
+    std::unique_ptr<FeedEnd> feed_end;
+    can_io::Transport* node_bus = nullptr;
+    if (socketpair_bus) {
+      int fds[2];
+      if (::socketpair(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0, fds) != 0) std::abort();
+      can_io::enable_receive_metadata(fds[0], "pair", can_io::kReceiveBufferBytes);
+      can_io::SocketCanOptions opt;
+      opt.filter = controller_id_filter();  // the kernel's filter on a real socket
+      pair_transport = std::make_unique<can_io::SocketCanTransport>(fds[0], "pair", opt);
+      node_bus = pair_transport.get();
+      feed_end = std::make_unique<SocketpairFeed>(fds[1]);
+    } else {
+      auto& feeder = bus.attach("car");
+      node_bus = &bus.attach("vcan0", can_io::VirtualEndpointOptions{1024, controller_id_filter()});
+      feed_end = std::make_unique<VirtualFeed>(feeder);
+    }
+    UlcNode node(*node_bus, controller, nullptr, nullptr);
     ShutdownSignals signals;
-    LatencyObserver latency;
-    latency.latency_ns.reserve(static_cast<std::size_t>(seconds * 60));
 
     const auto traffic = traffic_20ms();
+    CanFrame extra;  // the 4,505th frame of each second, one per 200 ms
+    extra.id = 0x7F0;
+    extra.len = 8;
     std::atomic<bool> stop{false};
+    std::atomic<std::uint64_t> fed{0};
     std::thread feed([&] {
       std::int64_t t = monotonic_now_ns();
       std::size_t k = 0;
-      std::vector<TimedFrame> sink(64);
       while (!stop.load(std::memory_order_relaxed)) {
         t += kMs;
         wait_until(t, nullptr, 0);
-        for (const CanFrame& f : traffic[k]) feeder.send(f);
-        k = (k + 1) % traffic.size();
-        while (feeder.receive(sink.data(), sink.size()) == sink.size()) {
+        const auto& batch = traffic[k % traffic.size()];
+        for (const CanFrame& f : batch) feed_end->send(f);
+        std::uint64_t n = batch.size();
+        if (k % 200 == 0) {
+          feed_end->send(extra);
+          ++n;
         }
+        fed.fetch_add(n, std::memory_order_relaxed);
+        ++k;
+        feed_end->discard_received();
       }
     });
 
@@ -182,28 +280,55 @@ void BM_LoadRun(benchmark::State& state) {
     options.first_deadline_ns = monotonic_now_ns() + kCyclePeriodNs;
     options.duration_ns = static_cast<std::int64_t>(seconds * 1e9);
     options.release_cycles = p.controller.supervisor.release_cycles;
-    const std::int64_t cpu0 = thread_cpu_ns();
+    LatencyObserver latency(options.first_deadline_ns);
+    latency.latency_ns.reserve(static_cast<std::size_t>(seconds * 60));
+    latency.deadline_ns.reserve(static_cast<std::size_t>(seconds * 60));
+    const ThreadUsage u0 = thread_usage();
+    const std::uint64_t fed0 = fed.load();
     const LoopOutcome out = run_loop(node, signals, nullptr, nullptr, &latency, options);
-    const std::int64_t cpu = thread_cpu_ns() - cpu0;
+    const ThreadUsage u1 = thread_usage();
+    const std::uint64_t fed1 = fed.load();
     stop = true;
     feed.join();
 
     const BusCounts b = node.bus_counts();
-    state.counters["cpu_share_pct"] = 100.0 * static_cast<double>(cpu) * 1e-9 / out.wall_s;
+    const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
+    state.counters["cpu_share_pct"] = 100.0 * cpu_s / out.wall_s;
+    state.counters["wakeups_per_s"] =
+        static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / out.wall_s;
+    state.counters["preempted_per_s"] =
+        static_cast<double>(u1.involuntary_switches - u0.involuntary_switches) / out.wall_s;
     state.counters["frames_rx"] = static_cast<double>(b.frames_received);
-    state.counters["rx_per_s"] = static_cast<double>(b.frames_received) / out.wall_s;
+    // Frames on the bus per second (the virtual bus's filter passes only the ids the node reads,
+    // as the kernel's would; over the socketpair the node reads them all and filters itself).
+    state.counters["bus_frames_per_s"] = static_cast<double>(fed1 - fed0) / out.wall_s;
     state.counters["dropped"] = static_cast<double>(b.rx_dropped);
     state.counters["overruns"] = static_cast<double>(out.timing.overruns);
     state.counters["jitter_p50_us"] = static_cast<double>(out.timing.period_jitter.p50_ns) / 1e3;
     state.counters["jitter_p99_us"] = static_cast<double>(out.timing.period_jitter.p99_ns) / 1e3;
     state.counters["jitter_max_us"] = static_cast<double>(out.timing.period_jitter.max_ns) / 1e3;
     state.counters["cycle_p99_us"] = static_cast<double>(out.timing.cycle.p99_ns) / 1e3;
+    state.counters["deadline_tx_p50_us"] = quantile_us(latency.deadline_ns, 0.50);
+    state.counters["deadline_tx_p99_us"] = quantile_us(latency.deadline_ns, 0.99);
+    state.counters["deadline_tx_max_us"] = quantile_us(latency.deadline_ns, 1.0);
     state.counters["rx_tx_p50_us"] = quantile_us(latency.latency_ns, 0.50);
     state.counters["rx_tx_p99_us"] = quantile_us(latency.latency_ns, 0.99);
     state.counters["rx_tx_max_us"] = quantile_us(latency.latency_ns, 1.0);
   }
 }
-BENCHMARK(BM_LoadRun)->Arg(60)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+// Args: seconds, bus. 60 s for the numbers, 2 s for scripts/bench.sh --quick.
+BENCHMARK(BM_LoadRun)
+    ->ArgsProduct({{60}, {0, 1}})
+    ->ArgNames({"s", "socketpair"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
+BENCHMARK(BM_LoadRun)
+    ->ArgsProduct({{2}, {0, 1}})
+    ->ArgNames({"s", "socketpair"})
+    ->Iterations(1)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime();
 
 }  // namespace
 

@@ -38,7 +38,8 @@ ulc_project_options(record_check)
 target_link_libraries(record_check PRIVATE ulc::can_io ulc::dbw)
 
 ulc_add_test(NAME test_node
-  SOURCES test_node_cycle.cpp test_lcm_drive.cpp test_run_summary.cpp test_sim_world.cpp
+  SOURCES test_node_cycle.cpp test_node_loop.cpp test_lcm_drive.cpp test_run_summary.cpp
+          test_sim_world.cpp
   LIBS ulc_node_lib nlohmann_json::nlohmann_json
   LABELS node)
 ulc_lcm_target(test_node)

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <ctime>
 #include <memory>
@@ -425,6 +426,36 @@ TEST(SocketCanIo, InterruptedSendIsRetriedOnce) {
 }
 
 // --- setup -----------------------------------------------------------------------------------
+
+// The node drains once per 20 ms cycle: the buffer must hold a full bus between two drains.
+TEST(SocketCanReceiveBuffer, HoldsFiftyMillisecondsOfTheShortestFramesAFullBusCanCarry) {
+  // 500 kbit/s, 47-bit frames (standard id, no data, no stuffing, intermission): 10,638 frames/s.
+  EXPECT_EQ(kWorstCaseFramesPerSecond, 10'638);
+  const std::int64_t in_one_cycle = (kWorstCaseFramesPerSecond * 20 + 999) / 1000;  // 213
+  EXPECT_GE(frames_held(kReceiveBufferBytes), in_one_cycle * 5 / 2);
+  EXPECT_GE(frames_held(kReceiveBufferBytes), 532);
+  // A full bus of 8-byte frames (111 bits: 4,505 frames/s): over 100 ms of them.
+  EXPECT_GE(frames_held(kReceiveBufferBytes), 4'505 / 10);
+  // Within the kernel's default cap (rmem_max 212,992, doubled), so no privilege is needed.
+  EXPECT_LE(kReceiveBufferBytes, 2 * 212'992);
+  EXPECT_EQ(receive_buffer_for(20'000'000), 213 * static_cast<int>(kQueuedFrameBytes));
+}
+
+TEST(SocketCanReceiveBuffer, TheKernelGrantsTheSizeAskedForUpToItsCap) {
+  Pair pair;
+  enable_receive_metadata(pair.transport_end, "pair", kReceiveBufferBytes);
+  SocketCanTransport t(pair.transport_end, "pair", SocketCanOptions{});
+  int rmem_max = 0;
+  if (std::FILE* f = std::fopen("/proc/sys/net/core/rmem_max", "r")) {
+    if (std::fscanf(f, "%d", &rmem_max) != 1) rmem_max = 0;
+    std::fclose(f);
+  }
+  if (rmem_max > 0 && 2 * rmem_max < kReceiveBufferBytes) {
+    EXPECT_EQ(t.receive_buffer_bytes(), 2 * rmem_max);  // capped, and the node can tell
+  } else {
+    EXPECT_EQ(t.receive_buffer_bytes(), kReceiveBufferBytes);
+  }
+}
 
 TEST(SocketCanSetup, BadInterfaceNamesAreRejectedBeforeAnySyscall) {
   for (const char* name : {"", "abcdefghijklmnop"}) {

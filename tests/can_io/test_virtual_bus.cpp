@@ -131,6 +131,26 @@ TEST_F(VirtualBusTest, PollFdIsReadableExactlyWhileFramesWait) {
   EXPECT_TRUE(readable(rx));
 }
 
+TEST_F(VirtualBusTest, FramesWaitingBeforeTheFirstPollFdCallMakeItReadableAtOnce) {
+  auto& tx = bus.attach("tx");
+  auto& rx = bus.attach("rx");
+  tx.send(frame(0x1));  // rx is not armed yet: its eventfd is not signalled
+  EXPECT_TRUE(readable(rx));  // poll_fd() arms it and signals the frame already waiting
+  drain(rx);
+  EXPECT_FALSE(readable(rx));
+}
+
+TEST_F(VirtualBusTest, AnEndpointNeverPolledStillReceivesEverythingInOrder) {
+  auto& tx = bus.attach("tx");
+  auto& rx = bus.attach("rx");
+  for (std::uint32_t id = 1; id <= 3; ++id) tx.send(frame(id));
+  TimedFrame buf[4];
+  ASSERT_EQ(rx.receive(buf, 4), 3u);
+  EXPECT_EQ(buf[0].frame.id, 0x1u);
+  EXPECT_EQ(buf[2].frame.id, 0x3u);
+  EXPECT_EQ(rx.waiting(), 0u);
+}
+
 TEST_F(VirtualBusTest, FilterPassesOnlyTheRequestedIdsAndFormats) {
   auto& tx = bus.attach("tx");
   VirtualBus::EndpointOptions opts;
