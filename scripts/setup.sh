@@ -16,7 +16,7 @@ APT_PACKAGES=(
   iproute2 util-linux              # ip + unshare for the private-network LCM test
   python3-pip python3-venv
 )
-PIP_PACKAGES=(cantools matplotlib)
+PIP_PACKAGES=(cantools matplotlib python-can)   # python-can: the decoding peer of scripts/bench.sh
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -38,7 +38,7 @@ VENV="${ULC_VENV:-$(cd "$(dirname "$0")/.." && pwd)/.venv}"
 if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import cantools, matplotlib" 2>/dev/null; then
+if ! "$VENV/bin/python" -c "import cantools, matplotlib, can" 2>/dev/null; then
   "$VENV/bin/pip" install -q "${PIP_PACKAGES[@]}"
 fi
 echo "setup: done (python tools in $VENV)"

@@ -1,8 +1,33 @@
 // Google Benchmark of one Controller::step(): cruising with steering and pedals active (the
 // common case), at standstill holding, and with everything timed out (the cheapest path).
+// allocs_per_step counts the operator new calls made inside the timed loop (must be 0: the
+// step is real-time safe).
 #include <benchmark/benchmark.h>
 
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <new>
 #include <string>
+
+namespace {
+std::atomic<std::uint64_t> g_allocations{0};
+
+void* allocate(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+// As tests/core/test_no_alloc.cpp: every allocation of the process is counted.
+void* operator new(std::size_t n) { return allocate(n); }
+void* operator new[](std::size_t n) { return allocate(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 #include "ulc/core/controller.hpp"
 #include "ulc/params/load.hpp"
@@ -43,11 +68,16 @@ Inputs inputs(double speed_mps, double lin_vel_mps) {
 void run(benchmark::State& state, Inputs in) {
   Controller ulc = make();
   std::int64_t now = 1'000'000'000;
+  std::uint64_t allocations = 0;
   for (auto _ : state) {
     ++in.command.count;
     now += 20'000'000;
+    const std::uint64_t before = g_allocations.load(std::memory_order_relaxed);
     benchmark::DoNotOptimize(ulc.step(in, now));
+    allocations += g_allocations.load(std::memory_order_relaxed) - before;
   }
+  state.counters["allocs_per_step"] =
+      benchmark::Counter(static_cast<double>(allocations), benchmark::Counter::kAvgIterations);
 }
 
 void BM_StepCruising(benchmark::State& state) { run(state, inputs(20.0, 25.0)); }

@@ -1,0 +1,463 @@
+#!/usr/bin/env python3
+"""Writes docs/performance.md (on stdout) from the raw results of scripts/bench.sh.
+
+Usage: bench_report.py RESULTS_DIR BUILD_DIR   (scripts/bench.sh runs it; not meant by hand)
+
+Every number printed comes from a file in RESULTS_DIR: Google Benchmark JSON (KEY.json),
+CPU times from wait4 (KEY.time), max RSS from /usr/bin/time (KEY.rss), ulc_node summaries, strace -c tables and the peers' JSON
+lines (KEY.out). A measurement that is missing (left out by --quick, or SCHED_FIFO refused)
+prints as "not run", never as a number.
+"""
+
+import json
+import os
+import re
+import sys
+
+W, BUILD = sys.argv[1], sys.argv[2]
+META = json.load(open(os.path.join(W, "meta.json")))
+
+COMMANDS = {}
+for line in open(os.path.join(W, "commands.txt")):
+    key, cmd = line.rstrip("\n").split("\t", 1)
+    COMMANDS[key] = cmd.replace(W + "/", "$TMP/").replace(W, "$TMP")
+LOADS = {}
+for line in open(os.path.join(W, "load.txt")):
+    key, load = line.split()
+    LOADS[key] = load
+
+UNIT_NS = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}
+
+
+def path(name):
+    return os.path.join(W, name)
+
+
+def have(name):
+    return os.path.exists(path(name))
+
+
+# --- readers ------------------------------------------------------------------------------------
+
+def gb(key):
+    """Benchmark name -> {field: value}; aggregates by name_median etc., times in ns."""
+    if not have(key + ".json"):
+        return {}
+    runs = {}
+    for b in json.load(open(path(key + ".json")))["benchmarks"]:
+        scale = UNIT_NS.get(b.get("time_unit", "ns"), 1.0)
+        b = dict(b)
+        for f in ("real_time", "cpu_time"):
+            if f in b:
+                b[f] = b[f] * scale
+        name = b["name"]
+        runs[name] = b
+    return runs
+
+
+def pick(runs, name, agg="median"):
+    """The aggregate (median by default) of a benchmark, or its single run."""
+    return runs.get(name + "_" + agg) or runs.get(name)
+
+
+def timev(key):
+    """bench.sh's KEY.time (/usr/bin/time -v's words) and KEY.rss: user, sys, wall seconds, max RSS
+    (MB), voluntary switches."""
+    if not have(key + ".time"):
+        return None
+    t = {}
+    for line in open(path(key + ".time")):
+        k, _, v = line.strip().rpartition(": ")
+        if k == "User time (seconds)":
+            t["user"] = float(v)
+        elif k == "System time (seconds)":
+            t["sys"] = float(v)
+        elif k == "Maximum resident set size (kbytes)":
+            t["rss_mb"] = int(v) / 1024.0
+        elif k.startswith("Elapsed (wall clock) time"):
+            parts = [float(p) for p in v.split(":")]
+            s = 0.0
+            for p in parts:
+                s = s * 60 + p
+            t["wall"] = s
+        elif k == "Voluntary context switches":
+            t["vcsw"] = int(v)
+    t["cpu"] = t["user"] + t["sys"]
+    if have(key + ".rss"):  # /usr/bin/time's %M: the command's own peak, not its launcher's
+        t["rss_mb"] = int(open(path(key + ".rss")).read().split()[-1]) / 1024.0
+    return t
+
+
+def strace_calls(name):
+    """Total system calls counted by strace -c (every thread)."""
+    total = 0
+    for line in open(path(name)):
+        tok = line.split()
+        if len(tok) >= 5 and re.match(r"^\d+\.\d+$", tok[0]) and tok[-1] != "total":
+            total += int(tok[3])
+    return total
+
+
+def lines_of(name):
+    return sum(1 for l in open(path(name)) if l.startswith("("))
+
+
+def peer(key):
+    return json.loads(open(path(key + ".out")).read().strip().splitlines()[-1])
+
+
+# --- formatting ---------------------------------------------------------------------------------
+
+def num(x, digits=3):
+    """x with `digits` significant digits, thousands separated."""
+    if x is None:
+        return "not run"
+    if x == 0:
+        return "0"
+    mag = abs(x)
+    decimals = max(0, digits - 1 - int(f"{mag:e}".split("e")[1]))
+    return f"{x:,.{decimals}f}"
+
+
+def ns(x):
+    if x is None:
+        return "not run"
+    if x < 1e3:
+        return num(x) + " ns"
+    if x < 1e6:
+        return num(x / 1e3) + " us"
+    if x < 1e9:
+        return num(x / 1e6) + " ms"
+    return num(x / 1e9) + " s"
+
+
+def header(key, extra_keys=()):
+    keys = [key] + list(extra_keys)
+    cmds = [COMMANDS[k] for k in keys if k in COMMANDS]
+    loads = [LOADS[k] for k in keys if k in LOADS]
+    s = "Command: " + "; ".join("`%s`" % c for c in cmds) + "."
+    if loads:
+        s += " Load average at the start: " + ", ".join(loads) + "."
+    return s + "\n"
+
+
+def table(head, rows):
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for r in rows:
+        out.append("| " + " | ".join(str(c) for c in r) + " |")
+    return "\n".join(out) + "\n"
+
+
+def met(ok):
+    if ok is None:
+        return "not run"
+    return "yes" if ok else "**no**"
+
+
+# --- the measurements ---------------------------------------------------------------------------
+
+core = gb("core")
+scen = gb("scenario")
+sim = gb("sim")
+dbw = gb("dbw")
+cio = gb("can_io")
+ncyc = gb("node_cycle")
+nload = gb("node_load")
+nfifo = gb("node_load_fifo")
+
+doc = []
+w = doc.append
+
+w("# Performance\n")
+w("<!-- Written by scripts/bench.sh from what it measured; do not edit by hand: run\n"
+  "     `scripts/bench.sh` (about 10 minutes, on a quiet machine) to regenerate. -->\n")
+w("Every number in this file was measured by `scripts/bench.sh` in one run and written here by it"
+  " (`scripts/bench_report.py`); no number is typed by hand. Regenerate with `scripts/bench.sh`"
+  " on a quiet machine (about 10 minutes); `scripts/bench.sh --quick` is CI's smoke run of the"
+  " same script, whose numbers mean nothing.\n")
+w(table(["run", "value"], [
+    ["date", META["date"]],
+    ["commit", "`%s`" % META["commit"]],
+    ["machine", "%s, %d cores, Linux %s" % (META["cpu"], META["cores"], META["kernel"])],
+    ["build", "`%s` preset (%s)" % (META["preset"], BUILD)],
+    ["load average", "%.2f at the start, %.2f at the end" % (META["load_start"], META.get("load_end", 0.0))],
+    ["mode", "**--quick (smoke run: the numbers mean nothing)**" if META["quick"] else "full"],
+    ["duration", "%d s" % META.get("run_s", 0)],
+]))
+w("Google Benchmark figures are CPU time per item, the median of the repetitions (Debian's"
+  " libbenchmark prints \"Library was built as DEBUG\": that is the library, not our code). On a"
+  " loaded machine read CPU columns, not wall-clock ones.\n")
+
+# values used by several tables
+step = pick(core, "BM_StepCruising")
+core_step = pick(scen, "BM_CoreStep")
+base_step = pick(scen, "BM_BaselineStep")
+simsec = pick(sim, "BM_SimulatedSecond")
+sim_rtf = 1e9 / simsec["cpu_time"] if simsec else None
+fast = timev("sim_fast")
+fast_sum = json.load(open(path("sim_fast.json"))) if have("sim_fast.json") else None
+fast_kernel = 100.0 * fast["sys"] / fast["cpu"] if fast and fast["cpu"] > 0 else None
+fast_calls = strace_calls("sim_fast.strace") if have("sim_fast.strace") else None
+fast_cycles = fast_sum["cycles"] if fast_sum else None
+
+
+def load_row(runs, socketpair):
+    for name, b in runs.items():
+        if name.startswith("BM_LoadRun/") and "/socketpair:%d/" % socketpair in name + "/":
+            return b
+    return None
+
+
+sp_normal = load_row(nload, 1)
+sp_fifo = load_row(nfifo, 1)
+
+# --- goals --------------------------------------------------------------------------------------
+w("## Goals\n")
+w("Issue 12's goals against this run (benchmarks, not timed tests). The node's rows are the load"
+  " run over the SocketCAN transport on a socketpair (below).\n")
+rows = []
+if sp_normal:
+    rows.append(["node CPU at 4,505 frames/s, 0 dropped", "<= 0.5 % of a core, 0",
+                 "%s %%, %d dropped" % (num(sp_normal["cpu_share_pct"]), sp_normal["dropped"]),
+                 met(sp_normal["cpu_share_pct"] <= 0.5 and sp_normal["dropped"] == 0)])
+if sp_fifo:
+    rows.append(["loop jitter under SCHED_FIFO", "p99 <= 100 us, max <= 500 us",
+                 "p99 %s us, max %s us" % (num(sp_fifo["jitter_p99_us"]), num(sp_fifo["jitter_max_us"])),
+                 met(sp_fifo["jitter_p99_us"] <= 100 and sp_fifo["jitter_max_us"] <= 500)])
+else:
+    rows.append(["loop jitter under SCHED_FIFO", "p99 <= 100 us, max <= 500 us", "not run (no SCHED_FIFO)", "not run"])
+lat = sp_fifo or sp_normal
+if lat:
+    rows.append(["deadline to transmit%s" % (" (SCHED_FIFO)" if sp_fifo else ""), "p99 <= 1 ms",
+                 "p99 %s us" % num(lat["deadline_tx_p99_us"]), met(lat["deadline_tx_p99_us"] <= 1000)])
+if sim_rtf:
+    rows.append(["simulator, one car", ">= 5,000x real time", "%sx" % num(sim_rtf), met(sim_rtf >= 5000)])
+if fast_kernel is not None:
+    rows.append(["`ulc_node --sim --fast` in the kernel", "< 5 % of its CPU time",
+                 "%s %%" % num(fast_kernel, 2), met(fast_kernel < 5)])
+if step:
+    rows.append(["core step (cruising), allocations", "median <= 0.6 us, 0",
+                 "%s, %s per step" % (ns(step["cpu_time"]), num(step.get("allocs_per_step", 0.0))),
+                 met(step["cpu_time"] <= 600 and step.get("allocs_per_step", 1) == 0)])
+# ulc_decode (item 3 of the issue, engineer dbw's): the program on the 1x log, against cantools.
+t_text, t_json, t_sum = timev("decode_text_1x"), timev("decode_json_1x"), timev("decode_summary_1x")
+n_1x = lines_of("log_1x.log")
+t_peer, p_cantools = timev("decode_text_peer"), peer("peer_cantools")
+if t_text and t_json and t_sum and t_peer:
+    r_text, r_json, r_sum = (n_1x / t["cpu"] for t in (t_text, t_json, t_sum))
+    ratio = (lines_of("log_peer.log") / t_peer["cpu"]) / p_cantools["frames_per_s"]
+    rows.append(["`ulc_decode` text and JSON", ">= 6 M frames/s, >= 50x cantools",
+                 "%s M and %s M frames/s; %sx cantools" % (num(r_text / 1e6), num(r_json / 1e6), num(ratio)),
+                 met(min(r_text, r_json) >= 6e6 and ratio >= 50)])
+    rows.append(["`ulc_decode --summary-only`", ">= 15 M frames/s", "%s M frames/s" % num(r_sum / 1e6),
+                 met(r_sum >= 15e6)])
+w(table(["goal", "target", "measured", "met"], rows))
+
+# --- core step --------------------------------------------------------------------------------
+w("## Controller step (bench/core, bench/scenario)\n")
+w(header("core", ["scenario"]))
+rows = []
+for name, what in [("BM_StepCruising", "cruising at 20 m/s, steering and pedals active"),
+                   ("BM_StepHolding", "standstill, holding"),
+                   ("BM_StepTimedOut", "command timed out (cheapest path)")]:
+    b = pick(core, name)
+    if b:
+        rows.append(["`%s`" % name, what, ns(b["cpu_time"]), num(b.get("allocs_per_step", 0.0))])
+for name, what in [("BM_CoreStep", "`core::Controller::step`, 15 m/s in a curve"),
+                   ("BM_BaselineStep", "`baseline::TwistController::step`, same inputs"),
+                   ("BM_PlayerCycle", "the scenario player's frames of one 20 ms cycle")]:
+    b = pick(scen, name)
+    if b:
+        rows.append(["`%s`" % name, what, ns(b["cpu_time"]), ""])
+w(table(["benchmark", "what", "CPU per call", "allocations per step"], rows))
+if core_step and base_step:
+    w("The ULC's step costs %sx the twist-controller baseline's (%s vs %s, same run). At %s per"
+      " 20 ms cycle the step is %s %% of one core in real time.\n" % (
+          num(core_step["cpu_time"] / base_step["cpu_time"]), ns(core_step["cpu_time"]),
+          ns(base_step["cpu_time"]), ns(core_step["cpu_time"]),
+          num(100 * core_step["cpu_time"] / 20e6, 2)))
+
+suite_u = pick(scen, "BM_ScenarioSuiteUlc")
+suite_b = pick(scen, "BM_ScenarioSuiteBaseline")
+w("## Scenario suite (bench/scenario)\n")
+if suite_u and suite_b:
+    w(header("scenario"))
+    w(table(["benchmark", "scenarios", "wall per suite", "simulated s per wall s"], [
+        ["`BM_ScenarioSuiteUlc`", num(suite_u["scenarios"]), ns(suite_u["real_time"]), num(suite_u["sim_s_per_wall_s"])],
+        ["`BM_ScenarioSuiteBaseline`", num(suite_b["scenarios"]), ns(suite_b["real_time"]), num(suite_b["sim_s_per_wall_s"])],
+    ]))
+else:
+    w("not run (--quick)\n")
+
+# --- simulator ----------------------------------------------------------------------------------
+w("## Simulator (bench/sim, ulc_node --sim --fast)\n")
+w(header("sim", ["sim_fast", "sim_fast_strace", "sim_fast_lcm", "sim_fast_lcm_strace"]))
+rows = []
+if simsec:
+    rows.append(["`BM_SimulatedSecond`: one simulated second of the Pacifica (1000 steps of 1 ms,"
+                 " reports encoded, commands decoded)", ns(simsec["cpu_time"]) + " CPU", "%sx real time" % num(sim_rtf)])
+if fast and fast_sum:
+    rows.append(["`ulc_node --sim --fast`: the demo drive, %s simulated s, %d cycles" % (
+        num(fast_sum["duration_s"]), fast_sum["cycles"]),
+        "%s s user + %s s system, %s MB max RSS" % (num(fast["user"]), num(fast["sys"]), num(fast["rss_mb"])),
+        "%sx real time; %s %% in the kernel" % (num(fast_sum["duration_s"] / fast["cpu"]) if fast["cpu"] > 0 else "-",
+                                                num(fast_kernel, 2))])
+if fast_calls is not None and fast_cycles:
+    rows.append(["system calls of the same run (strace -f -c), start-up included",
+                 "%s calls" % num(fast_calls), "%s per cycle" % num(fast_calls / fast_cycles)])
+lcm_t = timev("sim_fast_lcm")
+if lcm_t and have("sim_fast_lcm.json"):
+    ls = json.load(open(path("sim_fast_lcm.json")))
+    rows.append(["the same with telemetry on LCM `memq://` (one message per cycle)",
+                 "%s s user + %s s system, %s MB max RSS" % (num(lcm_t["user"]), num(lcm_t["sys"]), num(lcm_t["rss_mb"])),
+                 "%sx real time; %s %% in the kernel" % (num(ls["duration_s"] / lcm_t["cpu"]) if lcm_t["cpu"] > 0 else "-",
+                                                         num(100.0 * lcm_t["sys"] / lcm_t["cpu"], 2) if lcm_t["cpu"] > 0 else "-")])
+    if have("sim_fast_lcm.strace"):
+        c = strace_calls("sim_fast_lcm.strace")
+        rows.append(["system calls of that run (strace -f -c)", "%s calls" % num(c), "%s per cycle" % num(c / ls["cycles"])])
+w(table(["what", "cost", "rate"], rows))
+
+# --- node -------------------------------------------------------------------------------------
+w("## ulc_node (bench/node)\n")
+w("The kernel here has no CAN. `BM_NodeCycle` is one cycle's work on the in-process virtual bus;"
+  " the load runs feed 4,505 frames/s (a full 500 kbit/s bus of 8-byte frames: the car's reports,"
+  " the stack's 0x076/0x077, other ECUs) from another thread in 1 ms batches for the whole run,"
+  " to the node loop (`run_loop`) on the virtual bus, or on the SocketCAN transport over an"
+  " AF_UNIX socketpair (the node's real receive path: `recvmmsg`, `SO_TIMESTAMPNS`; no kernel"
+  " filter there, so the node reads all 4,505 frames/s and filters them itself). Wake-ups are the"
+  " node thread's voluntary context switches. Deadline to transmit: the cycle's 20 ms deadline to"
+  " the end of its sends; receive to transmit: the newest 0x076's kernel receive time to the end"
+  " of the sends (mostly the wait for the deadline, by design).\n")
+w(header("node_cycle", ["node_load", "node_load_fifo"]))
+b = pick(ncyc, "BM_NodeCycle")
+if b:
+    w("`BM_NodeCycle` (drain 90 frames, decode, step, encode, send): %s median.\n" % ns(b["real_time"]))
+rows = []
+for label, runs in [("normal", nload), ("SCHED_FIFO 80", nfifo)]:
+    for sp in (0, 1):
+        r = load_row(runs, sp)
+        if not r:
+            continue
+        rows.append([label, "socketpair (SocketCAN)" if sp else "virtual bus",
+                     num(r["bus_frames_per_s"]), num(r["cpu_share_pct"]), num(r["wakeups_per_s"]),
+                     "%d" % r["dropped"], "%d" % r["overruns"],
+                     "%s / %s / %s" % (num(r["jitter_p50_us"]), num(r["jitter_p99_us"]), num(r["jitter_max_us"])),
+                     "%s / %s / %s" % (num(r["deadline_tx_p50_us"]), num(r["deadline_tx_p99_us"]), num(r["deadline_tx_max_us"])),
+                     "%s / %s" % (num(r["rx_tx_p50_us"] / 1e3), num(r["rx_tx_p99_us"] / 1e3))])
+w(table(["scheduling", "bus", "frames/s", "node CPU %", "wake-ups/s", "dropped", "overruns",
+         "jitter p50/p99/max us", "deadline to tx p50/p99/max us", "rx to tx p50/p99 ms"], rows))
+
+# --- decoding -------------------------------------------------------------------------------
+w("## ulc_decode and its peers\n")
+w("The sample drive (`tests/data/sample_drive.log`) repeated with its time running on. Rates are"
+  " frames per CPU second (user + system) of the whole process; the peers' are of their read,"
+  " decode and print loop only (interpreter start-up and DBC load left out), on a slice of the same"
+  " log, printing the same one line per frame to /dev/null. cantools: `bench/peers/decode_peer.py`"
+  " (lines split by hand, `cantools` decodes); python-can + cantools: `can.LogReader` reads,"
+  " `cantools` decodes.\n")
+w(header("decode_text_1x", ["decode_json_1x", "decode_summary_1x", "decode_text_peer", "peer_cantools",
+                            "peer_cantools_json", "peer_python_can"]))
+rows = []
+n1 = lines_of("log_1x.log")
+npeer = lines_of("log_peer.log")
+ulc_rates = {}
+for key, what in [("decode_text_1x", "`ulc_decode` text"), ("decode_json_1x", "`ulc_decode --json`"),
+                  ("decode_summary_1x", "`ulc_decode --summary-only`")]:
+    t = timev(key)
+    rate = n1 / t["cpu"] if t["cpu"] > 0 else None
+    ulc_rates[key] = rate
+    rows.append([what, num(n1), "%s s" % num(t["cpu"]), num(rate), num(t["rss_mb"]) + " MB", ""])
+tpeer = timev("decode_text_peer")
+ulc_peer_rate = npeer / tpeer["cpu"] if tpeer["cpu"] > 0 else None
+rows.append(["`ulc_decode` text, the peers' slice", num(npeer), "%s s" % num(tpeer["cpu"]), num(ulc_peer_rate),
+             num(tpeer["rss_mb"]) + " MB", "1"])
+for key, what, ref in [("peer_cantools", "cantools, text", ulc_peer_rate),
+                       ("peer_cantools_json", "cantools, JSON", ulc_rates["decode_json_1x"]),
+                       ("peer_python_can", "python-can + cantools, text", ulc_peer_rate)]:
+    p = peer(key)
+    t = timev(key)
+    rows.append([what, num(p["frames"]), "%s s" % num(p["cpu_s"]), num(p["frames_per_s"]), num(t["rss_mb"]) + " MB",
+                 "ulc_decode is %sx faster" % num(ref / p["frames_per_s"]) if ref and p["frames_per_s"] > 0 else "-"])
+w(table(["decoder", "frames", "CPU", "frames/s", "max RSS", "ratio"], rows))
+
+w("### Codec (bench/dbw)\n")
+w(header("dbw"))
+dec = [b for n, b in dbw.items() if n.startswith("BM_Decode<")]
+enc = [b for n, b in dbw.items() if n.startswith("BM_Encode<")]
+rows = []
+if dec:
+    lo, hi = min(dec, key=lambda b: b["cpu_time"]), max(dec, key=lambda b: b["cpu_time"])
+    rows.append(["decode one message (`BM_Decode<Msg>`, %d messages)" % len(dec),
+                 "%s - %s (slowest %s)" % (ns(lo["cpu_time"]), ns(hi["cpu_time"]), hi["name"][10:-1])])
+if enc:
+    lo, hi = min(enc, key=lambda b: b["cpu_time"]), max(enc, key=lambda b: b["cpu_time"])
+    rows.append(["encode one message (`BM_Encode<Msg>`)",
+                 "%s - %s (slowest %s)" % (ns(lo["cpu_time"]), ns(hi["cpu_time"]), hi["name"][10:-1])])
+b = dbw.get("BM_DecodeSignals")
+if b:
+    rows.append(["`decode_signals` on the sample log's frame mix", ns(b["cpu_time"])])
+for n, b in sorted(dbw.items()):
+    if n.startswith("BM_DecodeLog/"):
+        rows.append(["ulc_decode's loop from memory (`BM_DecodeLog`, %s)" % b.get("label", n),
+                     "%s frames/s" % num(b["items_per_second"])])
+w(table(["what", "CPU"], rows))
+
+# --- can_io ---------------------------------------------------------------------------------
+w("## Transports and candump logs (bench/can_io)\n")
+w(header("can_io"))
+rows = []
+for n, b in cio.items():
+    if "items_per_second" in b:
+        rows.append(["`%s`" % n, ns(b["cpu_time"]), "%s /s" % num(b["items_per_second"])])
+    else:
+        rows.append(["`%s`" % n, ns(b["cpu_time"]), ""])
+w(table(["benchmark", "CPU per iteration", "items"], rows))
+w("`BM_VirtualBusSendReceive/polled:0`: a receiver nobody polls (the simulator's endpoints,"
+  " `ulc_node --sim`), no system call; `polled:1`: an armed receiver, one eventfd write and read"
+  " per frame. `BM_SocketCanIoOverSocketpair`: one `send` and one `recvmmsg`.\n")
+
+# --- scaling ------------------------------------------------------------------------------------
+w("## Scaling\n")
+w("Cost against work: it should grow linearly (constant cost per unit) with flat memory.\n")
+w("### ulc_decode on 1x, 4x and 16x a log\n")
+w(header("decode_text_1x", ["decode_text_4x", "decode_text_16x", "decode_summary_1x", "decode_summary_4x",
+                            "decode_summary_16x"]))
+rows = []
+for mode in ("text", "summary"):
+    for mult in (1, 4, 16):
+        key = "decode_%s_%dx" % (mode, mult)
+        t = timev(key)
+        n = lines_of("log_%dx.log" % mult)
+        rows.append([mode, "%dx" % mult, num(n), "%s s" % num(t["cpu"]), ns(1e9 * t["cpu"] / n), num(t["rss_mb"]) + " MB"])
+w(table(["output", "log", "frames", "CPU", "CPU per frame", "max RSS"], rows))
+
+w("### ulc_node over a drive that keeps driving\n")
+w("`bench/node/long_drive.yaml`: an hour of weaving at 10-20 m/s, cut by `--duration`.\n")
+drive_keys = sorted([k for k in COMMANDS if k.startswith("drive_")], key=lambda k: int(k[6:-3]))
+w(header(drive_keys[0], drive_keys[1:]) if drive_keys else "")
+rows = []
+for k in drive_keys:
+    t = timev(k)
+    s = json.load(open(path(k + ".json")))
+    rows.append([num(s["duration_s"]), num(s["distance_m"] / 1000.0), "%s s" % num(t["cpu"]),
+                 "%s us" % num(1e6 * t["cpu"] / s["duration_s"]), "%sx" % num(s["duration_s"] / t["cpu"]),
+                 num(t["rss_mb"]) + " MB"])
+w(table(["simulated s", "km driven", "CPU", "CPU per simulated s", "real-time factor", "max RSS"], rows))
+
+w("### The scenario sweep against the number of cars\n")
+if os.environ.get("ULC_SWEEP_CMD"):
+    w("Each car: the sweep program's own car (`ULC_SWEEP_CMD`).\n")
+else:
+    w("Each car: one run of the scenario suite with the ULC under its own simulator seed"
+      " (`ulc_scenarios --seed K`), one process per car; the robustness sweep program replaces this"
+      " through `ULC_SWEEP_CMD` (see scripts/bench.sh).\n")
+sweep_keys = sorted([k for k in COMMANDS if k.startswith("sweep_")], key=lambda k: int(k[6:]))
+w(header(sweep_keys[0], sweep_keys[1:]) if sweep_keys else "")
+rows = []
+for k in sweep_keys:
+    cars = int(k[6:])
+    t = timev(k)
+    rows.append([cars, "%s s" % num(t["cpu"]), "%s s" % num(t["cpu"] / cars), num(t["rss_mb"]) + " MB"])
+w(table(["cars", "CPU", "CPU per car", "max RSS (largest process)"], rows))
+
+sys.stdout.write("\n".join(doc))
