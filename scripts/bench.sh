@@ -138,7 +138,11 @@ strace -f -c -o "$W/sim_fast_lcm.strace" "$BUILD/apps/ulc_node" --sim --fast --q
   > /dev/null 2>&1
 
 # --- codec, candump, transports ---------------------------------------------------------------
-gbench dbw bench_dbw --benchmark_min_time="$MIN_TIME"
+if [ "$quick" = 1 ]; then
+  gbench dbw bench_dbw --benchmark_min_time="$MIN_TIME" --benchmark_filter=-DecodeLog
+else
+  gbench dbw bench_dbw --benchmark_min_time="$MIN_TIME"
+fi
 gbench can_io bench_can_io --benchmark_min_time="$MIN_TIME"
 
 # --- ulc_node: one cycle, load runs ---------------------------------------------------------
