@@ -114,7 +114,7 @@ void BM_NodeCycle(benchmark::State& state) {
   LoopTiming timing(kCyclePeriodNs);
   const auto traffic = traffic_20ms();
   std::vector<TimedFrame> sink(64);
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     for (std::size_t k = 0; k < traffic.size(); ++k) {
       now += kMs;
       for (const CanFrame& f : traffic[k]) feeder.send(f);
@@ -228,7 +228,7 @@ void BM_LoadRun(benchmark::State& state) {
   const double seconds = static_cast<double>(state.range(0));
   const bool socketpair_bus = state.range(1) == 1;
   const NodeParams p = params();
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     core::Controller controller(p.vehicle, p.controller);
     can_io::VirtualBus bus(monotonic_now_ns);
     std::unique_ptr<can_io::Transport> pair_transport;
