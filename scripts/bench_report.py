@@ -234,7 +234,13 @@ if sim_rtf:
     rows.append(["simulator, one car", ">= 5,000x real time", "%sx" % num(sim_rtf), met(sim_rtf >= 5000)])
 if fast_kernel is not None:
     rows.append(["`ulc_node --sim --fast` in the kernel", "< 5 % of its CPU time",
-                 "%s %%" % num(fast_kernel, 2), met(fast_kernel < 5)])
+                 "%s %% (the demo drive, start-up included)" % num(fast_kernel, 2), met(fast_kernel < 5)])
+long_keys = sorted([k for k in COMMANDS if k.startswith("drive_")], key=lambda k: int(k[6:-3]))
+if long_keys:
+    lt = timev(long_keys[-1])
+    lk = 100.0 * lt["sys"] / lt["cpu"] if lt["cpu"] > 0 else None
+    rows.append(["`ulc_node --sim --fast` in the kernel, the longest drive", "< 5 % of its CPU time",
+                 "%s %% (%s simulated min)" % (num(lk, 2), long_keys[-1][6:-3]), met(lk is not None and lk < 5)])
 if step:
     rows.append(["core step (cruising), allocations", "median <= 0.6 us, 0",
                  "%s, %s per step" % (ns(step["cpu_time"]), num(step.get("allocs_per_step", 0.0))),
@@ -441,8 +447,9 @@ for k in drive_keys:
     s = json.load(open(path(k + ".json")))
     rows.append([num(s["duration_s"]), num(s["distance_m"] / 1000.0), "%s s" % num(t["cpu"]),
                  "%s us" % num(1e6 * t["cpu"] / s["duration_s"]), "%sx" % num(s["duration_s"] / t["cpu"]),
-                 num(t["rss_mb"]) + " MB"])
-w(table(["simulated s", "km driven", "CPU", "CPU per simulated s", "real-time factor", "max RSS"], rows))
+                 "%s %%" % num(100.0 * t["sys"] / t["cpu"], 2), num(t["rss_mb"]) + " MB"])
+w(table(["simulated s", "km driven", "CPU", "CPU per simulated s", "real-time factor", "in the kernel",
+         "max RSS"], rows))
 
 w("### The scenario sweep against the number of cars\n")
 if os.environ.get("ULC_SWEEP_CMD"):
