@@ -19,7 +19,7 @@ APT_PACKAGES=(
   python3-pip python3-venv
   pybind11-dev python3-dev         # the ulc Python package (python/)
 )
-PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest)
+PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest python-can)   # python-can: the decoding peer of scripts/bench.sh
 
 SUDO=""
 if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
@@ -41,7 +41,7 @@ VENV="${ULC_VENV:-$(cd "$(dirname "$0")/.." && pwd)/.venv}"
 if [ ! -x "$VENV/bin/python" ]; then
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import cantools, matplotlib, numpy, dask.distributed, pytest" 2>/dev/null; then
+if ! "$VENV/bin/python" -c "import cantools, matplotlib, numpy, dask.distributed, pytest, can" 2>/dev/null; then
   "$VENV/bin/pip" install -q "${PIP_PACKAGES[@]}"
 fi
 echo "setup: done (python tools in $VENV)"
