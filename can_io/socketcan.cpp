@@ -213,6 +213,7 @@ std::unique_ptr<SocketCanTransport> SocketCanTransport::open(const std::string& 
   return std::make_unique<SocketCanTransport>(fd, iface, std::move(options));
 }
 
+// cppcheck-suppress passedByValue ; by value on purpose: options.filter (a vector) is moved from
 SocketCanTransport::SocketCanTransport(int fd, std::string name, SocketCanOptions options, SendFunction send_fn)
     : Transport(std::move(name)),
       fd_(fd),

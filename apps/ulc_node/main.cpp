@@ -2,7 +2,8 @@
 //
 // Exit status: 0 after a normal end (duration, scenario end, SIGINT, SIGTERM); 1 when setup
 // fails (bad parameters, unknown scenario, CAN interface missing or down, LCM URL refused or
-// LCM unable to receive when --command-source lcm needs it, record file not writable); 2 for a
+// LCM unable to receive when --command-source lcm needs it, record or summary file not writable)
+// or when a write fails (stdout, the record, the summary; the error names it); 2 for a
 // command-line error.
 
 #include <csignal>
@@ -16,6 +17,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include "apps/common/checked_output.hpp"
 #include "apps/lcm/command_input.hpp"
 #include "apps/lcm/lcm_open.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
@@ -111,6 +113,9 @@ LcmSide open_lcm_side(const NodeOptions& o) {
 }
 
 int run(const NodeOptions& o, ShutdownSignals& signals) {
+  // Opened first, so that an unwritable --summary path stops the node before it runs.
+  std::optional<apps::OutputFile> summary_file;
+  if (!o.summary_path.empty()) summary_file.emplace(o.summary_path, "summary");
   const NodeParams params = load_node_params(o.params_path, o.sim);
   core::Controller controller(params.vehicle, params.controller);
   const bool commands_from_lcm = o.command_source == CommandSource::kLcm;
@@ -235,7 +240,12 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   s.timing_simulated = o.sim && o.fast;
 
   if (!o.quiet) print_summary_table(s, std::cout);
-  if (!o.summary_path.empty()) write_summary_json(s, o.summary_path);
+  if (summary_file) summary_file->commit(summary_json(s));
+  const std::string out_error = apps::flush_stdout("writing the summary table");
+  if (!out_error.empty()) {
+    std::fprintf(stderr, "ulc_node: %s\n", out_error.c_str());
+    return 1;
+  }
   return recorder && !recorder->good() ? 1 : 0;
 }
 

@@ -44,6 +44,23 @@ CLI::Validator subscribed_channel_name() {
       "");
 }
 
+/// --duration: a positive number of seconds up to kMaxDurationS (one year). The bound keeps the
+/// run's length in nanoseconds far inside int64 and reads as a number a person would write.
+constexpr double kMaxDurationS = 31'536'000.0;
+
+CLI::Validator duration_seconds() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double s = 0.0;
+        if (!CLI::detail::lexical_cast(text, s) || !(s > 0.0) || s > kMaxDurationS) {
+          return "'" + text + "' is not a duration: give seconds, more than 0 and at most " +
+                 std::to_string(static_cast<long>(kMaxDurationS)) + " (one year)";
+        }
+        return "";
+      },
+      "");
+}
+
 ParseResult usage_error(const std::string& text) {
   ParseResult r;
   r.err = "ulc_node: " + text + "\nRun with --help for more information.\n";
@@ -137,7 +154,7 @@ ParseResult parse_options(int argc, const char* const* argv, const std::string& 
                  "Stop after S seconds (default: the scenario's length with --sim, until a "
                  "signal with --can)")
       ->type_name("S")
-      ->check(CLI::PositiveNumber);
+      ->check(duration_seconds());
   app.add_option("--summary", o.summary_path, "Write the end-of-run summary to FILE as JSON")
       ->type_name("FILE");
   app.add_option("--rt-priority", o.rt_priority,

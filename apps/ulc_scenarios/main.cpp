@@ -9,8 +9,11 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
+#include "apps/common/checked_output.hpp"
 #include "apps/ulc_scenarios/closed_loop.hpp"
 #include "apps/ulc_scenarios/goal_exceptions.hpp"
 #include "apps/ulc_scenarios/results.hpp"
@@ -45,8 +48,19 @@ std::unique_ptr<ulc::core::LatLonController> make_controller(const std::string& 
   throw std::invalid_argument("unknown controller '" + name + "' (known: ulc, baseline)");
 }
 
+/// `status`, or 2 (with the error on stderr) when what was printed did not reach stdout.
+int stdout_status(int status = 0) {
+  const std::string err = ulc::apps::flush_stdout();
+  if (err.empty()) return status;
+  std::cerr << "ulc_scenarios: " << err << "\n";
+  return 2;
+}
+
 int run(const Options& o) {
   namespace sc = ulc::scenario;
+  // Opened first, so that an unwritable --json path stops the program before the runs.
+  std::optional<ulc::apps::OutputFile> json_file;
+  if (!o.json_file.empty()) json_file.emplace(o.json_file, "JSON results");
   std::vector<std::string> names = o.scenarios;
   if (names.empty()) names = sc::list_scenarios(o.scenarios_dir);
   if (names.empty()) throw std::runtime_error("no scenarios in " + o.scenarios_dir);
@@ -58,7 +72,7 @@ int run(const Options& o) {
     for (const sc::Scenario& s : scenarios) {
       std::cout << s.name << "  " << static_cast<double>(s.duration_ns) * 1e-9 << " s  " << s.description << "\n";
     }
-    return 0;
+    return stdout_status();
   }
 
   ulc::runner::RunSetup setup;
@@ -84,11 +98,16 @@ int run(const Options& o) {
     for (auto& c : controllers) {
       runs.push_back(ulc::runner::run_closed_loop(s, *c, setup));
       ulc::runner::RunResult& r = runs.back();
-      if (!o.quiet) std::cout << ulc::runner::summary_line(r) << std::endl;
+      if (!o.quiet) {
+        std::cout << ulc::runner::summary_line(r) << std::endl;
+        ulc::apps::require_stdout();
+      }
       if (!o.trace_dir.empty()) {
-        std::ofstream csv(o.trace_dir + "/" + r.scenario + "." + r.controller + ".csv");
-        ulc::runner::write_trace_csv(csv, r);
-        if (!csv) throw std::runtime_error("cannot write the trace of " + r.scenario + " to " + o.trace_dir);
+        ulc::apps::OutputFile csv(o.trace_dir + "/" + r.scenario + "." + r.controller + ".csv",
+                                  "trace");
+        std::ostringstream text;
+        ulc::runner::write_trace_csv(text, r);
+        csv.commit(text.str());
         r.trace.clear();
         r.trace.shrink_to_fit();
       }
@@ -110,10 +129,10 @@ int run(const Options& o) {
     exception_checks = ulc::runner::apply_goal_exceptions(exceptions, judged, o.scenarios.empty());
   }
 
-  if (!o.json_file.empty()) {
-    std::ofstream js(o.json_file);
+  if (json_file) {
+    std::ostringstream js;
     ulc::runner::write_json(js, runs, goal);
-    if (!js) throw std::runtime_error("cannot write " + o.json_file);
+    json_file->commit(js.str());
   }
   if (!o.results_md.empty()) {
     ulc::runner::replace_marked_section(o.results_md,
@@ -138,7 +157,7 @@ int run(const Options& o) {
       return 2;
     }
     std::cout << (met ? "goal met on every scenario" : "goal missed") << " (" << goal.size() << " scenarios)\n";
-    if (o.goal_exceptions.empty()) return met ? 0 : 1;
+    if (o.goal_exceptions.empty()) return stdout_status(met ? 0 : 1);
     // CI: every comparison not listed must meet the goal; a listed one must stay within its
     // entry, and an entry that meets the goal must be removed.
     bool ci_ok = true;
@@ -150,9 +169,9 @@ int run(const Options& o) {
     }
     std::cout << (ci_ok ? "goal met except for the listed exceptions" : "goal missed beyond the listed exceptions")
               << " (" << o.goal_exceptions << ")\n";
-    return ci_ok ? 0 : 1;
+    return stdout_status(ci_ok ? 0 : 1);
   }
-  return 0;
+  return stdout_status();
 }
 
 }  // namespace
@@ -164,7 +183,7 @@ int main(int argc, char** argv) {
       "Pacifica in simulated time and scores every run from the simulator's truth\n"
       "(docs/scenarios.md, \"Scores\"). Prints one line per run; --json, --results-md and\n"
       "--trace-dir write the results. Exit status: 0 done (with --goal: goal met), 1 goal\n"
-      "missed (--goal), 2 bad input."};
+      "missed (--goal), 2 bad input or an output that could not be written (named)."};
   app.add_option("scenarios", o.scenarios,
                  "Scenario names (looked up in --scenarios-dir) or files; default: every *.yaml there");
   app.add_option("--scenarios-dir", o.scenarios_dir, "Directory of scenario files")->capture_default_str();

@@ -238,7 +238,9 @@ void replace_marked_section(const std::string& path, const std::string& body) {
   }
   const std::string out = text.substr(0, b + kBegin.size()) + "\n" + body + text.substr(e);
   std::ofstream of(path);
-  if (!(of << out)) throw std::runtime_error(path + ": cannot write");
+  of << out;
+  of.close();  // a full disk shows only at the close
+  if (of.fail()) throw std::runtime_error(path + ": cannot write");
 }
 
 void write_trace_csv(std::ostream& os, const RunResult& run) {

@@ -43,7 +43,8 @@ ulc_add_test(NAME test_node
   LABELS node)
 ulc_lcm_target(test_node)
 
-foreach(case sim_fast sigterm bad_can unknown_scenario bad_params no_lcm telemetry_netns
+foreach(case sim_fast sigterm bad_can unknown_scenario bad_params no_lcm unwritable_summary
+             unwritable_outputs telemetry_netns
              lcm_commands_netns lcm_unreachable_netns)
   add_test(NAME ulc_node_${case}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/node_e2e_test.sh ${case} $<TARGET_FILE:ulc_node>

@@ -12,6 +12,8 @@
 #   lcm_commands_netns  --sim --command-source lcm in real time, driven by a second process
 #                     (lcm_stack_probe) over udpm inside a private network namespace: the car
 #                     drives off, the NaN command is rejected, the scenario's commands stay off
+#   unwritable_summary  --summary in a missing directory: exit 1 at start-up (no run), naming it
+#   unwritable_outputs  stdout on /dev/full, then the record on /dev/full: exit 1 naming each
 #   lcm_unreachable_netns  no multicast route: the default URL failing costs telemetry only (a
 #                     warning), but --command-source lcm without LCM is an error naming it
 # Usage: node_e2e_test.sh CASE ULC_NODE RECORD_CHECK TELEMETRY_PROBE SOURCE_DIR ULC_DECODE
@@ -170,6 +172,38 @@ PY
   cat "$tmp/err"
   [ "$status" -eq 1 ] || fail "exit $status, want 1"
   grep -q "command-source lcm needs it" "$tmp/err" || fail "the error does not say why"
+  ;;
+unwritable_summary)
+  # The scenario is 50 s of simulated time; refused at start-up, the node never plays it.
+  status=0
+  "$node" --sim --fast --scenario demo_drive "${lcm[@]}" --quiet --summary "$tmp/no/s.json" \
+    --record "$tmp/r.log" 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "exit $status, want 1"
+  grep -q "$tmp/no/s.json: cannot write the summary: No such file or directory" "$tmp/err" \
+    || fail "the error does not name the path and the reason"
+  [ ! -s "$tmp/r.log" ] || fail "the node ran before refusing the summary path"
+  ;;
+unwritable_outputs)
+  status=0
+  "$node" --sim --fast --duration 1 "${lcm[@]}" >/dev/full 2>"$tmp/err" || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "stdout on /dev/full: exit $status, want 1"
+  grep -q "stdout: writing the summary table failed: No space left on device" "$tmp/err" \
+    || fail "the error does not name stdout and the reason"
+  status=0
+  "$node" --sim --fast --duration 1 "${lcm[@]}" --quiet --record /dev/full 2>"$tmp/err" \
+    || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "record on /dev/full: exit $status, want 1"
+  grep -q "/dev/full" "$tmp/err" || fail "the error does not name the record"
+  status=0
+  "$node" --sim --fast --duration 1 "${lcm[@]}" --quiet --summary /dev/full 2>"$tmp/err" \
+    || status=$?
+  cat "$tmp/err"
+  [ "$status" -eq 1 ] || fail "summary on /dev/full: exit $status, want 1"
+  grep -q "/dev/full: writing the summary failed: No space left on device" "$tmp/err" \
+    || fail "the error does not name the summary and the reason"
   ;;
 *)
   fail "unknown case $case_"

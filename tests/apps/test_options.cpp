@@ -143,6 +143,19 @@ TEST(NodeOptions, OutOfRangeValuesNameTheOption) {
   EXPECT_NE(dur.err.find("--duration"), std::string::npos) << dur.err;
 }
 
+TEST(NodeOptions, DurationErrorGivesAReadableBound) {
+  for (const char* bad : {"0", "-1", "1e300", "inf", "nan", "31536001", "soon"}) {
+    const ParseResult r = parse({"--sim", "--duration", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--duration"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("at most 31536000 (one year)"), std::string::npos) << r.err;
+    EXPECT_LT(r.err.size(), 300u) << r.err;  // no 309-digit bound
+  }
+  const ParseResult year = parse({"--sim", "--duration", "31536000"});
+  EXPECT_TRUE(year.run) << year.err;
+  EXPECT_EQ(year.options.duration_s, 31536000.0);
+}
+
 TEST(NodeOptions, MissingParamsPathIsNamed) {
   const ParseResult r = parse({"--sim", "--params", "/nonexistent/params"});
   EXPECT_EQ(r.exit_code, 2);

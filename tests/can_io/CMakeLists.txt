@@ -7,5 +7,6 @@ ulc_add_test(NAME test_can_io
     test_virtual_bus.cpp
     test_socketcan.cpp
     test_replay.cpp
+    test_transport.cpp
   LIBS ulc::can_io
   LABELS can_io)

@@ -2,6 +2,9 @@
 
 #include "can_io/frame_check.hpp"
 
+#include <iterator>
+#include <string>
+
 namespace ulc::can_io {
 namespace {
 
@@ -37,6 +40,30 @@ TEST(CheckFrame, NamesTheFirstFault) {
   f.extended = true;
   EXPECT_EQ(check_frame(f), FrameFault::extended_error_frame);
   EXPECT_STREQ(describe(FrameFault::standard_id_over_11_bits), "standard (11-bit) identifier over 0x7FF");
+}
+
+}  // namespace
+}  // namespace ulc::can_io
+
+namespace ulc::can_io {
+namespace {
+
+TEST(CheckFrame, DescribesEveryFaultWithItsOwnSentence) {
+  const FrameFault all[] = {FrameFault::none,
+                            FrameFault::length_over_8,
+                            FrameFault::standard_id_over_11_bits,
+                            FrameFault::id_over_29_bits,
+                            FrameFault::remote_error_frame,
+                            FrameFault::extended_error_frame};
+  const std::string expected_words[] = {"valid", "length over 8", "0x7FF", "0x1FFFFFFF",
+                                        "error and remote", "marked extended"};
+  for (std::size_t i = 0; i < std::size(all); ++i) {
+    const std::string text = describe(all[i]);
+    EXPECT_NE(text.find(expected_words[i]), std::string::npos) << text;
+    for (std::size_t j = 0; j < i; ++j) EXPECT_NE(text, describe(all[j]));
+  }
+  // A value no check returns (a corrupted enum) still gets a sentence, never null.
+  EXPECT_STREQ(describe(static_cast<FrameFault>(200)), "unknown frame fault");
 }
 
 }  // namespace

@@ -12,3 +12,21 @@ add_test(NAME scenario_suite_goal
           --json ${PROJECT_BINARY_DIR}/scenario_results.json
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900)
+
+# Every write of ulc_scenarios is checked (issue 10): exit 2 naming the file or stdout.
+add_test(NAME ulc_scenarios_unwritable_outputs
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ulc_scenarios_outputs_test.sh $<TARGET_FILE:ulc_scenarios>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(ulc_scenarios_unwritable_outputs PROPERTIES LABELS "scenario" TIMEOUT 120)
+
+ulc_add_test(NAME test_scenario_sim SOURCES test_sim_program.cpp
+  LIBS ulc::scenario_sim ulc::params LABELS scenario)
+
+# The fault campaign (docs/reliability.md): every fault at speed and at rest, judged; fails when
+# any case fails. The table in docs/reliability.md comes from the same program (--markdown).
+# Known defect (core, reported in docs/reliability.md): preempting one pedal silences the other
+# pedal's stream, whose module then times out and the watchdog latches; the case fails until it
+# is fixed, and then this list must lose it (the program fails on a known failure that passes).
+add_test(NAME fault_campaign
+  COMMAND ulc_fault_campaign --known-failure foreign_brake,foreign_throttle)
+set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 600)

@@ -291,3 +291,51 @@ TEST(ShippedScenarios, EveryFileLoads) {
 
 }  // namespace
 }  // namespace ulc::scenario
+
+namespace ulc::scenario {
+namespace {
+
+// The names the tables and plots print (to_string) are the names a scenario file uses, for
+// every event type and every module: a table's row can be pasted back into a file.
+TEST(EventNames, EveryTypeAndModuleNameIsTheOneTheLoaderReads) {
+  const struct {
+    Event::Type type;
+    const char* fields;
+  } types[] = {
+      {Event::Type::kGrade, "percent: 5"},
+      {Event::Type::kDriverSteer, "torque_nm: 2, duration_s: 1"},
+      {Event::Type::kDriverBrake, "pedal: 0.3, duration_s: 1"},
+      {Event::Type::kDriverThrottle, "pedal: 0.3, duration_s: 1"},
+      {Event::Type::kDriverShift, "gear: neutral"},
+      {Event::Type::kOkButton, ""},
+      {Event::Type::kDrop, "id: 0x065, duration_s: 1"},
+      {Event::Type::kDelay, "id: 0x065, delay_ms: 10, duration_s: 1"},
+      {Event::Type::kCorrupt, "id: 0x065, duration_s: 1"},
+      {Event::Type::kStallReport, "id: 0x065, duration_s: 1"},
+      {Event::Type::kModuleFault, "module: gear, duration_s: 1"},
+      {Event::Type::kCutBus, "duration_s: 1"},
+      {Event::Type::kCommandLoss, "duration_s: 1"},
+      {Event::Type::kForeignSteering, "angle_deg: 5, duration_s: 1"},
+      {Event::Type::kForeignBrake, "torque_nm: 100, duration_s: 1"},
+      {Event::Type::kForeignThrottle, "pedal: 0.1, duration_s: 1"},
+  };
+  for (const auto& t : types) {
+    const std::string fields = *t.fields != '\0' ? std::string(", ") + t.fields : "";
+    const Scenario sc = from_text("scenario:\n  duration_s: 5\n  events:\n    - {t_s: 1, type: " +
+                                  std::string(to_string(t.type)) + fields + "}\n");
+    ASSERT_EQ(sc.events.size(), 1u) << to_string(t.type);
+    EXPECT_EQ(sc.events[0].type, t.type) << to_string(t.type);
+  }
+  for (const Event::Module m : {Event::Module::kSteering, Event::Module::kBrake,
+                                Event::Module::kThrottle, Event::Module::kGear}) {
+    const Scenario sc = from_text(
+        "scenario:\n  duration_s: 5\n  events:\n    - {t_s: 1, type: module_fault, module: " +
+        std::string(to_string(m)) + ", duration_s: 1}\n");
+    EXPECT_EQ(sc.events.at(0).module, m) << to_string(m);
+  }
+  EXPECT_STREQ(to_string(static_cast<Event::Type>(99)), "?");
+  EXPECT_STREQ(to_string(static_cast<Event::Module>(99)), "?");
+}
+
+}  // namespace
+}  // namespace ulc::scenario

@@ -1,0 +1,117 @@
+// ulc_fault_campaign: every fault the virtual Pacifica can inject (and the node's clock jumps),
+// at speed and at rest, against the ULC in closed loop; prints the verdict table and, with
+// --markdown FILE, puts it between the <!-- faults:begin --> and <!-- faults:end --> markers of
+// FILE (docs/reliability.md). Exit status: 0 every case passed (or failed as --known-failure
+// says), 1 a case failed, 2 bad input or an output that could not be written.
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "apps/common/checked_output.hpp"
+#include "apps/ulc_fault_campaign/campaign.hpp"
+#include "ulc/params/load.hpp"
+
+namespace {
+
+void replace_section(const std::string& path, const std::string& body) {
+  static const std::string kBegin = "<!-- faults:begin -->";
+  static const std::string kEnd = "<!-- faults:end -->";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const std::size_t b = text.find(kBegin);
+  const std::size_t e = text.find(kEnd);
+  if (b == std::string::npos || e == std::string::npos || e < b) {
+    throw std::runtime_error(path + ": needs the markers " + kBegin + " and " + kEnd);
+  }
+  ulc::apps::OutputFile out(path, "fault table");
+  out.commit(text.substr(0, b + kBegin.size()) + "\n" + body + text.substr(e));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string params_dir = ULC_DEFAULT_PARAMS_DIR;
+  std::vector<std::string> only;
+  std::vector<std::string> known;
+  std::string markdown;
+  bool list = false;
+  CLI::App app{
+      "Plays every fault the virtual Pacifica can inject, and the node's clock jumps, at 10 m/s\n"
+      "and at rest against the ULC, and judges each from what the ULC sent and reported: the\n"
+      "axis released within 100 ms + one cycle, the right reason and 0x078 flags, nothing the\n"
+      "spec forbids sent, recovery as the spec says (docs/reliability.md). Exit status: 0 all\n"
+      "passed, 1 a case failed, 2 bad input or an output that could not be written.",
+      "ulc_fault_campaign"};
+  app.add_option("--params", params_dir, "Parameter directory (pacifica.yaml, controller.yaml)")
+      ->check(CLI::ExistingDirectory)
+      ->capture_default_str();
+  app.add_option("--only", only, "Run only these faults (names as in --list)")->delimiter(',');
+  app.add_option("--markdown", markdown,
+                 "Replace the section between <!-- faults:begin --> and <!-- faults:end --> of "
+                 "this file with the table (docs/reliability.md)");
+  app.add_option("--known-failure", known,
+                 "Faults that fail for a known defect (reported, not counted); one that passes "
+                 "fails the run, so that the list is kept honest")
+      ->delimiter(',');
+  app.add_flag("--list", list, "List the faults and exit");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    namespace c = ulc::campaign;
+    std::vector<c::FaultCase> cases = c::all_cases();
+    if (list) {
+      for (const c::FaultCase& f : cases) std::cout << f.name << "  " << f.description << "\n";
+      const std::string err = ulc::apps::flush_stdout();
+      if (!err.empty()) throw std::runtime_error(err);
+      return 0;
+    }
+    for (const auto* names : {&only, &known}) {
+      for (const std::string& name : *names) {
+        bool found = false;
+        for (const c::FaultCase& f : cases) found = found || f.name == name;
+        if (!found) throw std::invalid_argument("no fault '" + name + "' (see --list)");
+      }
+    }
+    c::Setup setup;
+    setup.vehicle = ulc::params::load_vehicle_file(params_dir + "/pacifica.yaml");
+    setup.sim = ulc::params::load_sim_file(params_dir + "/pacifica.yaml");
+    setup.controller = ulc::params::load_controller_file(params_dir + "/controller.yaml");
+    std::vector<c::CaseResult> results;
+    for (const c::FaultCase& f : cases) {
+      if (!only.empty() && std::find(only.begin(), only.end(), f.name) == only.end()) continue;
+      for (const bool at_speed : {true, false}) results.push_back(c::run_case(f, at_speed, setup));
+    }
+    const std::string table = c::markdown_table(results, known);
+    std::cout << table;
+    if (!markdown.empty()) replace_section(markdown, table);
+    const std::string err = ulc::apps::flush_stdout();
+    if (!err.empty()) throw std::runtime_error(err);
+    int status = 0;
+    for (const c::CaseResult& r : results) {
+      const bool is_known = std::find(known.begin(), known.end(), r.name) != known.end();
+      const char* where = r.at_speed ? "at speed" : "at rest";
+      if (!r.pass() && is_known) {
+        std::cerr << "ulc_fault_campaign: " << r.name << " " << where << " fails (known)\n";
+      } else if (!r.pass()) {
+        std::cerr << "ulc_fault_campaign: " << r.name << " " << where << " FAILS\n";
+        status = 1;
+      } else if (is_known) {
+        std::cerr << "ulc_fault_campaign: " << r.name << " " << where
+                  << " passes: remove it from --known-failure\n";
+        status = 1;
+      }
+    }
+    return status;
+  } catch (const std::exception& e) {
+    std::cerr << "ulc_fault_campaign: " << e.what() << "\n";
+    return 2;
+  }
+}
