@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(ULC_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(ULC_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(ULC_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(UlcTargets)
@@ -36,6 +37,10 @@ if(ULC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(ULC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(ULC_BUILD_BENCHMARKS)

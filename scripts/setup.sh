@@ -15,6 +15,9 @@ APT_PACKAGES=(
   liblcm-dev liblcm-bin libglib2.0-dev   # telemetry (LCM's pkg-config needs glib)
   iproute2 util-linux              # ip + unshare for the private-network LCM test
   python3-pip python3-venv
+  clang libclang-rt-14-dev         # libFuzzer harnesses (fuzz preset, scripts/fuzz.sh)
+  gcovr                            # coverage report and floors (scripts/coverage.sh)
+  clang-tidy cppcheck              # static analysis (scripts/static_analysis.sh)
 )
 PIP_PACKAGES=(cantools matplotlib)
 
