@@ -50,7 +50,7 @@ for h in "${harnesses[@]}"; do
   if [ "$status" -eq 0 ]; then verdict="no crash"; else
     verdict="**FAILED (exit $status)**"; failed=1
     echo "fuzz: $h failed; its log:" >&2
-    grep -E "ERROR|invariant|SUMMARY|Test unit written|==[0-9]+==" "$log" | head -20 >&2 || true
+    grep -aE "ERROR|invariant|SUMMARY|Test unit written|runtime error" "$log" | head -20 >&2 || true
   fi
   total_execs=$((total_execs + ${execs:-0}))
   echo "fuzz: $h: ${execs:-?} execs (${rate:-?}/s), coverage ${cov:-?} edges, $seeds seeds + $found new inputs, $verdict"
