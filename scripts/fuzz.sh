@@ -48,7 +48,8 @@ for h in "${harnesses[@]}"; do
   found="$(find "$scratch/$h" -type f | wc -l)"
   cov="$(grep -o 'cov: [0-9]*' "$log" | tail -1 | cut -d' ' -f2)"
   if [ "$status" -eq 0 ]; then verdict="no crash"; else
-    verdict="**FAILED (exit $status)**"; failed=1
+    why="$(grep -aoE "invariant broken: [^|]*|SUMMARY: [^|]*" "$log" | head -1)"
+    verdict="**FAILED (exit $status)**${why:+: $why}"; failed=1
     echo "fuzz: $h failed; its log:" >&2
     grep -aE "ERROR|invariant|SUMMARY|Test unit written|runtime error" "$log" | head -20 >&2 || true
   fi

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 
 #include "ulc/bridge/input_assembler.hpp"
@@ -25,11 +24,7 @@ constexpr std::int64_t kClockJumpNs = 1'000'000'000;
 
 std::int64_t ns(double s) { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
 
-std::string fmt_ms(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.0f ms", s * 1e3);
-  return buf;
-}
+std::string fmt_ms(double s) { return std::to_string(std::llround(s * 1e3)) + " ms"; }
 
 class ToController final : public sim::FrameSink {
  public:

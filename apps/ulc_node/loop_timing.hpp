@@ -25,7 +25,7 @@ class DurationHistogram {
   void add(std::int64_t ns) noexcept;
   std::int64_t count() const { return count_; }
   std::int64_t max_ns() const { return max_ns_; }
-  double mean_ns() const { return count_ > 0 ? static_cast<double>(sum_ns_) / count_ : 0.0; }
+  double mean_ns() const { return count_ > 0 ? static_cast<double>(sum_ns_) / static_cast<double>(count_) : 0.0; }
   /// Smallest bin upper edge below which at least fraction q (0..1] of the samples lie, in ns;
   /// exact to the 1 us bin width (the max when it falls in the last bin). 0 with no samples.
   std::int64_t quantile_ns(double q) const;

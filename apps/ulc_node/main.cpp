@@ -243,7 +243,7 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
   if (summary_file) summary_file->commit(summary_json(s));
   const std::string out_error = apps::flush_stdout("writing the summary table");
   if (!out_error.empty()) {
-    std::fprintf(stderr, "ulc_node: %s\n", out_error.c_str());
+    (void)std::fprintf(stderr, "ulc_node: %s\n", out_error.c_str());  // stderr: nowhere else to say it
     return 1;
   }
   return recorder && !recorder->good() ? 1 : 0;
