@@ -36,9 +36,8 @@ void replace_section(const std::string& path, const std::string& body) {
   out.commit(text.substr(0, b + kBegin.size()) + "\n" + body + text.substr(e));
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+/// The program; main() turns what it throws into exit status 2.
+int run(int argc, char** argv) {
   std::string params_dir = ULC_DEFAULT_PARAMS_DIR;
   std::vector<std::string> only;
   std::vector<std::string> known;
@@ -64,7 +63,7 @@ int main(int argc, char** argv) {
       ->delimiter(',');
   app.add_flag("--list", list, "List the faults and exit");
   CLI11_PARSE(app, argc, argv);
-  try {
+  {
     namespace c = ulc::campaign;
     std::vector<c::FaultCase> cases = c::all_cases();
     if (list) {
@@ -110,6 +109,14 @@ int main(int argc, char** argv) {
       }
     }
     return status;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
   } catch (const std::exception& e) {
     std::cerr << "ulc_fault_campaign: " << e.what() << "\n";
     return 2;
