@@ -16,6 +16,7 @@ option(ULC_BUILD_APPS "Build the programs ulc_decode, ulc_scenarios and (with LC
 option(ULC_BUILD_SIM "Build the virtual Pacifica ulc::sim and ulc::scenario_sim (needs Eigen)" ON)
 option(ULC_WITH_LCM "Build the LCM telemetry and command types (needs LCM; ulc_node needs it)" ON)
 option(ULC_BUILD_PYTHON "Build the ulc Python package (pybind11; docs/python.md; needs the apps and the simulator)" ${PROJECT_IS_TOP_LEVEL})
+option(ULC_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)
@@ -75,6 +76,10 @@ if(ULC_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+if(ULC_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(ULC_BUILD_BENCH)

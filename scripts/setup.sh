@@ -18,6 +18,9 @@ APT_PACKAGES=(
   liblcm-java                      # lcm.jar: the Java LCM types for lcm-spy (built with a JDK)
   python3-pip python3-venv
   pybind11-dev python3-dev         # the ulc Python package (python/)
+  clang libclang-rt-14-dev         # libFuzzer harnesses (fuzz preset, scripts/fuzz.sh)
+  gcovr                            # coverage report and floors (scripts/coverage.sh)
+  clang-tidy cppcheck              # static analysis (scripts/static_analysis.sh)
 )
 PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest python-can)   # python-can: the decoding peer of scripts/bench.sh
 
