@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the coverage preset (gcc --coverage), runs every test, writes the gcovr report and
+# Runs the test command on the coverage preset (gcc --coverage: build, every test), then writes the gcovr report and
 # enforces the floors of scripts/coverage_floors.txt.
 #   build/coverage/coverage/index.html   the report, line by line
 #   build/coverage/coverage/summary.json per-file figures (gcovr --json-summary)
@@ -9,12 +9,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 markdown=""
 if [ "${1:-}" = "--markdown" ]; then markdown="$2"; fi
-bash scripts/setup.sh
-export PATH="${ULC_VENV:-$PWD/.venv}/bin:$PATH"   # cantools for the cross-check tests
-cmake --preset coverage >/dev/null
-cmake --build --preset coverage
-find build/coverage -name '*.gcda' -delete   # figures of this run only
-ctest --preset coverage
+bash scripts/test.sh coverage   # the README's test command: build, then every test
 out=build/coverage/coverage
 mkdir -p "$out"
 # Counted: the library (ulc/), can_io/ and apps/, not the tests, benchmarks or fuzz harnesses.

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, and runs every test with ctest.
-# Usage: scripts/test.sh [preset]   (preset: dev (default), release or asan; see CMakePresets.json)
+# Usage: scripts/test.sh [preset]   (preset: dev (default), release, asan or coverage;
+#        see CMakePresets.json; scripts/coverage.sh adds the coverage report and floors)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-dev}"
@@ -13,5 +14,8 @@ cmake --build --preset "$preset"
 if [ -d "build/$preset/python/ulc" ]; then
   site="$("${ULC_VENV:-$PWD/.venv}/bin/python" -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])')"
   echo "$PWD/build/$preset/python" > "$site/ulc-build.pth"
+fi
+if [ "$preset" = coverage ]; then   # figures of this run only (scripts/coverage.sh reports them)
+  find build/coverage -name '*.gcda' -delete
 fi
 ctest --preset "$preset"
