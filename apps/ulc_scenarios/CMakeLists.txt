@@ -1,9 +1,10 @@
 # The scenario runner (issue 6): closed loop + results as a library (also used by the suite's
 # ctest and the benchmark), and the ulc_scenarios program.
-add_library(ulc_scenario_runner closed_loop.cpp results.cpp goal_exceptions.cpp)
+find_package(nlohmann_json 3 REQUIRED)
+add_library(ulc_scenario_runner closed_loop.cpp results.cpp goal_exceptions.cpp cars.cpp sweep.cpp)
 ulc_project_options(ulc_scenario_runner)
 target_link_libraries(ulc_scenario_runner PUBLIC
-  ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim ulc::params)
+  ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim ulc::params nlohmann_json::nlohmann_json)
 
 add_executable(ulc_scenarios main.cpp)
 ulc_project_options(ulc_scenarios)

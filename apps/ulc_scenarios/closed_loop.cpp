@@ -59,6 +59,7 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
   result.scenario = sc.name;
   result.description = sc.description;
   result.controller = controller.name();
+  result.fail_safe = sc.fail_safe;
   if (setup.keep_trace) {
     result.trace.reserve(static_cast<std::size_t>(sc.duration_ns / kCycleNs) + 1);
   }

@@ -62,6 +62,7 @@ struct RunResult {
   std::string scenario;
   std::string description;
   std::string controller;
+  bool fail_safe = false;  ///< Scenario::fail_safe: judged by its checks, not by the ratios
   double simulated_s = 0.0;
   scenario::Scores scores;
   std::vector<scenario::CheckResult> checks;

@@ -11,9 +11,11 @@
 #include <memory>
 #include <stdexcept>
 
+#include "apps/ulc_scenarios/cars.hpp"
 #include "apps/ulc_scenarios/closed_loop.hpp"
 #include "apps/ulc_scenarios/goal_exceptions.hpp"
 #include "apps/ulc_scenarios/results.hpp"
+#include "apps/ulc_scenarios/sweep.hpp"
 #include "ulc/baseline/twist_controller.hpp"
 #include "ulc/core/controller.hpp"
 #include "ulc/params/load.hpp"
@@ -26,7 +28,8 @@ struct Options {
   std::string scenarios_dir = "params/scenarios";
   std::string vehicle_file = "params/pacifica.yaml";
   std::string controller_file = "params/controller.yaml";
-  std::vector<std::string> controllers = {"ulc", "baseline"};
+  std::vector<std::string> controllers = {"ulc", "baseline_limits", "baseline"};
+  bool controllers_given = false;
   std::uint64_t seed = 1;
   std::string json_file;
   std::string results_md;
@@ -35,6 +38,8 @@ struct Options {
   std::string goal_exceptions;
   bool list = false;
   bool quiet = false;
+  std::string cars_file;
+  std::string robustness_md;
 };
 
 std::unique_ptr<ulc::core::LatLonController> make_controller(const std::string& name,
@@ -42,7 +47,26 @@ std::unique_ptr<ulc::core::LatLonController> make_controller(const std::string& 
                                                             const ulc::params::ControllerParams& params) {
   if (name == "ulc") return std::make_unique<ulc::core::Controller>(vehicle, params);
   if (name == "baseline") return std::make_unique<ulc::baseline::TwistController>(vehicle);
-  throw std::invalid_argument("unknown controller '" + name + "' (known: ulc, baseline)");
+  if (name == "baseline_limits") {
+    ulc::baseline::TwistParams p;
+    p.limits_from_config = true;
+    return std::make_unique<ulc::baseline::TwistController>(vehicle, p);
+  }
+  throw std::invalid_argument("unknown controller '" + name + "' (known: ulc, baseline_limits, baseline)");
+}
+
+// The goal compares the ULC with the limit-matched baseline when it ran, else the default one.
+const ulc::runner::RunResult* find_run(const std::vector<ulc::runner::RunResult>& runs, std::size_t first,
+                                      const std::string& controller) {
+  for (std::size_t i = first; i < runs.size(); ++i) {
+    if (runs[i].controller == controller) return &runs[i];
+  }
+  return nullptr;
+}
+
+const ulc::runner::RunResult* goal_baseline(const std::vector<ulc::runner::RunResult>& runs, std::size_t first) {
+  const ulc::runner::RunResult* b = find_run(runs, first, "baseline_limits");
+  return b != nullptr ? b : find_run(runs, first, "baseline");
 }
 
 int run(const Options& o) {
@@ -69,6 +93,30 @@ int run(const Options& o) {
   setup.seed = o.seed;
   setup.keep_trace = !o.trace_dir.empty();
 
+  if (!o.cars_file.empty()) {
+    // The robustness sweep: every scenario on every car, the ULC against the limit-matched
+    // baseline (docs/robustness.md).
+    ulc::runner::SweepSetup sw;
+    sw.base = setup;
+    sw.cars = ulc::runner::load_cars(o.cars_file, o.vehicle_file);
+    sw.controllers = o.controllers_given ? o.controllers : std::vector<std::string>{"ulc", "baseline_limits"};
+    sw.trace_dir = o.trace_dir;
+    sw.progress = !o.quiet;
+    const auto make = [&](const std::string& name) { return make_controller(name, setup.vehicle, controller_params); };
+    const ulc::runner::SweepResult result = ulc::runner::run_sweep(sw, scenarios, make);
+    if (!o.json_file.empty()) {
+      std::ofstream js(o.json_file);
+      js << ulc::runner::sweep_json(result).dump(2) << "\n";
+      if (!js) throw std::runtime_error("cannot write " + o.json_file);
+    }
+    if (!o.robustness_md.empty()) {
+      ulc::runner::replace_marked_section(o.robustness_md, ulc::runner::sweep_markdown(result));
+    }
+    std::cout << ulc::runner::sweep_summary(result);
+    if (o.goal) return result.all_met() ? 0 : 1;
+    return 0;
+  }
+
   std::vector<std::unique_ptr<ulc::core::LatLonController>> controllers;
   for (const std::string& c : o.controllers) {
     controllers.push_back(make_controller(c, setup.vehicle, controller_params));
@@ -93,10 +141,8 @@ int run(const Options& o) {
         r.trace.shrink_to_fit();
       }
     }
-    for (std::size_t i = first; i < runs.size(); ++i) {
-      if (runs[i].controller == "ulc") ulc_run = &runs[i];
-      if (runs[i].controller == "baseline") baseline_run = &runs[i];
-    }
+    ulc_run = find_run(runs, first, "ulc");
+    baseline_run = goal_baseline(runs, first);
     if (ulc_run != nullptr && baseline_run != nullptr) {
       goal.push_back(ulc::runner::evaluate_goal(*ulc_run, *baseline_run));
     }
@@ -134,7 +180,7 @@ int run(const Options& o) {
   }
   if (o.goal) {
     if (goal.size() != scenarios.size()) {
-      std::cerr << "ulc_scenarios: --goal needs both controllers (ulc and baseline)\n";
+      std::cerr << "ulc_scenarios: --goal needs the ulc and a baseline controller\n";
       return 2;
     }
     std::cout << (met ? "goal met on every scenario" : "goal missed") << " (" << goal.size() << " scenarios)\n";
@@ -173,9 +219,13 @@ int main(int argc, char** argv) {
   app.add_option("--controller-params", o.controller_file,
                  "ULC tuning (also gives the LIN_ACCEL default table the ideal reference uses)")
       ->capture_default_str();
-  app.add_option("--controllers", o.controllers, "Controllers to run, in order: ulc, baseline")
+  app.add_option("--controllers", o.controllers,
+                 "Controllers to run, in order: ulc, baseline_limits (the twist controller with its "
+                 "accel clamp at the LIN_ACCEL / LIN_DECEL in force: the goal's comparison), baseline "
+                 "(its default clamp); with --cars the default is ulc,baseline_limits")
       ->delimiter(',')
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([&o](const std::string&) { o.controllers_given = true; });
   app.add_option("--seed", o.seed, "Simulator seed (sensor noise)")->capture_default_str();
   app.add_option("--json", o.json_file, "Write every run's scores and the goal table as JSON");
   app.add_option("--results-md", o.results_md,
@@ -184,8 +234,16 @@ int main(int argc, char** argv) {
   app.add_option("--trace-dir", o.trace_dir,
                  "Write one CSV per run, <dir>/<scenario>.<controller>.csv, one row per 20 ms cycle");
   app.add_flag("--goal", o.goal,
-               "Exit 1 unless, on every scenario, the ULC has at most half the baseline's RMS speed "
-               "and yaw-rate errors (where they apply), no limit violations and passes its checks");
+               "Exit 1 unless, on every scenario (with --cars: on every car), the ULC meets the goal: at "
+               "most half the limit-matched baseline's RMS speed and yaw-rate errors (where they apply, "
+               "not on fail-safe scenarios), no limit violations, accelerations within the limits + "
+               "0.10 m/s^2 (0.5 s means), rollback <= 0.05 m, steady-state error <= 0.05 m/s, checks passed");
+  app.add_option("--cars", o.cars_file,
+                 "Robustness sweep: play every scenario on every car of this file (e.g. "
+                 "params/robustness/cars.yaml; each car changes fields of the vehicle file's sim:)");
+  app.add_option("--robustness-md", o.robustness_md,
+                 "With --cars: replace the section between <!-- results:begin --> and <!-- results:end --> "
+                 "of this markdown file with the pass matrix and the worst cases (e.g. docs/robustness.md)");
   app.add_option("--goal-exceptions", o.goal_exceptions,
                  "With --goal: judge the comparisons listed in this file (e.g. params/goal_exceptions.yaml) "
                  "against their entries instead of the 0.5 ratio; an entry that meets the goal fails "

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 namespace ulc::runner {
 namespace {
 
@@ -28,31 +30,6 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '\n': out += "\\n"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          char buf[8];
-          std::snprintf(buf, sizeof buf, "\\u%04x", c);
-          out += buf;
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string release_json(const ReleaseTime& r) {
-  return r.state == ReleaseTime::State::kReleased ? num(r.seconds) : "null";
-}
-
 std::string release_cell(const ReleaseTime& r) {
   switch (r.state) {
     case ReleaseTime::State::kNotApplicable: return "–";
@@ -65,27 +42,56 @@ std::string release_cell(const ReleaseTime& r) {
 
 }  // namespace
 
+std::string GoalResult::missed() const {
+  std::string out;
+  const auto add = [&out](bool ok, const char* name) {
+    if (ok) return;
+    if (!out.empty()) out += ", ";
+    out += name;
+  };
+  add(speed_ok, "speed");
+  add(yaw_ok, "yaw");
+  add(violations == 0, "violations");
+  add(accel_ok, "accel");
+  add(lat_ok, "lat");
+  add(rollback_ok, "rollback");
+  add(steady_ok, "steady");
+  add(checks_ok, "checks");
+  return out;
+}
+
 GoalResult evaluate_goal(const RunResult& ulc, const RunResult& baseline, double ratio) {
   GoalResult g;
   g.scenario = ulc.scenario;
+  g.baseline = baseline.controller;
+  g.fail_safe = ulc.fail_safe;
   const scenario::Scores& u = ulc.scores;
   const scenario::Scores& b = baseline.scores;
-  g.speed_applies = u.speed_compared && b.speed_compared;
-  g.speed_skip_reason = !u.speed_compared ? u.speed_skip_reason : b.speed_skip_reason;
+  static const std::string kFailSafe = "fail-safe scenario: judged by its checks";
+  g.speed_applies = !g.fail_safe && u.speed_compared && b.speed_compared;
+  g.speed_skip_reason = g.fail_safe ? kFailSafe : !u.speed_compared ? u.speed_skip_reason : b.speed_skip_reason;
   if (g.speed_applies) {
     g.speed_ratio = b.speed_rms_error_mps > 0.0 ? u.speed_rms_error_mps / b.speed_rms_error_mps : std::numeric_limits<double>::infinity();
     g.speed_ok = u.speed_rms_error_mps <= ratio * b.speed_rms_error_mps;
   }
-  g.yaw_applies = u.yaw_compared && b.yaw_compared;
-  g.yaw_skip_reason = !u.yaw_compared ? u.yaw_skip_reason : b.yaw_skip_reason;
+  g.yaw_applies = !g.fail_safe && u.yaw_compared && b.yaw_compared;
+  g.yaw_skip_reason = g.fail_safe ? kFailSafe : !u.yaw_compared ? u.yaw_skip_reason : b.yaw_skip_reason;
   if (g.yaw_applies) {
     g.yaw_ratio = b.yaw_rate_rms_error_radps > 0.0 ? u.yaw_rate_rms_error_radps / b.yaw_rate_rms_error_radps
                                                    : std::numeric_limits<double>::infinity();
     g.yaw_ok = u.yaw_rate_rms_error_radps <= ratio * b.yaw_rate_rms_error_radps;
   }
   g.violations = u.limit_violations();
-  g.accel_applies = scenario::metric_value(u, "lon_accel_excess_max_mps2", g.accel_excess_mps2);
+  g.accel_applies = scenario::metric_value(u, "lon_accel_excess_mean_max_mps2", g.accel_excess_mps2);
   g.accel_ok = !g.accel_applies || g.accel_excess_mps2 <= kAccelMarginMps2;
+  g.lat_applies = scenario::metric_value(u, "lat_accel_excess_mean_max_mps2", g.lat_excess_mps2);
+  g.lat_ok = !g.lat_applies || g.lat_excess_mps2 <= kAccelMarginMps2;
+  g.rollback_m = u.rollback_m;
+  g.rollback_ok = u.rollback_m <= kRollbackMaxM;
+  g.steady_error_mps = u.steady_speed_error_max_mps;
+  g.steady_ok = g.fail_safe || g.steady_error_mps <= kSteadyErrorMaxMps;  // the module stops a fail-safe one
+  g.speed_rms_mps = u.speed_rms_error_mps;
+  g.nominal_speed_ok = g.fail_safe || !u.speed_compared || u.speed_rms_error_mps <= kNominalSpeedRmsMps;
   for (const scenario::CheckResult& c : ulc.checks) {
     if (c.pass) continue;
     g.checks_ok = false;
@@ -97,83 +103,104 @@ GoalResult evaluate_goal(const RunResult& ulc, const RunResult& baseline, double
   return g;
 }
 
+namespace {
+
+nlohmann::json number_or_null(bool has, double v) { return has && std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+nlohmann::json release_json(const ReleaseTime& r) {
+  return number_or_null(r.state == ReleaseTime::State::kReleased, r.seconds);
+}
+
+nlohmann::json reason_or_null(bool applies, const std::string& reason) {
+  return applies ? nlohmann::json() : nlohmann::json(reason);
+}
+
+}  // namespace
+
+nlohmann::json run_json(const RunResult& r) {
+  const scenario::Scores& s = r.scores;
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["controller"] = r.controller;
+  j["description"] = r.description;
+  j["fail_safe"] = r.fail_safe;
+  j["simulated_s"] = r.simulated_s;
+  j["speed_rms_error_mps"] = s.speed_rms_error_mps;
+  j["speed_max_error_mps"] = s.speed_max_error_mps;
+  j["speed_compared"] = s.speed_compared;
+  j["speed_skip_reason"] = reason_or_null(s.speed_compared, s.speed_skip_reason);
+  j["yaw_rate_rms_error_radps"] = s.yaw_rate_rms_error_radps;
+  j["yaw_rate_max_error_radps"] = s.yaw_rate_max_error_radps;
+  j["yaw_rate_compared"] = s.yaw_compared;
+  j["yaw_rate_skip_reason"] = reason_or_null(s.yaw_compared, s.yaw_skip_reason);
+  // Every metric a check may bound, under its name (null where it has no value).
+  for (const std::string& name : scenario::metric_names()) {
+    double v = 0.0;
+    const bool has = scenario::metric_value(s, name, v);
+    j[name] = number_or_null(has, v);
+  }
+  j["timeout_release_time_s"] = release_json(s.timeout_release);
+  j["timeout_release"] = to_string(s.timeout_release.state);
+  j["override_release_time_s"] = release_json(s.override_release);
+  j["override_release"] = to_string(s.override_release.state);
+  j["preemption_release_time_s"] = release_json(s.preemption_release);
+  j["preemption_release"] = to_string(s.preemption_release.state);
+  j["violations"] = {{"lat_accel", s.lat_accel_violations},
+                     {"yaw_accel", s.yaw_accel_violations},
+                     {"lon_accel", s.lon_accel_violations}};
+  j["samples"] = {{"total", s.samples}, {"speed_scored", s.speed_samples}, {"yaw_scored", s.yaw_samples}};
+  j["plumbing"] = {{"frames_rejected_by_car", r.frames_rejected_by_car},
+                   {"frames_rejected_by_controller", r.frames_rejected_by_controller},
+                   {"frames_refused_by_encoder", r.frames_refused_by_encoder},
+                   {"player_encode_errors", r.player_encode_errors}};
+  nlohmann::json checks = nlohmann::json::array();
+  for (const scenario::CheckResult& c : r.checks) {
+    checks.push_back({{"metric", c.check.metric},
+                      {"min", number_or_null(c.check.has_min, c.check.min)},
+                      {"max", number_or_null(c.check.has_max, c.check.max)},
+                      {"value", number_or_null(c.has_value, c.value)},
+                      {"pass", c.pass}});
+  }
+  j["checks"] = checks;
+  return j;
+}
+
+nlohmann::json goal_json(const GoalResult& g) {
+  return {{"scenario", g.scenario},
+          {"baseline", g.baseline},
+          {"fail_safe", g.fail_safe},
+          {"speed_compared", g.speed_applies},
+          {"speed_ratio", number_or_null(g.speed_applies, g.speed_ratio)},
+          {"speed_skip_reason", reason_or_null(g.speed_applies, g.speed_skip_reason)},
+          {"speed_ok", g.speed_ok},
+          {"yaw_rate_compared", g.yaw_applies},
+          {"yaw_rate_ratio", number_or_null(g.yaw_applies, g.yaw_ratio)},
+          {"yaw_rate_skip_reason", reason_or_null(g.yaw_applies, g.yaw_skip_reason)},
+          {"yaw_rate_ok", g.yaw_ok},
+          {"ulc_limit_violations", g.violations},
+          {"ulc_accel_excess_mps2", number_or_null(g.accel_applies, g.accel_excess_mps2)},
+          {"accel_ok", g.accel_ok},
+          {"ulc_lat_accel_excess_mps2", number_or_null(g.lat_applies, g.lat_excess_mps2)},
+          {"lat_ok", g.lat_ok},
+          {"ulc_rollback_m", g.rollback_m},
+          {"rollback_ok", g.rollback_ok},
+          {"ulc_steady_speed_error_mps", g.steady_error_mps},
+          {"steady_ok", g.steady_ok},
+          {"ulc_speed_rms_error_mps", g.speed_rms_mps},
+          {"nominal_speed_ok", g.nominal_speed_ok},
+          {"checks_ok", g.checks_ok},
+          {"failed_checks", g.failed_checks.empty() ? nlohmann::json() : nlohmann::json(g.failed_checks)},
+          {"missed", g.missed()},
+          {"ok", g.ok()}};
+}
+
 void write_json(std::ostream& os, const std::vector<RunResult>& runs, const std::vector<GoalResult>& goal) {
-  os << "{\n  \"runs\": [";
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    const RunResult& r = runs[i];
-    const scenario::Scores& s = r.scores;
-    os << (i ? "," : "") << "\n    {";
-    os << "\"scenario\": " << quote(r.scenario) << ", \"controller\": " << quote(r.controller)
-       << ", \"description\": " << quote(r.description) << ", \"simulated_s\": " << num(r.simulated_s)
-       << ",\n     \"speed_rms_error_mps\": " << num(s.speed_rms_error_mps)
-       << ", \"speed_max_error_mps\": " << num(s.speed_max_error_mps)
-       << ", \"speed_compared\": " << (s.speed_compared ? "true" : "false")
-       << ", \"speed_skip_reason\": " << (s.speed_compared ? "null" : quote(s.speed_skip_reason))
-       << ",\n     \"yaw_rate_rms_error_radps\": " << num(s.yaw_rate_rms_error_radps)
-       << ", \"yaw_rate_max_error_radps\": " << num(s.yaw_rate_max_error_radps)
-       << ", \"yaw_rate_compared\": " << (s.yaw_compared ? "true" : "false")
-       << ", \"yaw_rate_skip_reason\": " << (s.yaw_compared ? "null" : quote(s.yaw_skip_reason))
-       << ",\n     \"lon_accel_max_mps2\": " << num(s.lon_accel_max_mps2)
-       << ", \"lon_decel_max_mps2\": " << num(s.lon_decel_max_mps2)
-       << ", \"lon_jerk_max_mps3\": " << num(s.lon_jerk_max_mps3)
-       << ", \"lon_accel_excess_max_mps2\": "
-       << (s.lon_accel_excess_max_mps2 > -scenario::Scores::kNoSample ? num(s.lon_accel_excess_max_mps2) : "null")
-       << ", \"lat_accel_max_mps2\": " << num(s.lat_accel_max_mps2)
-       << ", \"lat_jerk_max_mps3\": " << num(s.lat_jerk_max_mps3)
-       << ", \"yaw_accel_max_radps2\": " << num(s.yaw_accel_max_radps2)
-       << ", \"steer_rate_max_degps\": " << num(s.steer_rate_max_degps)
-       << ",\n     \"standstill_creep_m\": " << num(s.standstill_creep_m)
-       << ", \"rollback_m\": " << num(s.rollback_m) << ", \"final_speed_mps\": " << num(s.final_speed_mps)
-       << ",\n     \"timeout_release_time_s\": " << release_json(s.timeout_release)
-       << ", \"timeout_release\": " << quote(to_string(s.timeout_release.state))
-       << ", \"override_release_time_s\": " << release_json(s.override_release)
-       << ", \"override_release\": " << quote(to_string(s.override_release.state))
-       << ", \"preemption_release_time_s\": " << release_json(s.preemption_release)
-       << ", \"preemption_release\": " << quote(to_string(s.preemption_release.state))
-       << ",\n     \"watchdog_faults\": " << s.watchdog_faults
-       << ", \"preempted_enabled_cycles\": " << s.preempted_enabled_cycles
-       << ", \"faulted_enabled_cycles\": " << s.faulted_enabled_cycles
-       << ", \"pre_st_reported_cycles\": " << s.pre_st_reported_cycles
-       << ",\n     \"limit_violations\": " << s.limit_violations()
-       << ", \"violations\": {\"lat_accel\": " << s.lat_accel_violations
-       << ", \"yaw_accel\": " << s.yaw_accel_violations << ", \"lon_accel\": " << s.lon_accel_violations
-       << "}, \"samples\": {\"total\": " << s.samples << ", \"speed_scored\": " << s.speed_samples
-       << ", \"yaw_scored\": " << s.yaw_samples << "}"
-       << ",\n     \"plumbing\": {\"frames_rejected_by_car\": " << r.frames_rejected_by_car
-       << ", \"frames_rejected_by_controller\": " << r.frames_rejected_by_controller
-       << ", \"frames_refused_by_encoder\": " << r.frames_refused_by_encoder
-       << ", \"player_encode_errors\": " << r.player_encode_errors << "}"
-       << ",\n     \"checks\": [";
-    for (std::size_t k = 0; k < r.checks.size(); ++k) {
-      const scenario::CheckResult& c = r.checks[k];
-      os << (k ? ", " : "") << "{\"metric\": " << quote(c.check.metric)
-         << ", \"min\": " << (c.check.has_min ? num(c.check.min) : "null")
-         << ", \"max\": " << (c.check.has_max ? num(c.check.max) : "null")
-         << ", \"value\": " << (c.has_value ? num(c.value) : "null")
-         << ", \"pass\": " << (c.pass ? "true" : "false") << "}";
-    }
-    os << "]}";
-  }
-  os << "\n  ],\n  \"goal\": [";
-  for (std::size_t i = 0; i < goal.size(); ++i) {
-    const GoalResult& g = goal[i];
-    os << (i ? "," : "") << "\n    {\"scenario\": " << quote(g.scenario)
-       << ", \"speed_compared\": " << (g.speed_applies ? "true" : "false")
-       << ", \"speed_ratio\": " << (g.speed_applies ? num(g.speed_ratio) : "null")
-       << ", \"speed_skip_reason\": " << (g.speed_applies ? "null" : quote(g.speed_skip_reason))
-       << ", \"speed_ok\": " << (g.speed_ok ? "true" : "false")
-       << ", \"yaw_rate_compared\": " << (g.yaw_applies ? "true" : "false")
-       << ", \"yaw_rate_ratio\": " << (g.yaw_applies ? num(g.yaw_ratio) : "null")
-       << ", \"yaw_rate_skip_reason\": " << (g.yaw_applies ? "null" : quote(g.yaw_skip_reason))
-       << ", \"yaw_rate_ok\": " << (g.yaw_ok ? "true" : "false")
-       << ", \"ulc_limit_violations\": " << g.violations
-       << ", \"ulc_accel_excess_mps2\": " << (g.accel_applies ? num(g.accel_excess_mps2) : "null")
-       << ", \"accel_ok\": " << (g.accel_ok ? "true" : "false")
-       << ", \"checks_ok\": " << (g.checks_ok ? "true" : "false")
-       << ", \"failed_checks\": " << (g.failed_checks.empty() ? "null" : quote(g.failed_checks))
-       << ", \"ok\": " << (g.ok() ? "true" : "false") << "}";
-  }
-  os << "\n  ]\n}\n";
+  nlohmann::json j;
+  j["runs"] = nlohmann::json::array();
+  for (const RunResult& r : runs) j["runs"].push_back(run_json(r));
+  j["goal"] = nlohmann::json::array();
+  for (const GoalResult& g : goal) j["goal"].push_back(goal_json(g));
+  os << j.dump(2) << "\n";
 }
 
 std::string markdown_tables(const std::vector<RunResult>& runs, const std::vector<GoalResult>& goal,
@@ -197,17 +224,26 @@ std::string markdown_tables(const std::vector<RunResult>& runs, const std::vecto
        << release_cell(s.preemption_release) << " | " << s.limit_violations() << " |\n";
   }
   if (!goal.empty()) {
-    os << "\n| scenario | speed RMS ulc/baseline | yaw-rate RMS ulc/baseline | ULC violations "
-          "| ULC peak accel over limit (m/s^2) | ULC checks | goal |\n"
-          "| --- | --- | --- | --- | --- | --- | --- |\n";
+    os << "\n| scenario | compared with | speed RMS ulc/baseline | yaw-rate RMS ulc/baseline | ULC violations "
+          "| ULC lon accel over limit, 0.5 s mean (m/s^2) | ULC lat accel over LAT_ACCEL, 0.5 s mean (m/s^2) "
+          "| rollback (m) | steady-state speed error (m/s) | ULC speed RMS vs ideal (m/s) | ULC checks | goal |\n"
+          "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n";
     for (const GoalResult& g : goal) {
-      os << "| " << g.scenario << " | "
-         << (g.speed_applies ? fixed(g.speed_ratio, 2) + (g.speed_ok ? "" : " (> 0.5)") : "not compared")
-         << " | " << (g.yaw_applies ? fixed(g.yaw_ratio, 2) + (g.yaw_ok ? "" : " (> 0.5)") : "not compared")
+      const std::string margin = " (> " + fixed(kAccelMarginMps2, 2) + ")";
+      os << "| " << g.scenario << " | " << g.baseline << " | "
+         << (g.speed_applies ? fixed(g.speed_ratio, 2) + (g.speed_ok ? "" : " (> 0.5)")
+                             : (g.fail_safe ? "fail-safe" : "not compared"))
+         << " | "
+         << (g.yaw_applies ? fixed(g.yaw_ratio, 2) + (g.yaw_ok ? "" : " (> 0.5)")
+                           : (g.fail_safe ? "fail-safe" : "not compared"))
          << " | " << g.violations << " | "
-         << (g.accel_applies ? fixed(g.accel_excess_mps2, 2) + (g.accel_ok ? "" : " (> 0.15)") : "–")
-         << " | " << (g.checks_ok ? "pass" : "FAIL: " + g.failed_checks) << " | "
-         << (g.ok() ? "met" : "**missed**") << " |\n";
+         << (g.accel_applies ? fixed(g.accel_excess_mps2, 2) + (g.accel_ok ? "" : margin) : "–") << " | "
+         << (g.lat_applies ? fixed(g.lat_excess_mps2, 2) + (g.lat_ok ? "" : margin) : "–") << " | "
+         << fixed(g.rollback_m, 3) << (g.rollback_ok ? "" : " (> 0.05)") << " | "
+         << fixed(g.steady_error_mps, 3) << (g.steady_ok ? "" : " (> 0.05)") << " | "
+         << fixed(g.speed_rms_mps, 3) << (g.nominal_speed_ok ? "" : " (> 0.10)") << " | "
+         << (g.checks_ok ? "pass" : "FAIL: " + g.failed_checks) << " | "
+         << (g.ok() ? "met" : "**missed: " + g.missed() + "**") << " |\n";
     }
   }
   if (!exceptions.empty()) {

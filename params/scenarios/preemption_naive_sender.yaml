@@ -9,6 +9,7 @@
 # faulted modules afterwards.
 scenario:
   description: "Steering preempted by a naive 0x064 sender (own COUNT): FLTWDC, fail-safe stop"
+  fail_safe: true                   # judged by the checks below, not by the RMS ratios
   duration_s: 40
   commands:
     - {t_s: 0, lin_vel_mps: 0, yaw_rate_radps: 0, steer: true, pedals: true, shift: true, park: true}

@@ -66,6 +66,25 @@ TEST(TwistSpeedLoop, AccelerationCommandIsClampedToThreeMps2) {
   EXPECT_NEAR(r.step().diag.accel_ref_mps2, -3.0, 1e-12);
 }
 
+TEST(TwistSpeedLoop, LimitMatchedClampIsTheLinAccelAndLinDecelInForce) {
+  Rig r;
+  TwistParams p;
+  p.limits_from_config = true;
+  TwistController ctl(r.vehicle, p);
+  EXPECT_STREQ(ctl.name(), "baseline_limits");
+  r.in.config.age_s = 0.5;
+  r.in.config.msg.lin_accel_mps2 = 1.2;
+  r.in.config.msg.lin_decel_mps2 = 0.9;
+  r.speed(5.0);
+  r.command(25.0);  // 2.0 * 20 = 40 -> LIN_ACCEL 1.2
+  EXPECT_NEAR(ctl.step(r.in, 0).diag.accel_ref_mps2, 1.2, 1e-12);
+  r.command(4.0);  // 2.0 * -1 = -2 -> -LIN_DECEL 0.9
+  EXPECT_NEAR(ctl.step(r.in, kStepNs).diag.accel_ref_mps2, -0.9, 1e-12);
+  r.in.config.age_s = 1.5;  // stale config: its own +-3
+  r.command(25.0);
+  EXPECT_NEAR(ctl.step(r.in, 2 * kStepNs).diag.accel_ref_mps2, 3.0, 1e-12);
+}
+
 TEST(TwistSpeedLoop, IntegralHoldsWhileTheThrottleIsClipped) {
   Rig r;
   r.speed(5.0);

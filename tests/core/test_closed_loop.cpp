@@ -56,7 +56,9 @@ TEST_F(ClosedLoop, StopsAndHoldsWithoutCreeping) {
   const double x = loop.plant.x;
   loop.run(5.0);
   EXPECT_LT(std::fabs(loop.plant.x - x), 0.005) << "creep against the hold";
-  EXPECT_GE(loop.out.brake.pcmd, 1600.0);
+  // The slope is known (flat): the hold is what creep needs, 1.3 x 350 + 100 N-m, not the full
+  // 1600 N-m, so the launch lets go sooner.
+  EXPECT_NEAR(loop.out.brake.pcmd, 1.3 * 350.0 + 100.0, 30.0);
 }
 
 TEST_F(ClosedLoop, HoldsStartsAndStopsOnATenPercentGrade) {

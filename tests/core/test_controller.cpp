@@ -433,7 +433,8 @@ TEST_F(ControllerTest, ParkNeedsTheParkBitToShift) {
   Inputs in = healthy(0.0, 2.0);
   in.command.msg.shift = true;
   in.gear.msg.state = dbw::Gear::kPark;
-  Outputs o = s.steps(in, 20);
+  // 40 steps: long enough for the hold to settle and be held for brake_settle_s.
+  Outputs o = s.steps(in, 40);
   EXPECT_FALSE(o.send_gear);
   in.command.msg.park = true;
   o = s.step(in);

@@ -166,14 +166,17 @@ TEST(GradeEstimator, StandingWithTheBrakeReleasedTheSlopeIsAtLeastTheDriveMinusF
   p.powertrain_lag_s = 0.0;  // the axle torque is its demand
   GradeEstimator g(v, p);
   // 1000 N-m holds the car still with no brake: g sin(theta) >= (1000 / 0.365 - 0.012 m g) / m
-  // = (2739.73 - 263.93) / 2242 = 1.10428 m/s^2. The band moves the estimate at 6 m/s^3,
-  // i.e. 0.12 per 20 ms step, starting one step late (STATNRY may lag a breakaway).
+  // = (2739.73 - 263.93) / 2242 = 1.10428 m/s^2. The band moves the estimate at 10 m/s^3,
+  // i.e. 0.2 per 20 ms step, using the band of three steps before (STATNRY may lag a
+  // breakaway, and a band from the breakaway itself would read a flat road as a hill).
   const double bound = (1000.0 / v.wheel_radius_m - v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
   EXPECT_NEAR(bound, 1.10432, 1e-5);
+  for (int i = 0; i < 3; ++i) {
+    g.update(standing_with(1000.0, 0.0), kDt);
+    EXPECT_EQ(g.grade_accel_mps2(), 0.0);
+  }
   g.update(standing_with(1000.0, 0.0), kDt);
-  EXPECT_EQ(g.grade_accel_mps2(), 0.0);
-  g.update(standing_with(1000.0, 0.0), kDt);
-  EXPECT_NEAR(g.grade_accel_mps2(), 0.12, 1e-12);
+  EXPECT_NEAR(g.grade_accel_mps2(), 0.2, 1e-12);
   for (int i = 0; i < 20; ++i) g.update(standing_with(1000.0, 0.0), kDt);
   EXPECT_NEAR(g.grade_accel_mps2(), bound, 1e-12);
 }
@@ -380,7 +383,8 @@ TEST(SpeedControl, IntegratorHoldsWhileTheThrottleIsSaturated) {
 
 TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   // 1 m/s behind at 10 m/s with a_ref = 1.0: a_ref + kp e = 1 + 3 * 1 = 4 m/s^2, cut to LIN_ACCEL
-  // 1.5: F = 1.5 * 2242 + 56.96 + 263.84 = 3683.8 N, 1344.6 N-m once the torque has settled.
+  // 1.5 plus the catch-up margin 0.03 (the car is behind, AccelLimiter), the measured
+  // acceleration 0: F = 1.53 * 2242 + 68.92 + 263.84 = 3763.0 N.
   const params::VehicleParams v = test::pacifica();
   params::ControllerParams p = test::shipped();
   SpeedController c(v, p);
@@ -390,19 +394,19 @@ TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   in.lin_accel_mps2 = 1.5;
   SpeedControlOutput o;
   for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
-  const double force = 1.5 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
+  const double force = 1.53 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
   EXPECT_TRUE(o.accel_clamped);
   EXPECT_NEAR(o.wheel_force_n, force, 1e-9);
   EXPECT_EQ(o.integrator_mps2, 0.0) << "no windup against the cut";
   EXPECT_TRUE(o.saturated_against_error) << "the car cannot make up the error: loose tracking";
-  // Slowing down, LIN_DECEL bounds it the same way: -1 - 3 * 1 = -4, cut to -2.
+  // Slowing down, LIN_DECEL bounds it the same way: -1 - 3 * 1 = -4, cut to -(2 + 0.03).
   SpeedController d(v, p);
   in = driving(10.0, -1.0);
   in.speed_ref_mps = 9.0;
   in.lin_decel_mps2 = 2.0;
   for (int i = 0; i < kSettle; ++i) o = d.update(in, kDt);
   EXPECT_TRUE(o.accel_clamped);
-  EXPECT_NEAR(o.wheel_force_n, -2.0 * 2242.0 + 0.5 * 1.225 * 0.93 * 81.0 + 0.012 * 2242.0 * kG, 1e-9);
+  EXPECT_NEAR(o.wheel_force_n, -2.03 * 2242.0 + 0.5 * 1.225 * 0.93 * 81.0 + 0.012 * 2242.0 * kG, 1e-9);
 }
 
 TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
@@ -419,7 +423,8 @@ TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
   for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
   EXPECT_TRUE(o.accel_clamped);
   const ResistanceModel model(v, params::SpeedControlParams{});
-  EXPECT_NEAR(o.wheel_force_n, -1.0 * 2242.0 + model.force_n(-4.0), 1e-9);
+  // LIN_ACCEL plus the catch-up margin of a car behind its reference (AccelLimiter).
+  EXPECT_NEAR(o.wheel_force_n, -1.03 * 2242.0 + model.force_n(-4.0), 1e-9);
 }
 
 TEST(SpeedControl, TheThrottleLeadsThePowertrainLagToTheResponseTime) {

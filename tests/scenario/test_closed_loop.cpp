@@ -190,13 +190,36 @@ TEST(Results, MarkedSectionIsReplacedAndTheRestKept) {
 // The accel margin of the goal and the goal exceptions.
 
 TEST(Goal, TrueAccelerationBeyondTheLimitByMoreThanTheMarginMissesTheGoal) {
+  // The goal's measure is the 0.5 s mean of the excess, bound 0.10 m/s^2.
   RunResult u = fake("ulc", 0.1, 0.01, true);
-  u.scores.lon_accel_excess_max_mps2 = 0.15;
+  u.scores.lon_accel_excess_max_mps2 = 0.3;  // a single sample: not the goal's measure
+  u.scores.lon_accel_excess_mean_max_mps2 = 0.10;
   EXPECT_TRUE(evaluate_goal(u, fake("baseline", 1.0, 0.02, true)).ok());
-  u.scores.lon_accel_excess_max_mps2 = 0.16;
+  u.scores.lon_accel_excess_mean_max_mps2 = 0.11;
   const GoalResult g = evaluate_goal(u, fake("baseline", 1.0, 0.02, true));
   EXPECT_FALSE(g.accel_ok);
   EXPECT_FALSE(g.ok());
+  EXPECT_EQ(g.missed(), "accel");
+}
+
+TEST(Goal, LateralAccelerationRollbackAndSteadyStateErrorAreJudgedToo) {
+  const RunResult b = fake("baseline", 1.0, 0.02, true);
+  RunResult u = fake("ulc", 0.1, 0.01, true);
+  u.scores.lat_accel_excess_mean_max_mps2 = 0.11;
+  u.scores.rollback_m = 0.06;
+  u.scores.steady_speed_error_max_mps = 0.06;
+  const GoalResult g = evaluate_goal(u, b);
+  EXPECT_EQ(g.missed(), "lat, rollback, steady");
+}
+
+TEST(Goal, AFailSafeScenarioIsJudgedByItsChecksNotByTheRatios) {
+  RunResult u = fake("ulc", 1.0, 0.02, true);  // as bad as the baseline: the module's doing
+  u.fail_safe = true;
+  u.scores.steady_speed_error_max_mps = 12.0;  // stopped by the module
+  const GoalResult g = evaluate_goal(u, fake("baseline", 1.0, 0.02, true));
+  EXPECT_FALSE(g.speed_applies);
+  EXPECT_FALSE(g.yaw_applies);
+  EXPECT_TRUE(g.ok());
 }
 
 GoalResult speed_goal(const std::string& scenario, double ratio) {
@@ -280,9 +303,10 @@ TEST(GoalExceptions, TheFileIsRangeCheckedByField) {
   std::remove(path.c_str());
 }
 
-TEST(GoalExceptions, TheShippedFileLoads) {
+TEST(GoalExceptions, TheShippedFileLoadsAndIsEmpty) {
+  // Issue 9 ends with no exception: the ULC meets the goal on every scenario.
   const auto exceptions = load_goal_exceptions(kRoot + "/params/goal_exceptions.yaml");
-  EXPECT_FALSE(exceptions.empty());
+  EXPECT_TRUE(exceptions.empty());
 }
 
 // ---------------------------------------------------------------------------------------------

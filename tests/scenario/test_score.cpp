@@ -13,13 +13,20 @@ constexpr std::int64_t kStepNs = 20'000'000;
 
 Scenario from_text(const std::string& yaml) { return load_scenario(YAML::Load(yaml), "t.yaml"); }
 
+// The older tests check the ramp's limits one at a time, without the ideal's jerk limit.
+ScoreParams without_jerk() {
+  ScoreParams p;
+  p.ideal_jerk_mps3 = 0.0;
+  return p;
+}
+
 // Feeds one sample per 20 ms from t = 0 up to (excluding) end_s; `truth` fills each sample.
 struct Feed {
   const Scenario& sc;
   Scorer scorer;
   std::vector<Reference> refs;
 
-  explicit Feed(const Scenario& s, const ScoreParams& p = {}) : sc(s), scorer(s, p) {}
+  explicit Feed(const Scenario& s, const ScoreParams& p = without_jerk()) : sc(s), scorer(s, p) {}
   void run(double end_s, const std::function<void(Sample&)>& truth) {
     const auto n = static_cast<std::int64_t>(std::llround(end_s / 0.02));
     for (std::int64_t k = static_cast<std::int64_t>(refs.size()); k < n; ++k) {
@@ -61,6 +68,50 @@ TEST(IdealSpeedReference, RampsAtLinAccelFromTheCommandTime) {
   EXPECT_TRUE(s.speed_compared);
 }
 
+TEST(IdealSpeedReference, WithTheScorersJerkLimitTheRampLagsByASquaredOverTwoJ) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands:
+    - {t_s: 0, lin_vel_mps: 0, pedals: true}
+    - {t_s: 1, lin_vel_mps: 3}
+  configs: [{t_s: 0, lin_accel_mps2: 1.0, lin_decel_mps2: 2.0}]
+)");
+  Feed f(sc, ScoreParams{});  // J = 5 m/s^3: the slope reaches A = 1 after A/J = 0.2 s = 10 steps
+  f.run(10.0, [](Sample&) {});
+  // The first ramp step is the sample at 1.00 s: at 1.10 s the slope has risen for 0.12 s.
+  EXPECT_NEAR(f.at(1.10).accel_ref_mps2, 0.6, 1e-9);   // 5 m/s^3 x 0.12 s
+  EXPECT_NEAR(f.at(1.10).speed_ref_mps, 5.0 * 0.12 * 0.12 / 2.0, 1e-9);  // J t^2 / 2
+  EXPECT_NEAR(f.at(2.00).speed_ref_mps, 1.0 * 1.02 - 1.0 / (2.0 * 5.0), 1e-9);  // A t - A^2 / (2 J)
+  EXPECT_NEAR(f.at(2.00).accel_ref_mps2, 1.0, 1e-9);
+  // The approach comes down at J too and lands on the target without overshoot.
+  double peak = 0.0, jerk = 0.0;
+  for (std::size_t k = 1; k < f.refs.size(); ++k) {
+    peak = std::max(peak, f.refs[k].speed_ref_mps);
+    jerk = std::max(jerk, std::abs(f.refs[k].accel_ref_mps2 - f.refs[k - 1].accel_ref_mps2) / 0.02);
+  }
+  EXPECT_DOUBLE_EQ(peak, 3.0);
+  EXPECT_DOUBLE_EQ(f.refs.back().speed_ref_mps, 3.0);
+  // J everywhere but the sample that settles on the target, which drops the last slope of at
+  // most 2 J dt to 0.
+  EXPECT_LE(jerk, 2.0 * 5.0 + 1e-6);
+}
+
+TEST(ScoreViolations, TheGoalsAccelerationExcessIsTheLargestHalfSecondMean) {
+  const Scenario sc = from_text(kSpeedStep);  // LIN_ACCEL 1.0
+  Feed f(sc);
+  // 0.4 s at 1.5 m/s^2 (0.5 over), then 1.0 (on the limit): no half-second window holds more
+  // than 20 of the 25 samples at 1.5, so the worst mean is 20 x 0.5 / 25 = 0.4 m/s^2.
+  f.run(4.0, [](Sample& s) {
+    const double t = static_cast<double>(s.t_ns) * 1e-9;
+    s.speed_mps = 1.0;
+    s.accel_mps2 = t >= 2.0 && t < 2.4 ? 1.5 : (t >= 2.4 ? 1.0 : 0.0);
+  });
+  const Scores sc_ = f.scorer.finish();
+  EXPECT_NEAR(sc_.lon_accel_excess_max_mps2, 0.5, 1e-9);
+  EXPECT_NEAR(sc_.lon_accel_excess_mean_max_mps2, 0.4, 1e-9);
+}
+
 TEST(IdealSpeedReference, StopsAtZeroUnderLinDecelBeforeReversingUnderLinAccel) {
   const Scenario sc = from_text(R"(
 scenario:
@@ -86,7 +137,7 @@ scenario:
   commands: [{t_s: 0, lin_vel_mps: 60, pedals: true}]
   configs: [{t_s: 0}]
 )");
-  ScoreParams p;  // default table: 1.5 m/s^2 up to 5 m/s, down to 0.6 at 30 m/s: 45 in 56 s
+  ScoreParams p = without_jerk();  // default table: 1.5 m/s^2 up to 5 m/s, 0.6 at 30: 45 in 56 s
   Feed f(sc, p);
   f.run(90.0, [](Sample&) {});
   EXPECT_NEAR(f.at(1.0).speed_ref_mps, 1.5, 1e-9);  // 50 steps of 1.5 * 0.02

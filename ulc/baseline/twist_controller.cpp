@@ -93,8 +93,15 @@ core::Outputs TwistController::step(const core::Inputs& in, std::int64_t now_ns)
 
   // Speed loop and stop rule.
   const double mr = vehicle_.mass_kg * vehicle_.wheel_radius_m;
-  double a_cmd = std::clamp(p_.speed_kp_per_s * (cmd_dir - v_dir), -p_.accel_limit_mps2,
-                            p_.accel_limit_mps2);
+  double accel_max = p_.accel_limit_mps2;
+  double decel_max = p_.accel_limit_mps2;
+  const bool config_fresh = in.config.age_s >= 0.0 && in.config.age_s <= p_.config_timeout_s;
+  if (p_.limits_from_config && config_fresh) {
+    // The receiver's saturation of 0x077 (spec 4.2.2): LIN_ACCEL [0.3, 3], LIN_DECEL [0.3, 6].
+    if (in.config.msg.lin_accel_mps2 > 0.0) accel_max = std::clamp(in.config.msg.lin_accel_mps2, 0.3, 3.0);
+    if (in.config.msg.lin_decel_mps2 > 0.0) decel_max = std::clamp(in.config.msg.lin_decel_mps2, 0.3, 6.0);
+  }
+  double a_cmd = std::clamp(p_.speed_kp_per_s * (cmd_dir - v_dir), -decel_max, accel_max);
   if (cmd_dir <= p_.stop_command_mps) {
     a_cmd = std::min(a_cmd, -p_.stop_brake_torque_nm / mr);
   }

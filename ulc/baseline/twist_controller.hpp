@@ -8,6 +8,10 @@
 // m the mass and r the wheel radius:
 //
 //   Speed loop (P):      a_cmd = clamp(2.0 (v_cmd - v), -3, 3)                      [m/s^2]
+//                        limit-matched (TwistParams::limits_from_config, the node's
+//                        accel_max / decel_max set to the limits in force):
+//                        a_cmd = clamp(2.0 (v_cmd - v), -LIN_DECEL, +LIN_ACCEL) from a 0x077
+//                        at most 1 s old (a field 0, or no fresh config: +-3)
 //   Stop rule:           if v_cmd <= 0.01 m/s: a_cmd = min(a_cmd, -530 / (m r)),
 //                        i.e. at least 530 N-m of brake
 //   Measured accel:      a_f += alpha (50 (v - v_prev) - a_f),  alpha = 1 / (tau / T + 1),
@@ -69,6 +73,8 @@ struct TwistParams {
   double command_timeout_s = 0.2;        ///< 10 periods: integrators reset, nothing sent
   double shift_speed_max_mps = 0.1;      ///< |v| below this counts as standstill for a shift
   double shift_retry_s = 0.5;            ///< a gear request is repeated at most this often
+  bool limits_from_config = false;       ///< clamp a_cmd to [-LIN_DECEL, LIN_ACCEL] of 0x077
+  double config_timeout_s = 1.0;         ///< ... while the config is at most this old
 };
 
 class TwistController final : public core::LatLonController {
@@ -79,7 +85,10 @@ class TwistController final : public core::LatLonController {
 
   core::Outputs step(const core::Inputs& in, std::int64_t now_ns) noexcept override;
   void reset() noexcept override;
-  const char* name() const noexcept override { return "baseline"; }
+  /// "baseline", or "baseline_limits" when limit-matched (TwistParams::limits_from_config).
+  const char* name() const noexcept override {
+    return p_.limits_from_config ? "baseline_limits" : "baseline";
+  }
 
   const TwistParams& params() const noexcept { return p_; }
 

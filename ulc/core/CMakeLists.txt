@@ -1,5 +1,6 @@
 # ulc::core: the controller (issue 3). Pure: no I/O, no clocks, no allocation in step().
 add_library(ulc_core
+  accel_limiter.cpp
   command_intake.cpp
   controller.cpp
   gear_manager.cpp

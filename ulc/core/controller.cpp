@@ -267,7 +267,9 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   s_.mode = mode;
   if (!sup.pedals.active || pedals_engaged) {
     reference_.reset(v, 0.0);
-  } else if (mode == TrackingMode::kLoose && dt > 0.0) {
+  } else if (mode == TrackingMode::kLoose && dt > 0.0 && tracking_.reason() != LooseReason::kSaturated) {
+    // Not for a cut against the error: the car is held to LIN_ACCEL / LIN_DECEL in closed loop
+    // (AccelLimiter), so it cannot lunge, and re-anchoring would make a transient lag permanent.
     reference_.reset(v, reference_.accel_mps2());
   }
   if (sup.pedals.active) {
@@ -297,6 +299,8 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   sci.brake_actual_nm = s_.last_brake_actual_nm;
   sci.lin_accel_mps2 = cfg.lin_accel_mps2;
   sci.lin_decel_mps2 = cfg.lin_decel_mps2;
+  sci.accel_meas_mps2 = meas.accel_mps2;
+  sci.accel_meas_valid = meas.from_wheels;
   const SpeedControlOutput sc = speed_.update(sci, dt);
   lim.set(Limit::kAccelCommandClamp, sc.accel_clamped);
   lim.set(Limit::kThrottleSaturated, sc.throttle_saturated);
@@ -461,6 +465,8 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   d.accel_feedback_mps2 = sc.feedback_mps2;
   d.integrator_mps2 = sc.integrator_mps2;
   d.grade_accel_mps2 = grade.grade_accel_mps2;
+  d.accel_trim_up_mps2 = sc.accel_trim_up_mps2;
+  d.accel_trim_down_mps2 = sc.accel_trim_down_mps2;
   d.wheel_force_n = sc.wheel_force_n;
   d.drive_torque_nm = sc.drive_torque_nm;
   d.drive_torque_max_nm = sc.drive_torque_max_nm;

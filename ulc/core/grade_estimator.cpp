@@ -9,7 +9,7 @@
 namespace ulc::core {
 namespace {
 constexpr double kReleasedNm = 50.0;      // brake torque that counts as released
-constexpr double kStandingRateMps3 = 6.0;
+constexpr double kStandingRateMps3 = 10.0;
 constexpr double kSettledNm = 150.0;  // how fast the static band moves the estimate
 }  // namespace
 

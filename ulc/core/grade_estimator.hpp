@@ -87,7 +87,7 @@ class GradeEstimator {
   double axle_torque_lagged_nm_ = 0.0;  // AXLTRQ through the assumed powertrain lag
   double moving_s_ = 0.0;               // time the residual has been filtered since reset()
   // The static band of the last kBandDelay steps (ring buffer) and how long the car has stood.
-  static constexpr int kBandDelay = 1;
+  static constexpr int kBandDelay = 3;
   struct Band {
     double lo = 0.0;
     double hi = 0.0;

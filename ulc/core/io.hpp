@@ -321,6 +321,8 @@ struct Diagnostics {
   double accel_feedback_mps2 = 0.0;  ///< kp * error + integrator
   double integrator_mps2 = 0.0;      ///< integral part of the feedback
   double grade_accel_mps2 = 0.0;     ///< estimated g*sin(grade), uphill positive
+  double accel_trim_up_mps2 = 0.0;   ///< AccelLimiter: LIN_ACCEL cap lowered by this (measured excess)
+  double accel_trim_down_mps2 = 0.0; ///< AccelLimiter: LIN_DECEL cap lowered by this
   double wheel_force_n = 0.0;        ///< wanted longitudinal force at the wheels, +forward
   double drive_torque_nm = 0.0;      ///< wanted axle drive torque (before saturation)
   double drive_torque_max_nm = 0.0;  ///< T_max(v)

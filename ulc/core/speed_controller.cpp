@@ -7,6 +7,12 @@
 #include "ulc/core/limits.hpp"
 
 namespace ulc::core {
+namespace {
+constexpr double kStandstillRefMps = 0.05;  // |v_ref| below this: direction from the gear
+constexpr double kHoldMargin = 1.3;         // the known-slope hold: margin on creep + slope
+constexpr double kHoldExtraNm = 100.0;      // ... plus this
+constexpr double kCatchUpDeadbandMps = 0.05;  // speed error the catch-up margin ignores
+}  // namespace
 
 SpeedController::SpeedController(const params::VehicleParams& v,
                                  const params::ControllerParams& p) noexcept
@@ -62,6 +68,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   } else if (s_.state == LonState::kDriving && stop_wanted && stopped) {
     s_.state = LonState::kHolding;
     s_.hold_s = 0.0;
+    s_.hold_full = false;
   } else if (s_.state == LonState::kHolding && in.target_mps != 0.0) {
     s_.state = LonState::kLaunching;
     s_.launch_hold_nm = s_.brake_nm;
@@ -69,6 +76,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   } else if (s_.state == LonState::kLaunching && stop_wanted) {
     s_.state = LonState::kHolding;
     s_.hold_s = 0.0;
+    s_.hold_full = false;
   } else if (s_.state == LonState::kLaunching && s_.launch_hold_nm <= 0.0) {
     s_.state = LonState::kDriving;
   }
@@ -96,9 +104,17 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     s_.have_accel_ref = true;
   }
 
-  // --- Holding: brake only.
+  // --- Holding: brake only; with the slope known, only what creep and the slope need.
   if (s_.state == LonState::kHolding) {
-    const Limited b = step_toward(s_.brake_nm, ss_.hold_brake_torque_nm, ss_.hold_apply_rate_nmps * dt);
+    double hold_nm = ss_.hold_brake_torque_nm;
+    const bool moving_while_held = std::fabs(v) > ss_.rollback_speed_mps;
+    if (in.grade_known && !moving_while_held && !s_.hold_full) {
+      const double slope_nm = std::fabs(in.grade_accel_mps2) * model_.mass_kg * wheel_radius_m_;
+      hold_nm = std::min(hold_nm, kHoldMargin * (creep_torque_nm_ + slope_nm) + kHoldExtraNm);
+    } else if (moving_while_held) {
+      s_.hold_full = true;  // the estimate did not hold the car: the full hold until it launches
+    }
+    const Limited b = step_toward(s_.brake_nm, hold_nm, ss_.hold_apply_rate_nmps * dt);
     s_.brake_nm = b.value;
     s_.braking = true;
     s_.hold_s = b.acted ? 0.0 : s_.hold_s + dt;
@@ -119,11 +135,27 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   // it is a force that does not accelerate the car.
   const double e = in.speed_ref_mps - v;
   const double feedback = sc_.kp_per_s * e + s_.integrator_mps2;
-  const double moving = in.speed_ref_mps != 0.0 ? sign_of(in.speed_ref_mps) : in.direction;
+  // The direction of travel: the reference's, or the gear's while the reference stands within
+  // the wheel speeds' noise of 0 (a reference anchored at -1 LSB must not take LIN_DECEL as
+  // the bound of a forward launch).
+  const double moving =
+      std::fabs(in.speed_ref_mps) > kStandstillRefMps ? sign_of(in.speed_ref_mps) : in.direction;
   const double a_want = in.accel_ref_mps2 + sc_.feedforward_lead_s * lead_slope + feedback;
-  const Limited a_lim = moving > 0.0 ? clamp_to(a_want, -in.lin_decel_mps2, in.lin_accel_mps2)
-                                     : clamp_to(a_want, -in.lin_accel_mps2, in.lin_decel_mps2);
+  AccelLimitInput li;
+  li.accel_want_mps2 = a_want;
+  li.direction = moving;
+  li.accel_meas_mps2 = in.accel_meas_mps2;
+  li.meas_valid = in.accel_meas_valid;
+  li.lin_accel_mps2 = in.lin_accel_mps2;
+  li.lin_decel_mps2 = in.lin_decel_mps2;
+  const double ahead_by = moving * e;  // how far the reference is ahead of the car
+  li.catch_up_mps2 =
+      sc_.kp_per_s * (ahead_by - sign_of(ahead_by) * std::min(std::fabs(ahead_by), kCatchUpDeadbandMps));
+  const AccelLimitOutput lo = s_.limiter.update(li, dt);
+  const Limited a_lim{lo.accel_mps2, lo.acted};
   out.accel_clamped = a_lim.acted;
+  out.accel_trim_up_mps2 = lo.trim_up_mps2;
+  out.accel_trim_down_mps2 = lo.trim_down_mps2;
   const double force = model_.mass_kg * (a_lim.value + in.grade_accel_mps2) + model_.force_n(in.speed_ref_mps);
   const double force_d = in.direction * force;
   out.speed_error_mps = e;

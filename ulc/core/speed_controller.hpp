@@ -4,10 +4,11 @@
 // The acceleration the car should show, feedforward plus PI feedback, within the limits in force:
 //   e     = v_ref - v
 //   a_want = a_ref + t_lead clamp((a_ref - a_ref_prev) / dt, +-J) + kp e + I
-//   a_des  = clamp(a_want, -LIN_DECEL, +LIN_ACCEL)    moving forward (sign(v_ref), or d at 0)
-//            clamp(a_want, -LIN_ACCEL, +LIN_DECEL)    moving backward
-//   (the car itself must respect LIN_ACCEL / LIN_DECEL, not only SPEED_REF's slope; t_lead
-//   covers the residual lag below, J = max(onset, approach jerk))
+//   a_des  = clamp(a_want, -c-, +c+)    moving forward (sign(v_ref), or d while |v_ref| < 0.05 m/s,
+//            clamp(a_want, -c+, +c-)    moving backward      so standstill noise never flips it)
+//   c+ <= LIN_ACCEL, c- <= LIN_DECEL: the caps of AccelLimiter (accel_limiter.hpp), closed
+//   around ACCEL_MEAS, so the car itself, not only the model, respects LIN_ACCEL / LIN_DECEL
+//   (t_lead covers the residual lag below, J = max(onset, approach jerk))
 // then the inverse longitudinal model to the wheel force, the grade estimate outside the cut
 // (it is a force that does not accelerate the car):
 //   F     = m (a_des + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
@@ -42,8 +43,12 @@
 //
 // Standstill (states of LonState):
 //   driving  -> holding   when v_target = v_ref = 0 and |v| < stop_speed_mps
-//   holding:  throttle 0, brake rises to hold_brake_torque_nm at hold_apply_rate_nmps (at
-//             once when the pedals engage at standstill)
+//   holding:  throttle 0, brake moves to the hold H_s at hold_apply_rate_nmps (at once when the
+//             pedals engage at standstill):
+//             slope known: H_s = min(hold_brake_torque_nm, 1.3 (T_c(0) + m |g sin(theta_est)| r) + 100 N-m)
+//             (what creep and the slope need, with a margin: a smaller hold lets go sooner at
+//             the launch, through the brake's lag); slope unknown, or the car moving faster than
+//             rollback_speed_mps while held: H_s = hold_brake_torque_nm
 //   holding  -> launching when v_target != 0
 //   launching: the hold H: with the slope known (GradeEstimator::Result::known),
 //              H = 1.2 m max(0, d g sin(theta_est)) r, what the slope needs with a 20 % margin;
@@ -57,6 +62,7 @@
 // The hold torque must keep the car on a 10 % grade: the constructor of core::Controller
 // rejects hold_brake_torque_nm < 1.2 m g sin(atan 0.1) r.
 
+#include "ulc/core/accel_limiter.hpp"
 #include "ulc/core/grade_estimator.hpp"
 #include "ulc/core/io.hpp"
 #include "ulc/params/controller.hpp"
@@ -80,6 +86,8 @@ struct SpeedControlInput {
   double brake_actual_nm = 0.0; ///< BRKTRQA, for a smooth handover at engagement
   double lin_accel_mps2 = 1.0;  ///< LIN_ACCEL in force: bound on a_cmd while |v| grows
   double lin_decel_mps2 = 1.5;  ///< LIN_DECEL in force: bound on a_cmd while |v| shrinks
+  double accel_meas_mps2 = 0.0; ///< ACCEL_MEAS, for the closed-loop limit (AccelLimiter)
+  bool accel_meas_valid = false;  ///< ... from fresh wheel speeds
 };
 
 struct SpeedControlOutput {
@@ -97,7 +105,9 @@ struct SpeedControlOutput {
   bool throttle_saturated = false;
   bool brake_saturated = false;
   bool anti_windup = false;
-  bool accel_clamped = false;  ///< a_cmd cut to LIN_ACCEL / LIN_DECEL
+  bool accel_clamped = false;  ///< a_cmd cut to LIN_ACCEL / LIN_DECEL (AccelLimiter's caps)
+  double accel_trim_up_mps2 = 0.0;    ///< AccelLimiter's T+ (LIN_ACCEL side)
+  double accel_trim_down_mps2 = 0.0;  ///< AccelLimiter's T- (LIN_DECEL side)
   bool saturated_against_error = false;  ///< a pedal saturated, or the LIN_ACCEL/LIN_DECEL cut,
                                          ///< against the direction e asks for
   double hold_s = 0.0;  ///< time in the holding state with the brake at the hold torque
@@ -143,10 +153,12 @@ class SpeedController {
     double launch_hold_nm = 0.0;  // H while launching
     double launch_brake_nm = 0.0; // the hold's share of the brake last step
     double hold_s = 0.0;
+    bool hold_full = false;       // the car moved while held: the full hold until the launch
     bool have_accel_ref = false;
     double accel_ref_mps2 = 0.0;  // a_ref of the last step, for the lead
     LagInverse drive;             // axle torque (incl. creep) behind the throttle command
     LagInverse brake;             // brake torque behind the brake command
+    AccelLimiter limiter;         // LIN_ACCEL / LIN_DECEL on the measured acceleration
   };
   State s_;
 };

@@ -7,8 +7,14 @@
 namespace ulc::core {
 namespace {
 
+// A reference within this of 0 counts as standing: re-anchored to a measured speed a wheel-speed
+// LSB or two below 0, a forward launch must not count as decelerating toward 0 (LIN_DECEL).
+constexpr double kStandstillMps = 0.05;
+
 // Whether an acceleration `a` at speed `v` makes |v| grow (then LIN_ACCEL bounds it).
-bool grows(double v, double a) noexcept { return (a > 0.0 && v >= 0.0) || (a < 0.0 && v <= 0.0); }
+bool grows(double v, double a) noexcept {
+  return (a > 0.0 && v >= -kStandstillMps) || (a < 0.0 && v <= kStandstillMps);
+}
 
 // Records which of the two magnitude limits acted.
 void mark(SpeedRefActed& acted, bool growing) noexcept {

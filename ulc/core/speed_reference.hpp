@@ -2,8 +2,9 @@
 // SPEED_REF and ACCEL_REF: a jerk-limited ramp toward the target speed.
 //
 // With e = v_target - v_ref, A the magnitude limit for the direction the reference is heading
-// (LIN_ACCEL while |v_ref| grows, LIN_DECEL while it shrinks; at v_ref = 0 the direction of e
-// decides), J the onset jerk (while |a_ref| grows) and J_a the approach jerk (while |a_ref|
+// (LIN_ACCEL while |v_ref| grows, LIN_DECEL while it shrinks; within 0.05 m/s of v_ref = 0 the
+// direction of e decides, so sign noise at standstill never selects LIN_DECEL for a reference
+// moving away from 0), J the onset jerk (while |a_ref| grows) and J_a the approach jerk (while |a_ref|
 // shrinks):
 //
 //   a_des  = s * min(A, a_stop),  s = sign(e)            (can still stop the ramp at v_target)

@@ -290,6 +290,7 @@ Scenario load_scenario(const YAML::Node& root, const std::string& file) {
   sc.file = file;
   sc.name = s.has("name") ? s.text("name") : std::filesystem::path(file).stem().string();
   if (s.has("description")) sc.description = s.text("description");
+  if (s.has("fail_safe")) sc.fail_safe = s.boolean("fail_safe");
   sc.duration_ns = to_ns(s.number("duration_s", 0.02, kMaxDurationS, "s"));
   if (s.has("initial")) {
     Section in = s.section("initial");

@@ -141,6 +141,9 @@ struct Scenario {
   std::string name;         ///< file stem unless the file says otherwise
   std::string description;  ///< one line for tables and plots
   std::string file;         ///< where it was loaded from ("" if built in code)
+  /// A fail-safe scenario: what the car does is the DBW modules' fault reaction, the same with
+  /// any controller, so it is judged by its own checks (and the limits), not by the RMS ratios.
+  bool fail_safe = false;
   std::int64_t duration_ns = 0;
   Initial initial;
 

@@ -59,6 +59,28 @@ bool drivetrain_ready(const Sample& s, double target) {
   return target > 0.0 ? forward : s.gear == dbw::Gear::kReverse;
 }
 
+// One step of the ideal speed reference (score.hpp): r toward the goal g with |slope| <= A and
+// |d slope / dt| <= J, arriving on g without overshoot.
+void ideal_step(double& r, double& a, double g, double a_max, double j, double dt) {
+  const double e = g - r;
+  if (e == 0.0 && a == 0.0) return;
+  const double s = e != 0.0 ? sign(e) : -sign(a);
+  const double disc = 0.25 * dt * dt + 2.0 * (s * e - 0.5 * s * a * dt) / j;
+  const double a_stop = disc > 0.0 ? j * (std::sqrt(disc) - 0.5 * dt) : -j * dt;
+  const double a_des = s * std::min(a_max, a_stop);
+  const double a_new = std::clamp(a + std::clamp(a_des - a, -j * dt, j * dt), -a_max, a_max);
+  const double r_new = r + 0.5 * (a + a_new) * dt;
+  const double e_new = g - r_new;
+  if (e == 0.0 || e_new == 0.0 || (e_new > 0.0) != (e > 0.0) ||
+      (std::abs(a_new) <= j * dt && std::abs(e_new) <= std::min(j * dt * dt, 1e-3))) {
+    r = g;
+    a = 0.0;
+  } else {
+    r = r_new;
+    a = a_new;
+  }
+}
+
 bool is_driver(Event::Type t) {
   return t == Event::Type::kDriverSteer || t == Event::Type::kDriverBrake ||
          t == Event::Type::kDriverThrottle || t == Event::Type::kDriverShift;
@@ -124,6 +146,18 @@ Scorer::Scorer(const Scenario& scenario, const ScoreParams& params) : sc_(scenar
     }
   }
   cfg_grid_ns_ = sc_.configs.empty() ? kNever : sc_.configs.front().t0_ns;
+  const auto window = static_cast<std::size_t>(std::llround(p_.mean_window_s / 0.02));
+  lon_excess_.resize(window);
+  lat_excess_.resize(window);
+  steady_error_.resize(window);
+}
+
+void Scorer::WindowMean::push(double x) noexcept {
+  if (count_ == n_) sum_ -= values_[next_];
+  else ++count_;
+  values_[next_] = x;
+  sum_ += x;
+  next_ = (next_ + 1) % n_;
 }
 
 bool Scorer::inside(const std::vector<Window>& w, std::int64_t t) noexcept {
@@ -203,18 +237,22 @@ Reference Scorer::add(const Sample& s) noexcept {
     pedals_ever_ = true;
     if (!prev_speed_scored_) {
       r_ = v;  // (re)start: anchored to the truth
+      a_ideal_ = 0.0;
+      steady_s_ = 0.0;
     } else {
       const double r0 = r_;
-      const bool grows = r0 == 0.0 || sign(target - r0) == sign(r0);
-      if (grows) {
-        r_ = r0 + std::clamp(target - r0, -ref.lin_accel_mps2 * dt, ref.lin_accel_mps2 * dt);
-      } else if (target * r0 < 0.0) {
-        r_ = r0 - sign(r0) * std::min(std::abs(r0), ref.lin_decel_mps2 * dt);  // to 0 first
-      } else {
-        r_ = r0 + std::clamp(target - r0, -ref.lin_decel_mps2 * dt, ref.lin_decel_mps2 * dt);
+      const double goal = target * r0 < 0.0 ? 0.0 : target;  // to 0 first
+      const bool grows = r0 == 0.0 ? goal != 0.0 : sign(goal - r0) == sign(r0);
+      const double a_max = grows ? ref.lin_accel_mps2 : ref.lin_decel_mps2;
+      if (p_.ideal_jerk_mps3 > 0.0) {
+        ideal_step(r_, a_ideal_, goal, a_max, p_.ideal_jerk_mps3, dt);
+      } else {  // no jerk limit: the slope steps to +-A at once
+        r_ = r0 + std::clamp(goal - r0, -a_max * dt, a_max * dt);
+        a_ideal_ = dt > 0.0 && r_ != goal ? (r_ - r0) / dt : 0.0;
       }
-      ref.accel_ref_mps2 = dt > 0.0 ? (r_ - r0) / dt : 0.0;
+      ref.accel_ref_mps2 = p_.ideal_jerk_mps3 > 0.0 ? a_ideal_ : (dt > 0.0 ? (r_ - r0) / dt : 0.0);
     }
+    steady_s_ = r_ == target && a_ideal_ == 0.0 ? steady_s_ + dt : 0.0;
     const double e = r_ - v;
     speed_sq_ += e * e;
     acc_.speed_max_error_mps = std::max(acc_.speed_max_error_mps, std::abs(e));
@@ -263,7 +301,27 @@ Reference Scorer::add(const Sample& s) noexcept {
       ++acc_.lon_accel_violations;
       ref.violation = true;
     }
+    if (controlling) {
+      lon_excess_.push(std::abs(s.accel_mps2) - bound);
+      if (lon_excess_.full()) {
+        acc_.lon_accel_excess_mean_max_mps2 = std::max(acc_.lon_accel_excess_mean_max_mps2, lon_excess_.mean());
+      }
+    } else {
+      lon_excess_.clear();
+    }
+    if (steady_s_ + 1e-9 >= p_.steady_after_s) {
+      steady_error_.push(std::abs(v - target));
+      if (steady_error_.full()) {
+        acc_.steady_speed_error_max_mps = std::max(acc_.steady_speed_error_max_mps, steady_error_.mean());
+      }
+    } else {
+      steady_error_.clear();
+    }
+  } else {
+    lon_excess_.clear();
+    steady_error_.clear();
   }
+  if (!yaw_scored) lat_excess_.clear();
   if (yaw_scored) {
     acc_.lat_accel_max_mps2 = std::max(acc_.lat_accel_max_mps2, std::abs(s.lat_accel_mps2));
     acc_.steer_rate_max_degps = std::max(acc_.steer_rate_max_degps, std::abs(s.steering_wheel_rate_degps));
@@ -271,6 +329,14 @@ Reference Scorer::add(const Sample& s) noexcept {
     if (controlling && std::abs(s.lat_accel_mps2) > ref.lat_accel_mps2 + p_.lat_accel_tolerance_mps2) {
       ++acc_.lat_accel_violations;
       ref.violation = true;
+    }
+    if (controlling) {
+      lat_excess_.push(std::abs(s.lat_accel_mps2) - ref.lat_accel_mps2);
+      if (lat_excess_.full()) {
+        acc_.lat_accel_excess_mean_max_mps2 = std::max(acc_.lat_accel_excess_mean_max_mps2, lat_excess_.mean());
+      }
+    } else {
+      lat_excess_.clear();
     }
     if (prev_yaw_scored_ && dt > 0.0) {
       acc_.lat_jerk_max_mps3 =
@@ -379,7 +445,8 @@ const std::vector<std::string>& metric_names() {
   static const std::vector<std::string> kNames = {
       "speed_rms_error_mps",  "speed_max_error_mps",     "yaw_rate_rms_error_radps",
       "yaw_rate_max_error_radps", "lon_accel_max_mps2",  "lon_decel_max_mps2",
-      "lon_jerk_max_mps3",    "lon_accel_excess_max_mps2", "lat_accel_max_mps2",      "lat_jerk_max_mps3",
+      "lon_jerk_max_mps3",    "lon_accel_excess_max_mps2", "lon_accel_excess_mean_max_mps2",
+      "lat_accel_excess_mean_max_mps2", "steady_speed_error_max_mps", "lat_accel_max_mps2",      "lat_jerk_max_mps3",
       "yaw_accel_max_radps2", "steer_rate_max_degps",    "standstill_creep_m",
       "rollback_m",           "final_speed_mps",         "timeout_release_time_s",
       "override_release_time_s", "preemption_release_time_s", "limit_violations",
@@ -406,6 +473,15 @@ bool metric_value(const Scores& s, const std::string& name, double& value) {
     value = s.lon_accel_excess_max_mps2;
     return s.lon_accel_excess_max_mps2 > -Scores::kNoSample;
   }
+  if (name == "lon_accel_excess_mean_max_mps2") {
+    value = s.lon_accel_excess_mean_max_mps2;
+    return s.lon_accel_excess_mean_max_mps2 > -Scores::kNoSample;
+  }
+  if (name == "lat_accel_excess_mean_max_mps2") {
+    value = s.lat_accel_excess_mean_max_mps2;
+    return s.lat_accel_excess_mean_max_mps2 > -Scores::kNoSample;
+  }
+  if (name == "steady_speed_error_max_mps") { value = s.steady_speed_error_max_mps; return true; }
   if (name == "lat_accel_max_mps2") { value = s.lat_accel_max_mps2; return true; }
   if (name == "lat_jerk_max_mps3") { value = s.lat_jerk_max_mps3; return true; }
   if (name == "yaw_accel_max_radps2") { value = s.yaw_accel_max_radps2; return true; }

@@ -4,8 +4,14 @@
 // The definitions are in docs/scenarios.md, "Scores"; in short, per 20 ms sample:
 //
 // Ideal speed reference r (what a perfect ULC would track), with v_cmd = clamp(LIN_VEL, -7, 45):
-//   r += clamp(v_cmd - r, -D dt, A dt) while |r| grows (A = LIN_ACCEL), with D = LIN_DECEL and A
-//   swapped while |r| shrinks (stopping at 0 first when v_cmd has the other sign);
+// the command through LIN_ACCEL / LIN_DECEL and the scorer's jerk limit J = ideal_jerk_mps3
+// (5 m/s^3, a constant of the scorer, not the controller's tuning). With the goal g = v_cmd (or 0
+// first when v_cmd has the other sign than r), e = g - r, s = sign(e), A = LIN_ACCEL while |r|
+// grows, LIN_DECEL while it shrinks:
+//   a_des = s min(A, J (sqrt(dt^2/4 + 2 (|e| - s a dt/2) / J) - dt/2))   (can still ramp down
+//           at J onto g: the discrete sqrt(2 J |e|))
+//   a    += clamp(a_des - a, -J dt, J dt),   |a| <= A
+//   r    += (a_prev + a) dt / 2;  r = g, a = 0 once r reaches or passes g
 //   LIN_ACCEL 0 -> the default table at |r|, else clamped to [0.3, 3.0]; LIN_DECEL 0 -> 1.5,
 //   else [0.3, 6.0]; a config older than 1 s -> the defaults.
 // Ideal yaw-rate reference q, with w_cmd = YAW_CMD (yaw-rate mode) or YAW_CMD * v (curvature):
@@ -68,6 +74,11 @@ struct ScoreParams {
   double foreign_release_s = 0.1;          ///< scoring resumes this long after a sender lets go
   double launch_end_speed_mps = 0.5;       ///< a launch (from below this speed toward a new
                                            ///< target) ends above it: the rollback window
+  double ideal_jerk_mps3 = 5.0;            ///< jerk limit of the ideal speed reference;
+                                           ///< 0: none (the slope steps to +-A at once)
+  double mean_window_s = 0.5;              ///< the window of the acceleration means
+  double steady_after_s = 3.0;             ///< steady state: the ideal reference has stood
+                                           ///< still at v_cmd this long
 };
 
 /// The per-sample view for traces and plots.
@@ -122,6 +133,14 @@ struct Scores {
   /// Largest |a| - limit in force (LIN_ACCEL while |v| grows, else LIN_DECEL) over the samples
   /// the lon_accel violation rule looks at; negative when the car stayed inside the limits.
   double lon_accel_excess_max_mps2 = -kNoSample;
+  /// Largest mean of |a| - limit in force over mean_window_s of consecutive samples in which the
+  /// controller commands the pedals (the goal's measure); -kNoSample without a full window.
+  double lon_accel_excess_mean_max_mps2 = -kNoSample;
+  /// Largest mean of |a_y| - LAT_ACCEL over mean_window_s while it commands steering.
+  double lat_accel_excess_mean_max_mps2 = -kNoSample;
+  /// Largest mean |v - v_cmd| over mean_window_s in steady state (the ideal reference at v_cmd
+  /// for steady_after_s), speed scored; 0 when never steady.
+  double steady_speed_error_max_mps = 0.0;
   double lat_accel_max_mps2 = 0.0;
   double lat_jerk_max_mps3 = 0.0;
   double yaw_accel_max_radps2 = 0.0;
@@ -224,6 +243,26 @@ class Scorer {
   double launch_rollback_m_ = 0.0;
   bool pedals_ever_ = false;
   bool yaw_nonzero_ = false;
+
+  /// The mean of the last n values pushed (n fixed at construction, at most kMaxWindow).
+  class WindowMean {
+   public:
+    static constexpr std::size_t kMaxWindow = 256;
+    void resize(std::size_t n) noexcept { n_ = std::min(std::max<std::size_t>(n, 1), kMaxWindow); clear(); }
+    void clear() noexcept { count_ = 0; next_ = 0; sum_ = 0.0; }
+    void push(double x) noexcept;
+    bool full() const noexcept { return count_ == n_; }
+    double mean() const noexcept { return count_ ? sum_ / static_cast<double>(count_) : 0.0; }
+
+   private:
+    double values_[kMaxWindow] = {};
+    std::size_t n_ = 1, count_ = 0, next_ = 0;
+    double sum_ = 0.0;
+  };
+
+  double a_ideal_ = 0.0;  // slope of the ideal speed reference
+  double steady_s_ = 0.0; // how long the ideal reference has stood at v_cmd
+  WindowMean lon_excess_, lat_excess_, steady_error_;
 
   // Accumulators.
   Scores acc_;

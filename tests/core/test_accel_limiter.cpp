@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include "ulc/core/accel_limiter.hpp"
+
+namespace ulc::core {
+namespace {
+
+constexpr double kDt = 0.02;
+
+AccelLimitInput forward(double want, double meas) {
+  AccelLimitInput in;
+  in.accel_want_mps2 = want;
+  in.direction = 1.0;
+  in.accel_meas_mps2 = meas;
+  in.meas_valid = true;
+  in.lin_accel_mps2 = 1.0;
+  in.lin_decel_mps2 = 2.0;
+  return in;
+}
+
+TEST(AccelLimiter, WithinTheLimitsOnTheCarTheCommandPassesUnchanged) {
+  AccelLimiter l;
+  const AccelLimitOutput o = l.update(forward(0.8, 0.9), kDt);
+  EXPECT_DOUBLE_EQ(o.accel_mps2, 0.8);
+  EXPECT_FALSE(o.acted);
+  EXPECT_DOUBLE_EQ(o.trim_up_mps2, 0.0);
+}
+
+TEST(AccelLimiter, CutsTheCommandToLinAccelOpenLoop) {
+  AccelLimiter l;
+  const AccelLimitOutput o = l.update(forward(1.6, 0.5), kDt);
+  EXPECT_DOUBLE_EQ(o.accel_mps2, 1.0);
+  EXPECT_TRUE(o.acted);
+}
+
+TEST(AccelLimiter, ACarFasterThanLinAccelIsTakenBackWhateverTheCommand) {
+  // The command is within the limit, but the car accelerates at 1.2 (a model error): the
+  // correction is k_p x 0.2 at once, and the trim integrates k_i x 0.2 x dt.
+  AccelLimiter l;
+  const AccelLimitOutput o = l.update(forward(0.9, 1.2), kDt);
+  EXPECT_NEAR(o.accel_mps2, 0.9 - AccelLimiter::kProportional * 0.2, 1e-12);
+  EXPECT_NEAR(o.trim_up_mps2, AccelLimiter::kIntegral_per_s * 0.2 * kDt, 1e-12);
+  const AccelLimitOutput o2 = l.update(forward(0.9, 1.2), kDt);
+  EXPECT_NEAR(o2.accel_mps2, 0.9 - o.trim_up_mps2 - AccelLimiter::kProportional * 0.2, 1e-12);
+}
+
+TEST(AccelLimiter, TheTrimSettlesWhereTheMeasuredAccelerationIsTheLimit) {
+  // A plant that accelerates 30 % more than commanded, at the cut: the trim converges to
+  // 1 - 1 / 1.3 so that the car shows exactly LIN_ACCEL.
+  AccelLimiter l;
+  double a_car = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const AccelLimitOutput o = l.update(forward(3.0, a_car), kDt);
+    a_car += 0.3 * (1.3 * o.accel_mps2 - a_car);  // a lagged response
+  }
+  EXPECT_NEAR(a_car, 1.0, 1e-3);
+  EXPECT_NEAR(l.update(forward(3.0, a_car), kDt).trim_up_mps2, 1.0 - 1.0 / 1.3, 1e-3);
+}
+
+TEST(AccelLimiter, TheTrimLeaksAwayOnceTheCommandIsBelowTheCut) {
+  AccelLimiter l;
+  for (int k = 0; k < 10; ++k) l.update(forward(0.9, 1.3), kDt);
+  const double t0 = l.update(forward(0.5, 0.5), kDt).trim_up_mps2;
+  const double t1 = l.update(forward(0.5, 0.5), kDt).trim_up_mps2;
+  EXPECT_NEAR(t0 - t1, AccelLimiter::kLeak_mps3 * kDt, 1e-12);
+}
+
+TEST(AccelLimiter, BrakingHarderThanLinDecelIsTakenBackToo) {
+  AccelLimiter l;
+  const AccelLimitOutput o = l.update(forward(-1.5, -2.5), kDt);  // LIN_DECEL 2.0, car at 2.5
+  EXPECT_NEAR(o.accel_mps2, -1.5 + AccelLimiter::kProportional * 0.5, 1e-12);
+  EXPECT_GT(o.trim_down_mps2, 0.0);
+}
+
+TEST(AccelLimiter, InReverseTheLimitsApplyAlongTheDirectionOfTravel) {
+  AccelLimiter l;
+  AccelLimitInput in = forward(-1.5, 0.0);
+  in.direction = -1.0;  // backward: -1.5 speeds the car up, so LIN_ACCEL 1.0 bounds it
+  EXPECT_DOUBLE_EQ(l.update(in, kDt).accel_mps2, -1.0);
+}
+
+TEST(AccelLimiter, ACarBehindItsReferenceMayCatchUpBySlightlyMoreThanTheLimit) {
+  AccelLimiter l;
+  AccelLimitInput in = forward(2.0, 0.5);
+  in.catch_up_mps2 = 1.0;  // far behind: the margin is capped
+  EXPECT_DOUBLE_EQ(l.update(in, kDt).accel_mps2, 1.0 + AccelLimiter::kCatchUpMax_mps2);
+}
+
+TEST(AccelLimiter, WithoutAMeasurementOnlyTheOpenLoopCutActs) {
+  AccelLimiter l;
+  AccelLimitInput in = forward(0.9, 5.0);
+  in.meas_valid = false;
+  const AccelLimitOutput o = l.update(in, kDt);
+  EXPECT_DOUBLE_EQ(o.accel_mps2, 0.9);
+  EXPECT_DOUBLE_EQ(o.trim_up_mps2, 0.0);
+}
+
+}  // namespace
+}  // namespace ulc::core

@@ -1,0 +1,34 @@
+#include "ulc/core/accel_limiter.hpp"
+
+#include <algorithm>
+
+namespace ulc::core {
+
+AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noexcept {
+  AccelLimitOutput out;
+  const double u = in.direction < 0.0 ? -1.0 : 1.0;
+  const double want = u * in.accel_want_mps2;
+  const double a_m = in.meas_valid ? u * in.accel_meas_mps2 : 0.0;
+  const double up = in.lin_accel_mps2 + std::clamp(in.catch_up_mps2, 0.0, kCatchUpMax_mps2);
+  const double down = in.lin_decel_mps2 + std::clamp(-in.catch_up_mps2, 0.0, kCatchUpMax_mps2);
+  const double x_up = in.meas_valid ? a_m - up : -up;
+  const double x_down = in.meas_valid ? -a_m - down : -down;
+  double a = std::clamp(want, -down, up);
+  a = std::max(a - (trim_up_ + kProportional * std::max(0.0, x_up)), -down);
+  a = std::min(a + (trim_down_ + kProportional * std::max(0.0, x_down)), up);
+  out.acted = a != want;
+  if (dt > 0.0) {
+    const auto trim = [dt](double& t, bool at_cut, double excess) {
+      t = excess > 0.0 || at_cut ? t + kIntegral_per_s * excess * dt : t - kLeak_mps3 * dt;
+      t = std::clamp(t, 0.0, kTrimMax_mps2);
+    };
+    trim(trim_up_, want >= up, x_up);
+    trim(trim_down_, -want >= down, x_down);
+  }
+  out.accel_mps2 = u * a;
+  out.trim_up_mps2 = trim_up_;
+  out.trim_down_mps2 = trim_down_;
+  return out;
+}
+
+}  // namespace ulc::core

@@ -1,0 +1,60 @@
+#pragma once
+// LIN_ACCEL / LIN_DECEL on the car's measured motion: the cut of the acceleration command,
+// closed around ACCEL_MEAS, so that neither a model error (mass, drag, actuator lag) nor an
+// estimate outside the cut (the grade) can make the car itself accelerate beyond the limits.
+//
+// Along the direction of travel u (+1 forward, -1 backward), with a_w = u a_want, a_m = u
+// ACCEL_MEAS, A+ = LIN_ACCEL + m+ (|v| grows) and A- = LIN_DECEL + m- (|v| shrinks), where
+// m+ = min(0.03, max(0, c)) and m- = min(0.03, max(0, -c)), c = k_e (u e - 0.05 sgn(u e)) with
+// e = v_ref - v: a car more than 0.05 m/s behind (ahead of) its reference may exceed the limit
+// by up to 0.03 m/s^2 to make the deficit up (k_e = kp of the speed loop), else a lag from the
+// launch would last the whole ramp:
+//   x+ = a_m - A+,   x- = -a_m - A-                       how far the car is beyond each limit
+//   c+ = T+ + k_p max(0, x+),   c- = T- + k_p max(0, x-)  the corrections
+//   a  = clamp(a_w, -A-, A+)                              the open-loop cut
+//   a  = max(a - c+, -A-),  then  a = min(a + c-, A+)     the closed-loop corrections
+//   a_des = u a
+//   T+ += k_i x+ dt  while the car is beyond A+ (x+ > 0) or the command is at the cut
+//         (a_w >= A+: T+ then settles where the car is at the limit), else T+ -= r_leak dt;
+//         0 <= T+ <= T_max.  T- likewise.
+// The correction acts on whatever force the command implies, so a model error or a grade
+// estimate that makes the car faster than asked is taken back, and the trims hold the car at
+// the limit (the integral of the excess) whatever force that needs. They reset with the axis.
+//   k_p = 2.0, k_i = 10 /s, r_leak = 0.5 m/s^3, T_max = 1.5 m/s^2
+
+namespace ulc::core {
+
+struct AccelLimitInput {
+  double accel_want_mps2 = 0.0;   ///< a_want along +x (forward)
+  double direction = 1.0;         ///< u: +1 forward travel, -1 backward
+  double accel_meas_mps2 = 0.0;   ///< ACCEL_MEAS along +x
+  bool meas_valid = false;        ///< ACCEL_MEAS comes from fresh wheel speeds
+  double lin_accel_mps2 = 1.0;    ///< A+
+  double lin_decel_mps2 = 1.5;    ///< A-
+  double catch_up_mps2 = 0.0;     ///< c: > 0 behind the reference, < 0 ahead of it
+};
+
+struct AccelLimitOutput {
+  double accel_mps2 = 0.0;  ///< a_des along +x
+  bool acted = false;       ///< the cut or a correction changed a_want
+  double trim_up_mps2 = 0.0;    ///< T+
+  double trim_down_mps2 = 0.0;  ///< T-
+};
+
+class AccelLimiter {
+ public:
+  static constexpr double kProportional = 2.0;
+  static constexpr double kIntegral_per_s = 10.0;
+  static constexpr double kLeak_mps3 = 0.5;
+  static constexpr double kTrimMax_mps2 = 1.5;
+  static constexpr double kCatchUpMax_mps2 = 0.03;
+
+  AccelLimitOutput update(const AccelLimitInput& in, double dt) noexcept;
+  void reset() noexcept { trim_up_ = trim_down_ = 0.0; }
+
+ private:
+  double trim_up_ = 0.0;
+  double trim_down_ = 0.0;
+};
+
+}  // namespace ulc::core
