@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""Plots the scenario runner's per-cycle traces, ULC and baseline side by side.
+"""Plots the scenario runner's per-cycle traces, ULC and limit-matched baseline side by side.
 
 Reads <trace-dir>/<scenario>.<controller>.csv as written by
 `ulc_scenarios --trace-dir DIR` and writes one PNG per scenario, <out>/<scenario>.png, with
-rows for speed (command, ideal reference, reported SPEED_REF, measured), acceleration (against
-LIN_ACCEL / LIN_DECEL), yaw rate (command, ideal reference, measured), steering-wheel angle
-(against MAX_ANG), steering-wheel rate (against MAX_RATE), and the report's mode and flags.
-Measured values are the simulator's truth. Shaded spans: samples not scored for that axis.
+rows for speed (command, ideal reference, reported SPEED_REF, measured), the speed error
+(ideal reference - measured), acceleration (against LIN_ACCEL / LIN_DECEL), the pedal commands
+(throttle fraction, brake torque), yaw rate (command, ideal reference, measured), lateral
+acceleration (against LAT_ACCEL), steering-wheel angle (against MAX_ANG), steering-wheel rate
+(against MAX_RATE), and the report's mode and flags. Measured values are the simulator's truth.
+Shaded spans: samples not scored for that axis.
 
 Usage (with the venv of scripts/setup.sh):
   .venv/bin/python scripts/plot_scenarios.py --trace-dir build/scenario_traces --out docs/plots
@@ -22,7 +24,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402  (after the backend is chosen)
 
-CONTROLLERS = ("ulc", "baseline")
+CONTROLLERS = ("ulc", "baseline_limits")
 FLAGS = (  # (column, label) from bottom to top in the flags row
     ("pedals", "PEDALS"),
     ("steer", "STEER"),
@@ -61,12 +63,12 @@ def neg(values):
 
 
 def symmetric_limit(values, bound, scored):
-    """A y range that shows the signal and, when it is within 3x the signal's peak, the
-    tightest reported bound (MAX_ANG, MAX_RATE) over the scored samples."""
+    """A y range that shows the signal and the tightest reported bound (MAX_ANG, MAX_RATE)
+    over the scored samples, so the bound's lines are never off the scale."""
     peak = max([abs(v) for v in values] + [10.0])
     bounds = [b for b, s in zip(bound, scored) if s and b > 0.0]
-    shown = max(peak, min(min(bounds), 3.0 * peak)) if bounds else peak
-    return 1.3 * shown
+    shown = max(peak, min(bounds)) if bounds else peak
+    return 1.15 * shown
 
 
 def plot_column(axes, d, controller):
@@ -85,20 +87,42 @@ def plot_column(axes, d, controller):
 
     ax = axes[1]
     shade_unscored(ax, t, speed_scored)
+    err = [r - v if s else float("nan") for r, v, s in zip(d["speed_ref_ideal_mps"], d["speed_mps"], speed_scored)]
+    rep = [r - v for r, v in zip(d["speed_ref_reported_mps"], d["speed_mps"])]
+    ax.axhline(0.0, color="0.6", lw=0.6)
+    ax.plot(t, err, color="tab:green", lw=1.0, label="ideal reference - measured (scored)")
+    ax.plot(t, rep, color="tab:orange", lw=0.8, label="reported SPEED_REF - measured")
+    ax.set_ylabel("speed error (m/s)")
+
+    ax = axes[2]
+    shade_unscored(ax, t, speed_scored)
     ax.plot(t, d["lin_accel_mps2"], color="tab:red", lw=0.8, ls=":", label="+LIN_ACCEL / -LIN_DECEL")
     ax.plot(t, neg(d["lin_decel_mps2"]), color="tab:red", lw=0.8, ls=":")
     ax.plot(t, d["accel_ref_ideal_mps2"], color="tab:green", lw=1.0, label="ideal reference")
     ax.plot(t, d["accel_mps2"], color="tab:blue", lw=1.0, label="measured (truth)")
     ax.set_ylabel("accel (m/s²)")
 
-    ax = axes[2]
+    ax = axes[3]
+    shade_unscored(ax, t, speed_scored)
+    ax.plot(t, d["throttle_cmd"], color="tab:green", lw=1.0, label="throttle (fraction of T_max)")
+    ax.plot(t, [b / 1000.0 for b in d["brake_cmd_nm"]], color="tab:red", lw=1.0, label="brake (kN-m)")
+    ax.set_ylabel("pedals")
+
+    ax = axes[4]
     shade_unscored(ax, t, yaw_scored)
     ax.plot(t, d["yaw_rate_cmd_radps"], color="0.6", lw=1.0, ls="--", label="YAW_CMD as yaw rate")
     ax.plot(t, d["yaw_rate_ref_ideal_radps"], color="tab:green", lw=1.2, label="ideal reference")
     ax.plot(t, d["yaw_rate_radps"], color="tab:blue", lw=1.2, label="measured (truth)")
     ax.set_ylabel("yaw rate (rad/s)")
 
-    ax = axes[3]
+    ax = axes[5]
+    shade_unscored(ax, t, yaw_scored)
+    ax.plot(t, d["lat_accel_limit_mps2"], color="tab:red", lw=0.8, ls=":", label="±LAT_ACCEL")
+    ax.plot(t, neg(d["lat_accel_limit_mps2"]), color="tab:red", lw=0.8, ls=":")
+    ax.plot(t, d["lat_accel_mps2"], color="tab:blue", lw=1.0, label="measured (truth)")
+    ax.set_ylabel("lat accel (m/s²)")
+
+    ax = axes[6]
     shade_unscored(ax, t, yaw_scored)
     ax.plot(t, d["max_ang_deg"], color="tab:red", lw=0.8, ls=":", label="±MAX_ANG (reported)")
     ax.plot(t, neg(d["max_ang_deg"]), color="tab:red", lw=0.8, ls=":")
@@ -109,7 +133,7 @@ def plot_column(axes, d, controller):
                           d["max_ang_deg"] * 2, yaw_scored * 2)
     ax.set_ylim(-top, top)
 
-    ax = axes[4]
+    ax = axes[7]
     shade_unscored(ax, t, yaw_scored)
     ax.plot(t, d["max_rate_degps"], color="tab:red", lw=0.8, ls=":", label="±MAX_RATE (reported)")
     ax.plot(t, neg(d["max_rate_degps"]), color="tab:red", lw=0.8, ls=":")
@@ -118,7 +142,7 @@ def plot_column(axes, d, controller):
     top = symmetric_limit(d["steering_wheel_rate_degps"], d["max_rate_degps"], yaw_scored)
     ax.set_ylim(-top, top)
 
-    ax = axes[5]
+    ax = axes[8]
     for i, (key, _label) in enumerate(FLAGS):
         ax.fill_between(t, i, [i + 0.8 * v for v in d[key]], step="post", lw=0,
                         color="tab:red" if key in ("violation", "override", "tmout") else "tab:purple")
@@ -129,17 +153,17 @@ def plot_column(axes, d, controller):
 
 
 def plot_scenario(name, traces, out_dir):
-    fig, axes = plt.subplots(6, len(traces), figsize=(7.5 * len(traces), 15), sharex=True,
-                             squeeze=False, gridspec_kw={"height_ratios": [3, 2, 3, 2.5, 2, 2.2]})
+    fig, axes = plt.subplots(9, len(traces), figsize=(7.5 * len(traces), 21), sharex=True,
+                             squeeze=False, gridspec_kw={"height_ratios": [3, 2, 2, 1.6, 3, 2, 2.5, 2, 2.2]})
     for col, (controller, d) in enumerate(traces):
         plot_column(axes[:, col], d, controller)
-    for row in range(5):  # the same y scale left and right
+    for row in range(8):  # the same y scale left and right
         lo = min(axes[row, c].get_ylim()[0] for c in range(len(traces)))
         hi = max(axes[row, c].get_ylim()[1] for c in range(len(traces)))
         for c in range(len(traces)):
             axes[row, c].set_ylim(lo, hi)
             axes[row, c].grid(True, lw=0.3)
-    for row in range(5):
+    for row in range(8):
         axes[row, -1].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     fig.suptitle(name + (f": {DESCRIPTIONS.get(name)}" if DESCRIPTIONS.get(name) else ""), fontsize=12,
                  wrap=True)

@@ -64,7 +64,7 @@
 
 #include "ulc/core/accel_limiter.hpp"
 #include "ulc/core/grade_estimator.hpp"
-#include "ulc/core/io.hpp"
+#include "ulc/core/types.hpp"
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 
