@@ -51,7 +51,13 @@ std::vector<Car> load_cars(const std::string& cars_file, const std::string& vehi
       merge(merged["sim"], change);
     }
     c.reject_unknown();
-    car.sim = params::load_sim(merged, cars_file + " (car " + car.name + " on " + vehicle_file + ")");
+    std::string where = cars_file;
+    where += " (car ";
+    where += car.name;
+    where += " on ";
+    where += vehicle_file;
+    where += ")";
+    car.sim = params::load_sim(merged, where);
     cars.push_back(car);
   }
   return cars;
