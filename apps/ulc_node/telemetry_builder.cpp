@@ -138,6 +138,9 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   sc.accel_feedback_mps2 = dg.speed.feedback_mps2;
   sc.integrator_mps2 = dg.speed.integrator_mps2;
   sc.grade_accel_mps2 = dg.grade.grade_accel_mps2;
+  sc.grade_known = dg.grade.known;
+  sc.accel_trim_up_mps2 = dg.speed.accel_trim_up_mps2;
+  sc.accel_trim_down_mps2 = dg.speed.accel_trim_down_mps2;
   sc.wheel_force_n = dg.speed.wheel_force_n;
   sc.drive_torque_nm = dg.speed.drive_torque_nm;
   sc.drive_torque_max_nm = dg.speed.drive_torque_max_nm;

@@ -30,3 +30,17 @@ ulc_add_test(NAME test_scenario_sim SOURCES test_sim_program.cpp
 add_test(NAME fault_campaign
   COMMAND ulc_fault_campaign --known-failure foreign_brake,foreign_throttle)
 set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 600)
+
+# The robustness sweep's mode, on a small subset (the full sweep is a benchmark-style program,
+# docs/robustness.md): the empty and the full car on two launch-heavy scenarios must meet the
+# goal of issue 9.
+add_test(NAME robustness_sweep_smoke
+  COMMAND ulc_scenarios --cars tests/data/robustness_cars.yaml --goal --quiet speed_steps hill_start_hold
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(robustness_sweep_smoke PROPERTIES LABELS "scenario;suite" TIMEOUT 900)
+
+# docs/results.md's documented command reproduces its tables exactly (on a copy of the file).
+add_test(NAME results_md_reproduces
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_results_md.sh $<TARGET_FILE:ulc_scenarios>
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(results_md_reproduces PROPERTIES LABELS "scenario;suite;docs" TIMEOUT 900)

@@ -308,7 +308,9 @@ Reference Controller::track_and_reference(const SupervisorResult& sup, const Eng
   r.loose_reason = tracking_.reason();
   if (!sup.pedals.active || engaged.pedals) {
     reference_.reset(v, 0.0);
-  } else if (r.mode == TrackingMode::kLoose && dt > 0.0) {
+  } else if (r.mode == TrackingMode::kLoose && dt > 0.0 && r.loose_reason != LooseReason::kSaturated) {
+    // Not for a cut against the error: the car is held to LIN_ACCEL / LIN_DECEL in closed loop
+    // (AccelLimiter), so it cannot lunge, and re-anchoring would make a transient lag permanent.
     reference_.reset(v, reference_.accel_mps2());
   }
   if (sup.pedals.active) {
@@ -348,6 +350,8 @@ SpeedControlOutput Controller::control_speed(const Inputs& in, const SupervisorR
   sci.brake_actual_nm = meas.brake_actual_nm;
   sci.lin_accel_mps2 = intake.config.lin_accel_mps2;
   sci.lin_decel_mps2 = intake.config.lin_decel_mps2;
+  sci.accel_meas_mps2 = meas.speed.accel_mps2;
+  sci.accel_meas_valid = meas.speed.from_wheels;
   const SpeedControlOutput sc = speed_.update(sci, dt);
   lim.set(Limit::kAccelCommandClamp, sc.accel_clamped);
   lim.set(Limit::kThrottleSaturated, sc.throttle_saturated);
