@@ -321,7 +321,7 @@ inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept 
   f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
   p += 4;
   const auto data_chars = static_cast<std::size_t>(end - p);
-  if (data_chars > 2 * kMaxDataLen || (data_chars & 1u) != 0) return false;
+  if (data_chars > std::size_t{2} * kMaxDataLen || (data_chars & 1u) != 0) return false;
   for (std::size_t k = 0; k < data_chars / 2; ++k) {
     const int hi = hex_value(p[2 * k]);
     const int lo = hex_value(p[2 * k + 1]);

@@ -141,7 +141,7 @@ std::size_t format_candump_line(const TimedFrame& f, std::string_view iface, Dir
 class CandumpReader {
  public:
   static constexpr std::size_t kMaxLineLength = 4096;  ///< longer lines are rejected
-  static constexpr std::size_t kChunkBytes = 64 * 1024;
+  static constexpr std::size_t kChunkBytes = std::size_t{64} * 1024;
 
   enum class Status : std::uint8_t { frame, malformed, end, read_failed };
 

@@ -113,11 +113,7 @@ class Line {
     const dbw::FieldSpec* f = x.field;
     const bool decimal = f != nullptr && (f->kind != dbw::FieldKind::kValue || f->decimal_digits >= 0) &&
                          !(x.special && f->special == dbw::Special::kNoLimit);
-    if (decimal) {
-      number(x);
-      if (n_ - at <= 10) return;
-      n_ = at;
-    } else if (x.special) {
+    if (decimal || x.special) {
       number(x);
       if (n_ - at <= 10) return;
       n_ = at;
@@ -357,7 +353,7 @@ class OutputBuffer {
 
  private:
   std::FILE* out_;
-  std::array<char, 256 * 1024> data_{};
+  std::array<char, std::size_t{256} * 1024> data_{};
   std::size_t used_ = 0;
   bool failed_ = false;
   int errno_ = 0;
@@ -375,14 +371,14 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
     const can_io::CandumpReader::Status st = reader.next(rec);
     if (st == can_io::CandumpReader::Status::end) break;
     if (st == can_io::CandumpReader::Status::read_failed) {
-      std::fprintf(err, "ulc_decode: %s\n", reader.error_message().c_str());
+      (void)std::fprintf(err, "ulc_decode: %s\n", reader.error_message().c_str());
       sum.read_failed = true;
       break;
     }
     if (st == can_io::CandumpReader::Status::malformed) {
       if (!buffer->flush()) break;  // keep the report next to the frames around it on a terminal
-      std::fflush(out);
-      std::fprintf(err, "ulc_decode: malformed log line: %s\n", reader.error_message().c_str());
+      (void)std::fflush(out);
+      (void)std::fprintf(err, "ulc_decode: malformed log line: %s\n", reader.error_message().c_str());
       continue;
     }
     ++sum.frames;
