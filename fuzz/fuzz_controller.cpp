@@ -4,7 +4,8 @@
 // what the wire can say) or the message stopped. Some steps also overwrite one number with any
 // double at all, as a library caller could pass. After every step the outputs must hold:
 //   - every number in the commands, the report and the diagnostics is finite;
-//   - brake and throttle are never both pushing (both enabled with a non-zero command);
+//   - brake and throttle are never both pushing (both enabled with a non-zero command), but in
+//     the launch handover, where the hold may be at most the hold torque (output_guard.hpp);
 //   - every command is within its bound: brake torque in [0, max_brake_torque_nm], throttle
 //     in [0, 1], |steering-wheel angle| <= max_steering_wheel_angle_deg, SVEL in [2, 500] deg/s;
 //   - nothing is enabled while TMOUT or OVERRIDE forbid it, and no preempted axis is enabled;
@@ -90,22 +91,26 @@ void check(const core::Outputs& out, const core::Controller& c, const bridge::Cy
       out.steering.scmd, out.steering.svel_degps, out.brake.pcmd, out.throttle.pcmd,
       out.report.speed_ref_mps, out.report.speed_meas_mps, out.report.accel_ref_mps2,
       out.report.accel_meas_mps2, out.report.max_ang_deg, out.report.max_rate_degps,
-      d.dt_s, d.lin_accel_mps2, d.lin_decel_mps2, d.lat_accel_mps2, d.ang_accel_radps2,
-      d.lin_vel_mps, d.speed_target_mps, d.speed_ref_mps, d.accel_ref_mps2, d.speed_meas_mps,
-      d.accel_meas_mps2, d.speed_error_mps, d.accel_feedback_mps2, d.integrator_mps2,
-      d.grade_accel_mps2, d.wheel_force_n, d.drive_torque_nm, d.drive_torque_max_nm,
-      d.throttle_fraction, d.brake_torque_nm, d.yaw_rate_meas_radps, d.curvature_requested_1pm,
-      d.curvature_max_1pm, d.curvature_limited_1pm, d.curvature_ramped_1pm,
-      d.curvature_feedback_1pm, d.curvature_cmd_1pm, d.steering_wheel_angle_deg, d.max_ang_deg,
-      d.max_rate_degps};
+      d.time.dt_s, d.intake.config.lin_accel_mps2, d.intake.config.lin_decel_mps2, d.intake.config.lat_accel_mps2, d.intake.config.ang_accel_radps2,
+      d.intake.lin_vel_mps, d.gear.target_mps, d.reference.speed_mps, d.reference.accel_mps2, d.measurements.speed.speed_mps,
+      d.measurements.speed.accel_mps2, d.speed.speed_error_mps, d.speed.feedback_mps2, d.speed.integrator_mps2,
+      d.grade.grade_accel_mps2, d.speed.wheel_force_n, d.speed.drive_torque_nm, d.speed.drive_torque_max_nm,
+      d.speed.throttle_fraction, d.speed.brake_torque_nm, d.measurements.speed.yaw_rate_radps, d.steering.curvature_requested_1pm,
+      d.steering.curvature_max_1pm, d.steering.curvature_limited_1pm, d.steering.curvature_ramped_1pm,
+      d.steering.curvature_feedback_1pm, d.steering.curvature_cmd_1pm, d.steering.swa_deg, d.steering.max_ang_deg,
+      d.steering.max_rate_degps};
   for (const double x : numbers) {
     if (!std::isfinite(x)) fail("every output number is finite", step);
   }
   const bool steer_en = out.send_steering && out.steering.en;
   const bool brake_en = out.send_brake && out.brake.en;
   const bool throttle_en = out.send_throttle && out.throttle.en;
-  if (brake_en && throttle_en && out.brake.pcmd > 0.0 && out.throttle.pcmd > 0.0) {
-    fail("brake and throttle are never both pushing", step);
+  // Both pedals push only in the launch handover, the hold at most the hold torque
+  // (ulc/core/output_guard.hpp, "pedals").
+  if (brake_en && throttle_en && out.brake.pcmd > 0.0 && out.throttle.pcmd > 0.0 &&
+      (d.speed.state != core::LonState::kLaunching ||
+       out.brake.pcmd > c.params().standstill.hold_brake_torque_nm)) {
+    fail("brake and throttle never both push, but in the launch handover up to the hold torque", step);
   }
   if (out.send_brake && (out.brake.pcmd < 0.0 || out.brake.pcmd > v.max_brake_torque_nm)) {
     fail("brake torque within [0, max_brake_torque_nm]", step);
@@ -122,13 +127,13 @@ void check(const core::Outputs& out, const core::Controller& c, const bridge::Cy
     }
   }
   const bool any_en = steer_en || brake_en || throttle_en;
-  if (d.command_timed_out && any_en) fail("nothing enabled while TMOUT", step);
-  if (d.override_latched && any_en) fail("nothing enabled while OVERRIDE", step);
-  if (d.steering_preempted && steer_en) fail("steering not enabled while preempted", step);
-  if (d.pedals_preempted && (brake_en || throttle_en)) {
+  if (!d.supervisor.command_fresh && any_en) fail("nothing enabled while TMOUT", step);
+  if (d.supervisor.override_latched && any_en) fail("nothing enabled while OVERRIDE", step);
+  if (d.supervisor.steering_preempted && steer_en) fail("steering not enabled while preempted", step);
+  if (d.supervisor.pedals_preempted && (brake_en || throttle_en)) {
     fail("pedals not enabled while preempted", step);
   }
-  if (out.report.tmout != d.command_timed_out) fail("the report's TMOUT is the supervisor's", step);
+  if (out.report.tmout != !d.supervisor.command_fresh) fail("the report's TMOUT is the supervisor's", step);
   if (refused_after != refused_before) fail("the encoder refuses no frame of the step", step);
   if (frames.count == 0) fail("the report goes out every step", step);
 }

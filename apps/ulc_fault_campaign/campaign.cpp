@@ -285,17 +285,17 @@ CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup) {
     }
     Cycle k;
     k.t_ns = t;
-    k.steering = out.diag.steering;
-    k.pedals = out.diag.pedals;
+    k.steering = out.diag.supervisor.steering;
+    k.pedals = out.diag.supervisor.pedals;
     k.steer_en = out.send_steering && out.steering.en;
     k.brake_en = out.send_brake && out.brake.en;
     k.throttle_en = out.send_throttle && out.throttle.en;
     k.both_pedals_pushing =
         k.brake_en && k.throttle_en && out.brake.pcmd > 0.0 && out.throttle.pcmd > 0.0;
     k.report = out.report;
-    k.config_timed_out = out.diag.config_timed_out;
+    k.config_timed_out = !out.diag.supervisor.config_fresh;
     k.lin_accel_defaulted = out.diag.limits[core::Limit::kLinAccelDefaulted];
-    k.time_step = out.diag.time_step;
+    k.time_step = out.diag.time.step;
     k.watchdog_fault = car.truth().watchdog_fault;
     k.watchdog_source = static_cast<int>(car.truth().watchdog_source);
     cycles.push_back(k);
