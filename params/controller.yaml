@@ -11,6 +11,7 @@ controller:
     config_s: 1.0               # 0x077, spec: 1000 ms -> defaults
     foreign_command_s: 0.1      # foreign 0x064/0x060/0x062 preempt this long after their last EN
     foreign_release_s: 0.05     # after a foreign EN=0 frame the id is free once silent this long
+    foreign_ulc_s: 1.0          # a foreign 0x078 (second ULC) blocks enabling until this old
                                 # (< the modules' 100 ms timeout: the ULC takes over in time)
     steering_report_s: 0.1      # 0x065 every 20 ms: 5 periods (spec 7.1 report timeout 100 ms)
     wheel_speed_s: 0.05         # 0x06A every 10 ms: 5 periods
@@ -81,3 +82,4 @@ controller:
   supervisor:
     clear_grace_s: 0.2
     release_cycles: 5           # ulc_node's shutdown: cycles of EN=0 frames before it goes silent
+    watchdog_counter: true      # COUNT +1 per frame arms the modules' watchdog counter (spec 7)

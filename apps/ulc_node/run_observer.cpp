@@ -17,6 +17,15 @@ RunObserver::RunObserver(const SimWorld* world, bool progress, double total_s)
 void RunObserver::after_cycle(std::int64_t now_ns, const UlcNode& node, bool letting_go) {
   if (first_ns_ < 0) first_ns_ = now_ns;
   const core::Diagnostics& d = node.outputs().diag;
+  if (d.supervisor.foreign_ulc_present && !foreign_ulc_) {
+    if (progress_ && tty_ && drawn_) std::fputc('\n', stderr);
+    std::fputs(
+        "ulc_node: error: a 0x078 ULC report this node did not send is on the bus: another ULC "
+        "(a module's firmware ULC?) is running; refusing to enable any axis while it is there "
+        "and for timeouts.foreign_ulc_s after its last 0x078\n",
+        stderr);
+  }
+  foreign_ulc_ = d.supervisor.foreign_ulc_present;
   if (world_ != nullptr) {
     const sim::Truth& truth = world_->car().truth();
     if (d.supervisor.pedals.active) speed_.add(truth.speed_mps - d.reference.speed_mps);

@@ -1,7 +1,8 @@
 #pragma once
 // Watches the run cycle by cycle: gathers the summary's tracking errors from the simulator's
 // truth and draws the progress line on stderr (one line, redrawn in place on a terminal; a new
-// line every 5 s of node time otherwise, so logs stay readable).
+// line every 5 s of node time otherwise, so logs stay readable). Prints an error (also with
+// --quiet) each time another ULC's 0x078 appears on the bus: the node refuses to enable then.
 
 #include <cstdint>
 #include <cstdio>
@@ -36,6 +37,7 @@ class RunObserver final : public CycleObserver {
   std::int64_t next_draw_wall_ns_ = 0;
   std::int64_t next_line_ns_ = 0;
   bool drawn_ = false;
+  bool foreign_ulc_ = false;  // the last cycle saw another ULC on the bus
   ErrorStats speed_;
   ErrorStats yaw_;
 };

@@ -120,6 +120,7 @@ void bind_core(py::module_& m) {
       .value("INVALID_COMMAND", AxisReason::kInvalidCommand)
       .value("NOT_REQUESTED", AxisReason::kNotRequested)
       .value("OVERRIDE", AxisReason::kOverride)
+      .value("FOREIGN_ULC", AxisReason::kForeignUlc)
       .value("PREEMPTED", AxisReason::kPreempted)
       .value("FOREIGN_SENDER", AxisReason::kForeignSender)
       .value("STALE_STEERING_REPORT", AxisReason::kStaleSteeringReport)

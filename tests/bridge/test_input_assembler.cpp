@@ -135,10 +135,24 @@ TEST(InputAssembler, CommandsFromOtherSendersGoToForeign) {
   EXPECT_EQ(in.foreign.throttle.count, 1U);
 }
 
+TEST(InputAssembler, AUlcReportOnTheBusIsAForeignUlcs) {
+  InputAssembler a;
+  EXPECT_TRUE(std::isinf(a.inputs(kS).foreign.ulc_report.age_s));
+  dbw::UlcReport r;
+  r.steer = true;
+  EXPECT_EQ(a.accept(encoded(kS, r)), FrameUse::kUsed);
+  const core::Inputs in = a.inputs(kS + kS / 2);
+  EXPECT_DOUBLE_EQ(in.foreign.ulc_report.age_s, 0.5);
+  EXPECT_EQ(in.foreign.ulc_report.count, 1U);
+  EXPECT_TRUE(in.foreign.ulc_report.msg.steer);
+  EXPECT_EQ(slot_id(Slot::kForeignUlcReport), 0x078U);
+  EXPECT_STREQ(slot_name(Slot::kForeignUlcReport), "foreign UlcReport 0x078");
+}
+
 TEST(InputAssembler, OtherIdsAndFormatsAreIgnored) {
   InputAssembler a;
   EXPECT_EQ(a.accept(raw(kS, 0x123, {1, 2})), FrameUse::kIgnored);
-  EXPECT_EQ(a.accept(raw(kS, 0x078, {0, 0, 0, 0, 0, 0, 0, 0})), FrameUse::kIgnored);
+  EXPECT_EQ(a.accept(raw(kS, 0x07F, {0, 0, 0, 0, 0, 0, 0, 0})), FrameUse::kIgnored);
   TimedFrame ext = raw(kS, 0x065, {0, 0, 0, 0, 0, 0, 0, 0});
   ext.frame.extended = true;
   EXPECT_EQ(a.accept(ext), FrameUse::kIgnored);
@@ -272,7 +286,7 @@ TEST(InputAssembler, RandomFramesAreUsedExactlyWhenTheyDecode) {
     for (std::size_t b = 0; b < f.frame.len; ++b) f.frame.data[b] = static_cast<std::uint8_t>(rng());
     f.frame.remote = rng() % 50 == 0;
     const FrameUse use = a.accept(f);
-    const bool ours = f.frame.id != 0x078 && f.frame.id != 0x07F && f.frame.id != 0x100;
+    const bool ours = f.frame.id != 0x07F && f.frame.id != 0x100;
     if (!ours) {
       EXPECT_EQ(use, FrameUse::kIgnored);
       ++ignored;
@@ -300,6 +314,7 @@ TEST(InputAssembler, RandomFramesAreUsedExactlyWhenTheyDecode) {
         case 0x075: { dbw::ThrottleInfoReport m; s = dbw::decode(f.frame, m); break; }
         case 0x076: { dbw::UlcCmd m; s = dbw::decode(f.frame, m); break; }
         case 0x077: { dbw::UlcCfg m; s = dbw::decode(f.frame, m); break; }
+        case 0x078: { dbw::UlcReport m; s = dbw::decode(f.frame, m); break; }
         default: FAIL() << f.frame.id;
       }
       decodes = s.ok();

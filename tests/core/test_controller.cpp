@@ -276,6 +276,71 @@ TEST_F(ControllerTest, ClearInATimedOutCommandDoesNothing) {
 // ---------------------------------------------------------------------------------------------
 // Preemption.
 
+TEST(ControllerWatchdogCounter, WithTheCounterOffCountIsHeldOnEveryId) {
+  params::ControllerParams p = test::shipped();
+  p.supervisor.watchdog_counter = false;
+  Controller held{test::pacifica(), p};
+  Stepper st{held};
+  Inputs in = healthy(10.0, 10.0);
+  for (int k = 0; k < 5; ++k) {
+    const Outputs o = st.step(in);
+    ASSERT_TRUE(o.send_steering && o.send_brake && o.send_throttle);
+    EXPECT_EQ(o.steering.count, 0u);
+    EXPECT_EQ(o.brake.count, 0u);
+    EXPECT_EQ(o.throttle.count, 0u);
+  }
+}
+
+TEST(ControllerWatchdogCounter, WithTheCounterOffASenderThatCountedArmsTheIdAndTheUlcCountsOn) {
+  params::ControllerParams p = test::shipped();
+  p.supervisor.watchdog_counter = false;
+  Controller held{test::pacifica(), p};
+  Stepper st{held};
+  Inputs in = healthy(10.0, 10.0);
+  st.steps(in, 3);
+  in.foreign.steering.msg.en = true;
+  in.foreign.steering.age_s = 0.003;
+  for (std::uint8_t c = 7; c < 10; ++c) {  // it increments COUNT: the module's counter is armed
+    in.foreign.steering.msg.count = c;
+    ++in.foreign.steering.count;
+    EXPECT_FALSE(st.step(in).send_steering);
+  }
+  in.foreign.steering.age_s = 0.2;  // gone; the preemption ends 100 ms after its last frame
+  Outputs o = st.step(in);
+  for (int k = 0; k < 10 && !o.send_steering; ++k) o = st.step(in);
+  ASSERT_TRUE(o.send_steering);
+  EXPECT_EQ(o.steering.count, 10u);
+  EXPECT_EQ(st.step(in).steering.count, 11u);
+}
+
+TEST_F(ControllerTest, AForeignUlcReportRefusesEveryAxisUntilItHasBeenGoneForOneSecond) {
+  Inputs in = healthy(10.0, 10.0);
+  in.command.msg.shift = true;
+  s.steps(in, 5);
+  ASSERT_TRUE(s.step(in).diag.supervisor.steering.active);
+  in.foreign.ulc_report.age_s = 0.005;  // another ULC's 0x078
+  in.foreign.ulc_report.count = 1;
+  Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.supervisor.foreign_ulc_present);
+  for (const AxisStatus& a : {o.diag.supervisor.steering, o.diag.supervisor.pedals, o.diag.supervisor.shift}) {
+    EXPECT_FALSE(a.active);
+    EXPECT_EQ(a.reason, AxisReason::kForeignUlc);
+  }
+  EXPECT_STREQ(to_string(AxisReason::kForeignUlc), "foreign ULC on the bus");
+  EXPECT_FALSE(o.report.steer);
+  EXPECT_FALSE(o.report.pedals);
+  EXPECT_TRUE(o.send_steering && !o.steering.en);  // an intended release, EN = 0
+  // It falls silent: still refused until its last frame is foreign_ulc_s (1 s) old.
+  in.foreign.ulc_report.age_s = 0.99;
+  o = s.step(in);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kForeignUlc);
+  in.foreign.ulc_report.age_s = 1.01;
+  o = s.step(in);
+  EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present);
+  EXPECT_TRUE(o.diag.supervisor.steering.active);
+  EXPECT_TRUE(o.diag.supervisor.pedals.active);
+}
+
 TEST_F(ControllerTest, ForeignSteeringPreemptsWithinOneCycleAndRecoversAfterSilence) {
   Inputs in = healthy(10.0, 10.0);
   s.steps(in, 5);

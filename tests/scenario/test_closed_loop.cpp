@@ -310,5 +310,45 @@ TEST(ClosedLoopPreemption, ANaiveSendersOwnCountTripsTheWatchdogAndTheCarStops) 
   EXPECT_TRUE(r.checks_pass());
 }
 
+// supervisor.watchdog_counter: with COUNT counting (the default) the override's unintended
+// disengage is a watchdog fault (spec 7.1); with COUNT held the counter is off and it is not.
+TEST(ClosedLoopWatchdogCounter, AnOverrideIsAWatchdogFaultOnlyWithTheCounterOn) {
+  const RunSetup setup = pacifica_setup();
+  params::ControllerParams p = params::load_controller_file(kRoot + "/params/controller.yaml");
+  ASSERT_TRUE(p.supervisor.watchdog_counter);
+  core::Controller counting(setup.vehicle, p);
+  const RunResult on = run_closed_loop(shipped("driver_override_curve"), counting, setup);
+  EXPECT_EQ(on.scores.watchdog_faults, 1u);
+  p.supervisor.watchdog_counter = false;
+  core::Controller held(setup.vehicle, p);
+  const RunResult off = run_closed_loop(shipped("driver_override_curve"), held, setup);
+  EXPECT_EQ(off.scores.watchdog_faults, 0u);
+  EXPECT_TRUE(off.checks_pass());
+  EXPECT_TRUE(off.trace.back().sample.steering_enabled) << "CLEAR re-engages";
+}
+
+// A module's firmware ULC on the bus (its 0x078 reports): the ULC refuses every axis while it
+// is there and for foreign_ulc_s (1 s) after its last report, then engages.
+TEST(ClosedLoopFirmwareUlc, TheUlcRefusesToEnableWhileAnotherUlcReportsAndOneSecondAfter) {
+  const RunSetup setup = pacifica_setup();
+  core::Controller ulc(setup.vehicle, params::load_controller_file(kRoot + "/params/controller.yaml"));
+  const RunResult r = run_closed_loop(from_text(R"(
+scenario:
+  duration_s: 5
+  commands: [{t_s: 0, lin_vel_mps: 0, steer: true, pedals: true}]
+  events: [{t_s: 0.5, type: firmware_ulc, duration_s: 2}]
+)"), ulc, setup);
+  ASSERT_EQ(r.trace.size(), 250u);
+  EXPECT_TRUE(r.trace[20].sample.sent_pedals_en);    // 0.40 s: engaged before it appears
+  EXPECT_TRUE(r.trace[20].report.steer);
+  for (std::size_t k = 27; k < 170; ++k) {           // 0.54 s .. 3.38 s
+    EXPECT_FALSE(r.trace[k].sample.sent_pedals_en) << k;
+    EXPECT_FALSE(r.trace[k].report.steer) << k;
+    EXPECT_FALSE(r.trace[k].report.pedals) << k;
+  }
+  EXPECT_TRUE(r.trace[180].sample.sent_pedals_en);   // 3.60 s: 1 s after its last 0x078
+  EXPECT_TRUE(r.trace[180].report.steer);
+}
+
 }  // namespace
 }  // namespace ulc::runner

@@ -101,6 +101,17 @@ TEST(FaultInjector, StalledReportIsNotTransmitted) {
   EXPECT_EQ(b.car.faults().counters().stalled, 100u);
 }
 
+TEST(FaultInjector, AFirmwareUlcSendsAUlcReportEvery20MsInItsWindow) {
+  Bench b;
+  EXPECT_FALSE(b.car.faults().firmware_ulc_active(0));
+  b.car.faults().firmware_ulc({1 * kSec, 2 * kSec});
+  b.run_until(3 * kSec);
+  EXPECT_EQ(count_in(b.rec, id::kUlcReport, 0, 1 * kSec), 0u);
+  EXPECT_EQ(count_in(b.rec, id::kUlcReport, 1 * kSec, 2 * kSec), 50u);
+  EXPECT_EQ(count_in(b.rec, id::kUlcReport, 2 * kSec, 3 * kSec), 0u);
+  EXPECT_EQ(b.car.faults().counters().firmware_ulc_reports, 50u);
+}
+
 TEST(FaultInjector, ModuleFaultsAreReportedAndBlockEnabling) {
   Bench b;
   b.brake = {brake_torque_cmd(300.0), true, 0};

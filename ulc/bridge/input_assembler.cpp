@@ -22,6 +22,7 @@ constexpr std::array<SlotInfo, kSlotCount> kSlots{{
     {dbw::id::kSteeringCmd, "foreign SteeringCmd 0x064"},
     {dbw::id::kBrakeCmd, "foreign BrakeCmd 0x060"},
     {dbw::id::kThrottleCmd, "foreign ThrottleCmd 0x062"},
+    {dbw::id::kUlcReport, "foreign UlcReport 0x078"},
 }};
 
 constexpr std::size_t index(Slot s) { return static_cast<std::size_t>(s); }
@@ -119,6 +120,7 @@ FrameUse InputAssembler::accept(const TimedFrame& frame) noexcept {
     case dbw::id::kSteeringCmd: return take(frame, Slot::kForeignSteering, in.foreign.steering);
     case dbw::id::kBrakeCmd: return take(frame, Slot::kForeignBrake, in.foreign.brake);
     case dbw::id::kThrottleCmd: return take(frame, Slot::kForeignThrottle, in.foreign.throttle);
+    case dbw::id::kUlcReport: return take(frame, Slot::kForeignUlcReport, in.foreign.ulc_report);
     default: ++counters_.ignored; return FrameUse::kIgnored;
   }
 }
@@ -138,6 +140,7 @@ core::Inputs InputAssembler::inputs(std::int64_t now_ns) const noexcept {
   set_age(in.foreign.steering, t[index(Slot::kForeignSteering)], now_ns);
   set_age(in.foreign.brake, t[index(Slot::kForeignBrake)], now_ns);
   set_age(in.foreign.throttle, t[index(Slot::kForeignThrottle)], now_ns);
+  set_age(in.foreign.ulc_report, t[index(Slot::kForeignUlcReport)], now_ns);
   return in;
 }
 

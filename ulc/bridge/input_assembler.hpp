@@ -10,6 +10,8 @@
 // Foreign commands: the ULC's own transport never returns the frames it sent (a raw socket does
 // not receive its own frames; the virtual bus behaves the same), so every 0x064, 0x060 and 0x062
 // that arrives is another sender's and goes to Inputs::foreign, where the core sees preemption.
+// Likewise every 0x078 ULC report that arrives is another ULC's (a module's firmware ULC):
+// Inputs::foreign.ulc_report, which makes the core refuse to enable.
 //
 // Command source. The autonomy stack's command 0x076 and config 0x077 come from exactly one
 // source, chosen at construction, so two sources never fight over the controller:
@@ -65,6 +67,7 @@ enum class Slot : std::uint8_t {
   kForeignSteering,   ///< 0x064 from another sender
   kForeignBrake,      ///< 0x060 from another sender
   kForeignThrottle,   ///< 0x062 from another sender
+  kForeignUlcReport,  ///< 0x078 from another ULC
   kCount
 };
 inline constexpr std::size_t kSlotCount = static_cast<std::size_t>(Slot::kCount);

@@ -179,9 +179,9 @@ void Controller::reset() noexcept {
   reference_.reset(0.0, 0.0);
   speed_.reset();
   steering_.engage(0.0, 0.0);
-  steering_channel_ = CommandChannel{};
-  brake_channel_ = CommandChannel{};
-  throttle_channel_ = CommandChannel{};
+  steering_channel_ = CommandChannel{params_.supervisor.watchdog_counter};
+  brake_channel_ = CommandChannel{params_.supervisor.watchdog_counter};
+  throttle_channel_ = CommandChannel{params_.supervisor.watchdog_counter};
   s_ = State{};
 }
 

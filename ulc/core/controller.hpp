@@ -87,20 +87,35 @@ class Controller final : public LatLonController {
   /// watchdog sees neither a command timeout nor an unintended disable, spec 7.1). It is
   /// silent while another sender uses the id (their frames and ours would fight over the
   /// actuator and the counter). Before it starts it sends only to carry a CLEAR.
+  /// counting (supervisor.watchdog_counter): COUNT +1 per frame, which arms the modules'
+  /// watchdog counter (spec 7); otherwise COUNT is held, so the counter stays off, unless
+  /// another sender on the id has moved it (the module's counter is then armed: we count on).
   class CommandChannel {
    public:
     struct Decision {
       bool send = false;
       bool enable = false;
     };
+    explicit CommandChannel(bool counting = true) noexcept : counting_(counting) {}
     Decision decide(bool active, bool foreign, bool clear) noexcept;
-    /// COUNT for the next frame sent: 0, 1, 2, ... 255, 0, ..., continuing after follow().
-    std::uint8_t next_count() noexcept { return count_++; }
+    /// COUNT for the next frame sent: 0, 1, 2, ... 255, 0, ..., continuing after follow();
+    /// the same value every frame while not counting.
+    std::uint8_t next_count() noexcept { return counts() ? count_++ : count_; }
     /// Another sender's frame with this COUNT is on the id while we are silent: the module
     /// checks one COUNT sequence per id (spec 7.1), so our next frame continues it.
-    void follow(std::uint8_t foreign_count) noexcept { count_ = static_cast<std::uint8_t>(foreign_count + 1); }
+    void follow(std::uint8_t foreign_count) noexcept {
+      if (followed_ && foreign_count != last_foreign_) armed_ = true;
+      followed_ = true;
+      last_foreign_ = foreign_count;
+      count_ = counts() ? static_cast<std::uint8_t>(foreign_count + 1) : foreign_count;
+    }
 
    private:
+    bool counts() const noexcept { return counting_ || armed_; }
+    bool counting_ = true;
+    bool armed_ = false;     // another sender incremented the id's COUNT
+    bool followed_ = false;
+    std::uint8_t last_foreign_ = 0;
     bool started_ = false;
     std::uint8_t count_ = 0;
   };
@@ -150,9 +165,9 @@ class Controller final : public LatLonController {
   SpeedReference reference_;
   SpeedController speed_;
   SteeringController steering_;
-  CommandChannel steering_channel_;
-  CommandChannel brake_channel_;
-  CommandChannel throttle_channel_;
+  CommandChannel steering_channel_{params_.supervisor.watchdog_counter};
+  CommandChannel brake_channel_{params_.supervisor.watchdog_counter};
+  CommandChannel throttle_channel_{params_.supervisor.watchdog_counter};
   GuardBounds guard_bounds_;
 
   struct State {

@@ -157,6 +157,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.foreign_steering_present = track_foreign(in.foreign.steering, t_, now_ns, s_.steering_preempt);
   r.foreign_brake_present = track_foreign(in.foreign.brake, t_, now_ns, s_.brake_preempt);
   r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, now_ns, s_.throttle_preempt);
+  r.foreign_ulc_present = fresh(in.foreign.ulc_report.age_s, t_.foreign_ulc_s);
   r.steering_preempted = active(s_.steering_preempt, now_ns);
   r.pedals_preempted = active(s_.brake_preempt, now_ns) || active(s_.throttle_preempt, now_ns);
 
@@ -182,6 +183,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   st.check(!r.command_valid, AxisReason::kInvalidCommand);
   st.check(!steer_requested, AxisReason::kNotRequested);
   st.check(s_.override_latched, AxisReason::kOverride);
+  st.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
   st.check(r.steering_preempted, AxisReason::kPreempted);
   st.check(r.foreign_steering_present, AxisReason::kForeignSender);
   st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
@@ -198,6 +200,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   p.check(!r.command_valid, AxisReason::kInvalidCommand);
   p.check(!pedals_requested, AxisReason::kNotRequested);
   p.check(s_.override_latched, AxisReason::kOverride);
+  p.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
   p.check(r.pedals_preempted, AxisReason::kPreempted);
   p.check(r.foreign_brake_present || r.foreign_throttle_present, AxisReason::kForeignSender);
   p.check(!wheels_recent, AxisReason::kStaleWheelSpeed);
@@ -219,6 +222,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   g.check(!r.command_valid, AxisReason::kInvalidCommand);
   g.check(!(r.command_fresh && cmd.shift), AxisReason::kNotRequested);
   g.check(s_.override_latched, AxisReason::kOverride);
+  g.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
   g.check(!r.pedals.active, AxisReason::kPedalsInactive);
   g.check(!r.gear_report_fresh, AxisReason::kStaleGearReport);
   g.check(gear_fault(in.gear.msg), AxisReason::kGearFault);

@@ -23,6 +23,11 @@
 // go with EN=0 the ULC's stream resumes, continuing the id's COUNT (Controller), before the
 // module's watchdog sees the id fall silent (spec 7.1, which would latch FLTWDC).
 //
+// Another ULC: a fresh 0x078 that this ULC did not send (Inputs::foreign.ulc_report, age
+// 0 <= age <= foreign_ulc_s) means a second controller, e.g. a module's firmware ULC, answers
+// 0x076 too. Every axis refuses to enable (kForeignUlc) while it is there and for foreign_ulc_s
+// after its last 0x078; foreign_ulc_present says so.
+//
 // Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering (FLTWDC not when
 // a fresh 0x061/0x063 names the brake or throttle as its source, WDCSRC: spec 7.2 keeps
 // steering responding then); FLTWDC, FLT1,
@@ -59,6 +64,7 @@ struct SupervisorResult {
   bool foreign_steering_present = false;  ///< a foreign 0x064 (any EN) is fresh
   bool foreign_brake_present = false;     ///< a foreign 0x060 (any EN) is fresh
   bool foreign_throttle_present = false;  ///< a foreign 0x062 (any EN) is fresh
+  bool foreign_ulc_present = false;  ///< a foreign 0x078 is younger than foreign_ulc_s
   bool wheel_speed_fresh = false;   ///< 0x06A fresh and finite
   bool steering_report_fresh = false;  ///< 0x065 fresh and finite
   bool brake_info_fresh = false;

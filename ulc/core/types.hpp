@@ -32,6 +32,8 @@ struct ForeignCommands {
   Stamped<dbw::SteeringCmd> steering;  ///< 0x064 not sent by this ULC
   Stamped<dbw::BrakeCmd> brake;        ///< 0x060 not sent by this ULC
   Stamped<dbw::ThrottleCmd> throttle;  ///< 0x062 not sent by this ULC
+  /// 0x078 not sent by this ULC: a second controller (a module's firmware ULC) is on the bus.
+  Stamped<dbw::UlcReport> ulc_report;
 };
 
 struct Inputs {
@@ -60,6 +62,7 @@ enum class AxisReason : std::uint8_t {
   kInvalidCommand,        ///< the command holds a non-finite number (library callers only)
   kNotRequested,          ///< the command's STEER / PEDALS / SHIFT bit is 0
   kOverride,              ///< a driver override is latched (OVERRIDE)
+  kForeignUlc,            ///< another ULC's report 0x078 is on the bus (or was, < foreign_ulc_s)
   kPreempted,             ///< another sender is commanding this actuator (PRE_ST / PRE_PD)
   kForeignSender,         ///< another sender's frames (EN=0) are on this command's id
   kStaleSteeringReport,   ///< 0x065 older than its staleness limit
@@ -88,6 +91,7 @@ constexpr const char* to_string(AxisReason r) noexcept {
     case AxisReason::kInvalidCommand: return "invalid command";
     case AxisReason::kNotRequested: return "not requested";
     case AxisReason::kOverride: return "driver override";
+    case AxisReason::kForeignUlc: return "foreign ULC on the bus";
     case AxisReason::kPreempted: return "preempted";
     case AxisReason::kForeignSender: return "another sender on the id";
     case AxisReason::kStaleSteeringReport: return "stale steering report 0x065";

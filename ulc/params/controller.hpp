@@ -32,6 +32,9 @@ struct TimeoutParams {
   /// shorter than the modules' 100 ms command timeout, so the ULC's stream resumes (continuing
   /// the COUNT) before the module's watchdog sees the id go quiet (spec 7.1).
   double foreign_release_s = 0.05;
+  /// A 0x078 report this ULC did not send means a second ULC (a module's firmware one) is on
+  /// the bus: every axis refuses to enable until its last 0x078 is this old.
+  double foreign_ulc_s = 1.0;
   double steering_report_s = 0.1;  ///< 0x065, every 20 ms
   double wheel_speed_s = 0.05;     ///< 0x06A, every 10 ms
   double brake_info_s = 0.1;       ///< 0x074, every 20 ms
@@ -110,6 +113,11 @@ struct SupervisorParams {
   /// Shutdown of a host that stops stepping the core (ulc_node): cycles of letting go, with
   /// EN=0 frames, before it falls silent. The core itself never stops a started stream.
   int release_cycles = 5;
+  /// true: COUNT +1 per command frame, which arms the modules' watchdog counter (spec 7): an
+  /// unintended EN 1 -> 0 (a driver override while moving) then brakes with 925 N-m until a
+  /// pedal is pressed and all commands are ignored until OK. false: COUNT held constant, the
+  /// counter stays off; a driver override just hands control back. docs/parameters.md.
+  bool watchdog_counter = true;
 };
 
 struct ControllerParams {

@@ -71,6 +71,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.timeouts.config_s = to.number("config_s", 0.2, 10.0, "s");
   p.timeouts.foreign_command_s = to.number("foreign_command_s", 0.02, 1.0, "s");
   p.timeouts.foreign_release_s = to.number("foreign_release_s", 0.02, p.timeouts.foreign_command_s, "s");
+  p.timeouts.foreign_ulc_s = to.number("foreign_ulc_s", 0.1, 10.0, "s");
   p.timeouts.steering_report_s = to.number("steering_report_s", 0.02, 0.1, "s");
   p.timeouts.wheel_speed_s = to.number("wheel_speed_s", 0.01, 0.1, "s");
   p.timeouts.brake_info_s = to.number("brake_info_s", 0.02, 0.1, "s");
@@ -144,6 +145,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   Section sv = c.section("supervisor");
   p.supervisor.clear_grace_s = sv.number("clear_grace_s", 0.0, 2.0, "s");
   p.supervisor.release_cycles = static_cast<int>(sv.integer("release_cycles", 1, 100));
+  p.supervisor.watchdog_counter = sv.boolean("watchdog_counter");
   sv.reject_unknown();
 
   c.reject_unknown();

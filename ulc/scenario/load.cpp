@@ -184,6 +184,7 @@ Event::Type event_type(Section& s) {
       {"stall_report", Event::Type::kStallReport},
       {"module_fault", Event::Type::kModuleFault},
       {"cut_bus", Event::Type::kCutBus},
+      {"firmware_ulc", Event::Type::kFirmwareUlc},
       {"command_loss", Event::Type::kCommandLoss},
       {"foreign_steering", Event::Type::kForeignSteering},
       {"foreign_brake", Event::Type::kForeignBrake},
@@ -239,6 +240,7 @@ void read_events(Section& root, Scenario& sc) {
       case T::kStallReport: e.can_id = static_cast<std::uint32_t>(s.integer("id", 0, 0x7FF)); break;
       case T::kModuleFault: e.module = read_module(s); break;
       case T::kCutBus:
+      case T::kFirmwareUlc:
       case T::kCommandLoss: break;
       case T::kForeignSteering: e.value = s.number("angle_deg", -550.0, 550.0, "deg"); break;
       case T::kForeignBrake: e.value = s.number("torque_nm", 0.0, 12282.0, "N-m"); break;

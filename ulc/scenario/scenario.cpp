@@ -93,6 +93,7 @@ const char* to_string(Event::Type type) noexcept {
     case Event::Type::kStallReport: return "stall_report";
     case Event::Type::kModuleFault: return "module_fault";
     case Event::Type::kCutBus: return "cut_bus";
+    case Event::Type::kFirmwareUlc: return "firmware_ulc";
     case Event::Type::kCommandLoss: return "command_loss";
     case Event::Type::kForeignSteering: return "foreign_steering";
     case Event::Type::kForeignBrake: return "foreign_brake";

@@ -83,6 +83,7 @@ struct Event {
     kStallReport,      ///< the module stops sending report `can_id`
     kModuleFault,      ///< module `module` raises a fault (FLT1 in its report)
     kCutBus,           ///< nothing crosses the bus in either direction
+    kFirmwareUlc,      ///< a module's firmware ULC runs: the car sends 0x078 every 20 ms
     kCommandLoss,      ///< the player stops sending 0x076 and 0x077 (autonomy stack gone)
     kForeignSteering,  ///< another sender sends 0x064, EN set, angle `value` deg (preemption)
     kForeignBrake,     ///< another sender sends 0x060, EN set, torque `value` N-m

@@ -66,7 +66,8 @@ bool is_driver(Event::Type t) {
 
 bool is_fault(Event::Type t) {
   return t == Event::Type::kDrop || t == Event::Type::kDelay || t == Event::Type::kCorrupt ||
-         t == Event::Type::kStallReport || t == Event::Type::kModuleFault || t == Event::Type::kCutBus;
+         t == Event::Type::kStallReport || t == Event::Type::kModuleFault || t == Event::Type::kCutBus ||
+         t == Event::Type::kFirmwareUlc;
 }
 
 // The first time at or after t_ns at which the stack sends CLEAR (or the scenario's end).

@@ -88,6 +88,13 @@ void FaultInjector::module_fault(Module module, ModuleFault fault, TimeWindow wi
   add(r);
 }
 
+void FaultInjector::firmware_ulc(TimeWindow window) {
+  Rule r;
+  r.kind = Kind::kFirmwareUlc;
+  r.window = window;
+  add(r);
+}
+
 void FaultInjector::clear() { n_ = 0; }
 
 bool FaultInjector::pass(TimedFrame& f, Link direction) {
@@ -122,6 +129,7 @@ bool FaultInjector::pass(TimedFrame& f, Link direction) {
       case Kind::kCut:
       case Kind::kStall:
       case Kind::kModuleFault:
+      case Kind::kFirmwareUlc:
         break;
     }
   }
@@ -143,6 +151,16 @@ bool FaultInjector::active(Module module, ModuleFault fault, std::int64_t t_ns) 
     const Rule& r = rules_[i];
     if (r.kind == Kind::kModuleFault && r.module == module && r.fault == fault &&
         r.window.contains(t_ns)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FaultInjector::firmware_ulc_active(std::int64_t t_ns) const {
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Rule& r = rules_[i];
+    if (r.kind == Kind::kFirmwareUlc && r.window.contains(t_ns)) {
       return true;
     }
   }

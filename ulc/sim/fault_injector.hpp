@@ -13,6 +13,8 @@
 //                 modules see it (the other modules' report watchdog, spec 7.1, notices)
 //   module_fault  FLT1, FLT2, FLTPWR, FLTCAL (steering, brake, throttle) or FLTBUS (gear,
 //                 misc) is raised; the module cannot enable meanwhile
+//   firmware_ulc  a module's firmware ULC is running: the car sends a 0x078 ULC report every
+//                 20 ms (a second controller on the bus, which ulc_node must refuse to share)
 // Every fault is active in its window [from_ns, until_ns). Rules are added before or between
 // advance_to() calls (adding beyond kMaxRules throws); applying them allocates nothing.
 
@@ -41,6 +43,7 @@ struct FaultCounters {
   std::uint64_t delayed = 0;
   std::uint64_t corrupted = 0;
   std::uint64_t stalled = 0;     ///< reports not transmitted
+  std::uint64_t firmware_ulc_reports = 0;  ///< 0x078 frames sent by the firmware ULC fault
 };
 
 class FaultInjector {
@@ -56,6 +59,7 @@ class FaultInjector {
   /// Throws std::invalid_argument for a fault the module does not have (FLTCAL is steering
   /// only; FLTBUS is gear and misc only; gear and misc have only FLTBUS).
   void module_fault(Module module, ModuleFault fault, TimeWindow window);
+  void firmware_ulc(TimeWindow window);
   /// Removes every rule (counters stay).
   void clear();
 
@@ -64,13 +68,16 @@ class FaultInjector {
   bool pass(TimedFrame& f, Link direction);
   bool stalled(std::uint32_t id, std::int64_t t_ns) const;
   bool active(Module module, ModuleFault fault, std::int64_t t_ns) const;
+  bool firmware_ulc_active(std::int64_t t_ns) const;
+  /// Counts a 0x078 the car sent because of firmware_ulc().
+  void count_firmware_ulc_report() { ++counters_.firmware_ulc_reports; }
   /// Counts a report the car did not transmit because of stall_report().
   void count_stall() { ++counters_.stalled; }
 
   const FaultCounters& counters() const { return counters_; }
 
  private:
-  enum class Kind : std::uint8_t { kDrop, kDelay, kCorrupt, kCut, kStall, kModuleFault };
+  enum class Kind : std::uint8_t { kDrop, kDelay, kCorrupt, kCut, kStall, kModuleFault, kFirmwareUlc };
   struct Rule {
     Kind kind = Kind::kDrop;
     std::uint32_t id = 0;
