@@ -10,9 +10,10 @@ add_subdirectory(bridge)
 add_subdirectory(client)
 
 # The installed package as a consumer sees it: install, find_package(ulc) examples, a
-# FetchContent consumer with yaml-cpp alone (scripts/test_install.sh). Not under sanitizers:
-# the consumers would need the same flags to link the instrumented libraries.
-if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+# FetchContent consumer with yaml-cpp alone (scripts/test_install.sh). Not under sanitizers or
+# coverage: the consumers would need the same flags to link the instrumented libraries (the dev
+# and release builds run it).
+if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize|--coverage")
   add_test(NAME install.consumers
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(install.consumers PROPERTIES LABELS "install" TIMEOUT 600)
