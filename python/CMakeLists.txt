@@ -38,6 +38,10 @@ pybind11_add_module(ulc_python MODULE
   src/run_bindings.cpp
   src/params_bindings.cpp)
 ulc_project_options(ulc_python)
+# GCC 12 at -O2 reports -Wnull-dereference inside pybind11's and libstdc++'s templates as the
+# bindings instantiate them (false positives in third-party code the module cannot change); the
+# project's own libraries keep the warning as an error.
+target_compile_options(ulc_python PRIVATE -Wno-null-dereference)
 target_link_libraries(ulc_python PRIVATE
   ulc_scenario_runner ulc::baseline ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim
   ulc::params ulc::dbw)
