@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <sstream>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -67,5 +68,27 @@ class OutputFile {
   std::string what_;
   std::ofstream out_;
 };
+
+/// Replaces what stands between `<!-- NAME:begin -->` and `<!-- NAME:end -->` in the file at
+/// `path` with "\n" + body, keeping the rest. Throws std::runtime_error naming the path when the
+/// file cannot be read, lacks the markers, or cannot be written (`what` names it then).
+inline void replace_marked_section(const std::string& path, const std::string& name,
+                                   const std::string& body, const std::string& what) {
+  const std::string begin = "<!-- " + name + ":begin -->";
+  const std::string end = "<!-- " + name + ":end -->";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  const std::size_t b = text.find(begin);
+  const std::size_t e = text.find(end);
+  if (b == std::string::npos || e == std::string::npos || e < b) {
+    throw std::runtime_error(path + ": needs the markers " + begin + " and " + end);
+  }
+  in.close();
+  OutputFile out(path, what);
+  out.commit(text.substr(0, b + begin.size()) + "\n" + body + text.substr(e));
+}
 
 }  // namespace ulc::apps

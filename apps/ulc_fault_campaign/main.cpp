@@ -19,23 +19,6 @@
 
 namespace {
 
-void replace_section(const std::string& path, const std::string& body) {
-  static const std::string kBegin = "<!-- faults:begin -->";
-  static const std::string kEnd = "<!-- faults:end -->";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  const std::size_t b = text.find(kBegin);
-  const std::size_t e = text.find(kEnd);
-  if (b == std::string::npos || e == std::string::npos || e < b) {
-    throw std::runtime_error(path + ": needs the markers " + kBegin + " and " + kEnd);
-  }
-  ulc::apps::OutputFile out(path, "fault table");
-  out.commit(text.substr(0, b + kBegin.size()) + "\n" + body + text.substr(e));
-}
-
 /// The program; main() turns what it throws into exit status 2.
 int run(int argc, char** argv) {
   std::string params_dir = ULC_DEFAULT_PARAMS_DIR;
@@ -90,7 +73,7 @@ int run(int argc, char** argv) {
     }
     const std::string table = c::markdown_table(results, known);
     std::cout << table;
-    if (!markdown.empty()) replace_section(markdown, table);
+    if (!markdown.empty()) ulc::apps::replace_marked_section(markdown, "faults", table, "fault table");
     const std::string err = ulc::apps::flush_stdout();
     if (!err.empty()) throw std::runtime_error(err);
     int status = 0;

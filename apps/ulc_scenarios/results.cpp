@@ -1,5 +1,7 @@
 #include "apps/ulc_scenarios/results.hpp"
 
+#include "apps/common/checked_output.hpp"
+
 #include "apps/ulc_scenarios/goal_exceptions.hpp"
 
 #include <cmath>
@@ -260,23 +262,7 @@ std::string markdown_tables(const std::vector<RunResult>& runs, const std::vecto
 }
 
 void replace_marked_section(const std::string& path, const std::string& body) {
-  static const std::string kBegin = "<!-- results:begin -->";
-  static const std::string kEnd = "<!-- results:end -->";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  const std::size_t b = text.find(kBegin);
-  const std::size_t e = text.find(kEnd);
-  if (b == std::string::npos || e == std::string::npos || e < b) {
-    throw std::runtime_error(path + ": needs the markers " + kBegin + " and " + kEnd);
-  }
-  const std::string out = text.substr(0, b + kBegin.size()) + "\n" + body + text.substr(e);
-  std::ofstream of(path);
-  of << out;
-  of.close();  // a full disk shows only at the close
-  if (of.fail()) throw std::runtime_error(path + ": cannot write");
+  apps::replace_marked_section(path, "results", body, "results");
 }
 
 void write_trace_csv(std::ostream& os, const RunResult& run) {
