@@ -19,8 +19,8 @@ std::string rest_of(const std::string& path) {
 }
 
 /// Sets the existing field at the dotted `path` under `root` (mappings by key, lists by index).
-void apply(YAML::Node root, const std::string& file, const std::string& path, const YAML::Node& value) {
-  YAML::Node cur = root;
+void apply(const YAML::Node& root, const std::string& file, const std::string& path, const YAML::Node& value) {
+  YAML::Node cur = root;  // shares the tree: writes through cur change it
   std::size_t start = 0;
   std::string walked;
   while (true) {
