@@ -104,7 +104,7 @@ std::size_t format_error_report(const CanErrorReport& r, char* buf, std::size_t 
     append(buf, size, &n, text);
     first = false;
   };
-  char num[48];
+  char num[48];  // the longest item below is 41 characters
   const std::uint32_t c = r.classes;
   if ((c & CAN_ERR_BUSOFF) != 0) item("bus off");
   if ((c & CAN_ERR_RESTARTED) != 0) item("controller restarted");
@@ -119,7 +119,7 @@ std::size_t format_error_report(const CanErrorReport& r, char* buf, std::size_t 
   }
   if ((c & CAN_ERR_LOSTARB) != 0) {
     if (r.arbitration_bit != 0) {
-      std::snprintf(num, sizeof num, "lost arbitration at bit %u", static_cast<unsigned>(r.arbitration_bit));
+      (void)std::snprintf(num, sizeof num, "lost arbitration at bit %u", static_cast<unsigned>(r.arbitration_bit));
       item(num);
     } else {
       item("lost arbitration");
@@ -132,18 +132,18 @@ std::size_t format_error_report(const CanErrorReport& r, char* buf, std::size_t 
     } else {
       append_bits(buf, size, &n, r.protocol_type, kProtocolBits, 8);
     }
-    std::snprintf(num, sizeof num, ", location 0x%02X)", static_cast<unsigned>(r.protocol_location));
+    (void)std::snprintf(num, sizeof num, ", location 0x%02X)", static_cast<unsigned>(r.protocol_location));
     append(buf, size, &n, num);
   }
   if ((c & CAN_ERR_TRX) != 0) {
-    std::snprintf(num, sizeof num, "transceiver status 0x%02X", static_cast<unsigned>(r.transceiver));
+    (void)std::snprintf(num, sizeof num, "transceiver status 0x%02X", static_cast<unsigned>(r.transceiver));
     item(num);
   }
   if ((c & CAN_ERR_ACK) != 0) item("no ACK on transmission");
   if ((c & CAN_ERR_TX_TIMEOUT) != 0) item("transmit timeout");
   if ((c & CAN_ERR_BUSERROR) != 0) item("bus error");
   if ((c & CAN_ERR_CNT) != 0 || r.tx_error_count != 0 || r.rx_error_count != 0) {
-    std::snprintf(num, sizeof num, "error counters tx %u rx %u", static_cast<unsigned>(r.tx_error_count),
+    (void)std::snprintf(num, sizeof num, "error counters tx %u rx %u", static_cast<unsigned>(r.tx_error_count),
                   static_cast<unsigned>(r.rx_error_count));
     item(num);
   }

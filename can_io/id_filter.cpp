@@ -14,7 +14,7 @@ IdFilter::IdFilter(const std::vector<CanId>& ids) : all_(ids.empty()) {
     const std::uint32_t max = c.extended ? kExtendedIdMax : kStandardIdMax;
     if (c.id > max) {
       char text[96];
-      std::snprintf(text, sizeof text, "receive filter: %s id 0x%X is over 0x%X",
+      (void)std::snprintf(text, sizeof text, "receive filter: %s id 0x%X is over 0x%X",  // fits: 57 characters at most
                     c.extended ? "extended" : "standard", static_cast<unsigned>(c.id),
                     static_cast<unsigned>(max));
       throw std::invalid_argument(text);

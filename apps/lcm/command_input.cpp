@@ -29,7 +29,7 @@ bool decode_whole(const lcm::ReceiveBuffer& rbuf, Msg& msg) noexcept {
 
 std::string to_string(const LcmRejection& r, const char* type_name) {
   char value[32];
-  std::snprintf(value, sizeof value, "%g", r.value);
+  (void)std::snprintf(value, sizeof value, "%g", r.value);  // %g of a double: at most 13 characters
   const std::string field = std::string(type_name) + "." + (r.field != nullptr ? r.field : "");
   switch (r.why) {
     case Why::kNone: return "";

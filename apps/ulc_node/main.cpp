@@ -54,11 +54,11 @@ std::int64_t realtime_minus_monotonic_ns() {
 
 /// Information: what the node is doing (not with --quiet).
 void note(const NodeOptions& o, const std::string& text) {
-  if (!o.quiet) std::fprintf(stderr, "ulc_node: %s\n", text.c_str());
+  if (!o.quiet) (void)std::fprintf(stderr, "ulc_node: %s\n", text.c_str());  // stderr: nowhere else
 }
 
 /// Something the user asked for that the node runs without (always shown).
-void warn(const std::string& text) { std::fprintf(stderr, "ulc_node: warning: %s\n", text.c_str()); }
+void warn(const std::string& text) { (void)std::fprintf(stderr, "ulc_node: warning: %s\n", text.c_str()); }
 
 void report(const NodeOptions& o, const RealtimeResult& r) {
   if (r.applied) {
@@ -275,13 +275,18 @@ int main(int argc, char** argv) {
     ShutdownSignals signals;
     const ParseResult parsed = parse_options(argc, argv, apps::default_params_dir());
     if (!parsed.run) {
-      std::fputs(parsed.out.c_str(), stdout);
-      std::fputs(parsed.err.c_str(), stderr);
+      (void)std::fputs(parsed.out.c_str(), stdout);  // checked by flush_stdout (ferror) below
+      (void)std::fputs(parsed.err.c_str(), stderr);  // stderr: nowhere else to say it
+      const std::string out_error = apps::flush_stdout();
+      if (!out_error.empty()) {
+        (void)std::fprintf(stderr, "ulc_node: %s\n", out_error.c_str());
+        return 1;
+      }
       return parsed.exit_code;
     }
     return run(parsed.options, signals);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "ulc_node: %s\n", e.what());
+    (void)std::fprintf(stderr, "ulc_node: %s\n", e.what());  // stderr: nowhere else to say it
     return 1;
   }
 }

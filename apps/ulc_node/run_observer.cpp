@@ -18,8 +18,9 @@ void RunObserver::after_cycle(std::int64_t now_ns, const UlcNode& node, bool let
   if (first_ns_ < 0) first_ns_ = now_ns;
   const core::Diagnostics& d = node.outputs().diag;
   if (d.supervisor.foreign_ulc_present && !foreign_ulc_) {
-    if (progress_ && tty_ && drawn_) std::fputc('\n', stderr);
-    std::fputs(
+    // stderr: the refusal is also in the report and the summary; nowhere else to say it.
+    if (progress_ && tty_ && drawn_) (void)std::fputc('\n', stderr);
+    (void)std::fputs(
         "ulc_node: error: a 0x078 ULC report this node did not send is on the bus: another ULC "
         "(a module's firmware ULC?) is running; refusing to enable any axis while it is there "
         "and for timeouts.foreign_ulc_s after its last 0x078\n",
@@ -49,8 +50,9 @@ void RunObserver::draw(std::int64_t now_ns, const UlcNode& node, bool letting_go
   const BusCounts b = node.bus_counts();
   const double t_s = static_cast<double>(now_ns - first_ns_) * 1e-9;
   char total[32] = "";
-  if (total_s_ > 0) std::snprintf(total, sizeof total, "/%.0f", total_s_);
-  std::fprintf(stderr,
+  // The progress line on stderr: a failed write or a cut total loses only that line.
+  if (total_s_ > 0) (void)std::snprintf(total, sizeof total, "/%.0f", total_s_);
+  (void)std::fprintf(stderr,
                "%st %6.1f%s s | v %5.2f ref %5.2f m/s | yaw %+6.3f rad/s | steer %-8s pedals %-8s"
                " %s | rx %llu tx %llu rej %llu%s",
                tty_ ? "\r" : "", t_s, total, d.measurements.speed.speed_mps, d.reference.speed_mps,
@@ -64,7 +66,7 @@ void RunObserver::draw(std::int64_t now_ns, const UlcNode& node, bool letting_go
 }
 
 void RunObserver::finish() {
-  if (progress_ && tty_ && drawn_) std::fputc('\n', stderr);
+  if (progress_ && tty_ && drawn_) (void)std::fputc('\n', stderr);
 }
 
 }  // namespace ulc::node

@@ -19,10 +19,16 @@ double ErrorStats::rms() const { return n_ > 0 ? std::sqrt(sum_sq_ / static_cast
 
 namespace {
 
+/// printf's format `f` of one double, whatever its length (a diverged error can be 1e300).
 std::string fmt(const char* f, double v) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+  const int n = std::snprintf(buf, sizeof buf, f, v);
+  if (n < 0) return "?";
+  if (static_cast<std::size_t>(n) < sizeof buf) return buf;
+  std::string text(static_cast<std::size_t>(n) + 1, '\0');
+  (void)std::snprintf(text.data(), text.size(), f, v);  // the same format: n characters
+  text.resize(static_cast<std::size_t>(n));
+  return text;
 }
 
 std::string us(std::int64_t ns) { return fmt("%.1f us", static_cast<double>(ns) / 1000.0); }
@@ -52,9 +58,9 @@ nlohmann::json lcm_counts_json(const lcm_io::LcmChannelCounts& c) {
 
 void print_summary_table(const RunSummary& s, std::ostream& out) {
   auto row = [&out](const std::string& k, const std::string& v) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, "  %-28s %s\n", k.c_str(), v.c_str());
-    out << buf;
+    std::string key = k;  // "  %-28s %s\n", with no buffer to cut a long value
+    if (key.size() < 28) key.append(28 - key.size(), ' ');
+    out << "  " << key << ' ' << v << '\n';
   };
   out << "ulc_node " << s.version << " summary (" << s.mode << ": " << s.source << ")\n";
   row("ended by", s.end_reason);

@@ -92,6 +92,7 @@ int run(const Options& o) {
   if (names.empty()) names = sc::list_scenarios(o.scenarios_dir);
   if (names.empty()) throw std::runtime_error("no scenarios in " + o.scenarios_dir);
   std::vector<sc::Scenario> scenarios;
+  scenarios.reserve(names.size());
   for (const std::string& n : names) {
     scenarios.push_back(sc::load_scenario_file(sc::resolve_scenario_path(n, o.scenarios_dir)));
   }
@@ -130,6 +131,7 @@ int run(const Options& o) {
   }
 
   std::vector<std::unique_ptr<ulc::core::LatLonController>> controllers;
+  controllers.reserve(o.controllers.size());
   for (const std::string& c : o.controllers) {
     controllers.push_back(make_controller(c, setup.vehicle, controller_params));
   }
@@ -220,7 +222,8 @@ int run(const Options& o) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// A function try block: nothing the set-up throws (CLI11, the paths) escapes main.
+int main(int argc, char** argv) try {
   Options o;
   const std::string params = ulc::apps::default_params_dir();
   o.scenarios_dir = params + "/scenarios";
@@ -276,10 +279,8 @@ int main(int argc, char** argv) {
   app.add_flag("--list", o.list, "List the scenarios (name, duration, description) and exit");
   app.add_flag("--quiet", o.quiet, "No per-run lines");
   CLI11_PARSE(app, argc, argv);
-  try {
-    return run(o);
-  } catch (const std::exception& e) {
-    std::cerr << "ulc_scenarios: " << e.what() << "\n";
-    return 2;
-  }
+  return run(o);
+} catch (const std::exception& e) {
+  std::cerr << "ulc_scenarios: " << e.what() << "\n";
+  return 2;
 }

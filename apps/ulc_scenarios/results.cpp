@@ -5,7 +5,6 @@
 #include "apps/ulc_scenarios/goal_exceptions.hpp"
 
 #include <cmath>
-#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <ostream>
@@ -19,17 +18,21 @@ namespace {
 
 using scenario::ReleaseTime;
 
+// printf's %.*g and %.*f through a stream (the same digits), with no buffer to overrun or cut.
 std::string num(double v, int precision = 4) {
   if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", precision + 2, v);
-  return buf;
+  std::ostringstream s;
+  s.precision(precision + 2);
+  s << v;
+  return s.str();
 }
 
 std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
+  std::ostringstream s;
+  s.setf(std::ios::fixed, std::ios::floatfield);
+  s.precision(decimals);
+  s << v;
+  return s.str();
 }
 
 std::string release_cell(const ReleaseTime& r) {

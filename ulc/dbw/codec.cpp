@@ -456,6 +456,7 @@ EncodeStatus encode_message(const Msg& m, CanFrame& out, const EncodeOptions& op
 }  // namespace
 
 #define ULC_DBW_CODEC(Msg)                                                                   \
+  /* NOLINTNEXTLINE(bugprone-macro-parentheses): Msg is a type name, (Msg)& would not compile */ \
   DecodeStatus decode(const CanFrame& frame, Msg& out) { return decode_message(frame, out); } \
   EncodeStatus encode(const Msg& msg, CanFrame& out, const EncodeOptions& options) {         \
     return encode_message(msg, out, options);                                                \
