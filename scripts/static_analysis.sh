@@ -36,13 +36,32 @@ PY
 )
 echo "static analysis: ${#files[@]} translation units"
 
+# Two units at a time (the machine has two cores); headers are checked through the units that
+# include them. Each unit's findings and CPU time go to $build/clang-tidy/: on a shared machine
+# the CPU seconds, not the wall time, are the figure to compare (docs/reliability.md).
 start=$(date +%s)
-status=0
-# -j2: the machine has two cores. Headers are checked through the units that include them.
-run-clang-tidy -p "$build" -j 2 -quiet "${files[@]}" >"$build/clang-tidy.log" 2>&1 || status=$?
-sed 's/\x1b\[[0-9;]*m//g' "$build/clang-tidy.log" | grep -E "(warning|error): " | sort -u || true
-echo "clang-tidy: exit $status, $(( $(date +%s) - start )) s"
-[ "$status" -eq 0 ] || { echo "clang-tidy: findings above (full log: $build/clang-tidy.log)"; exit 1; }
+tidy="$build/clang-tidy"
+rm -rf "$tidy" && mkdir -p "$tidy"
+printf '%s\n' "${files[@]}" | TIDY="$tidy" BUILD="$build" SRC="$src" xargs -P 2 -n 1 bash -c '
+  rel="${1#"$SRC"/}"; log="$TIDY/${rel//\//_}"
+  if /usr/bin/time -f "%U %S" -o "$log.cpu" clang-tidy -p "$BUILD" --quiet "$1" >"$log.log" 2>&1; then
+    touch "$log.clean"
+  fi
+  echo "$rel" >"$log.name"' _
+failed=0
+for name in "$tidy"/*.name; do
+  log="${name%.name}"
+  if [ ! -f "$log.clean" ]; then
+    failed=$((failed + 1))
+    grep -E "(warning|error): " "$log.log" || tail -5 "$log.log"
+  fi
+done
+cpu="$(cat "$tidy"/*.cpu | awk '{ s += $1 + $2 } END { printf "%.0f", s }')"
+echo "clang-tidy: ${#files[@]} units, $failed with findings, $(( $(date +%s) - start )) s, CPU $cpu s; the slowest (CPU s):"
+for name in "$tidy"/*.name; do
+  printf '%s %s\n' "$(tail -n 1 "${name%.name}.cpu" | awk '{ printf "%.1f", $1 + $2 }')" "$(cat "$name")"
+done | sort -rn | head -5 | sed 's/^/  /'
+[ "$failed" -eq 0 ] || { echo "clang-tidy: findings above (each unit's log: $tidy/)"; exit 1; }
 
 start=$(date +%s)
 cppcheck --project="$build/compile_commands.own.json" --enable=warning,performance,portability --inline-suppr --error-exitcode=1 \
