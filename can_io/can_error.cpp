@@ -83,7 +83,7 @@ void BusErrors::record(const CanErrorReport& r) noexcept {
   const bool crtl = (c & CAN_ERR_CRTL) != 0;
   if ((c & CAN_ERR_BUSOFF) != 0) {
     state = BusState::bus_off;
-  } else if ((c & CAN_ERR_RESTARTED) != 0) {
+  } else if ((c & CAN_ERR_RESTARTED) != 0) {  // NOLINT(bugprone-branch-clone): error_active again below, at a lower priority than passive and warning
     state = BusState::error_active;
   } else if (crtl && (r.controller & kPassive) != 0) {
     state = BusState::error_passive;
