@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs what is missing, builds, and runs every test with ctest.
-# Usage: scripts/test.sh [preset]   (preset: dev (default), release, asan or coverage;
-#        see CMakePresets.json; scripts/coverage.sh adds the coverage report and floors)
+# Usage: scripts/test.sh [preset]   (preset: dev (default), release or coverage (Debug with gcov,
+#        ASan and UBSan); see CMakePresets.json; scripts/coverage.sh adds the coverage report
+#        and floors)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${1:-dev}"
