@@ -103,9 +103,9 @@ LcmCommandInput::~LcmCommandInput() {
 }
 
 std::size_t LcmCommandInput::handle(std::int64_t now_ns,
-                                    bridge::InputAssembler& assembler) noexcept {
+                                    bridge::DirectInputAssembler* assembler) noexcept {
   if (failed_) return 0;
-  assembler_ = &assembler;
+  assembler_ = assembler;
   now_ns_ = now_ns;
   std::size_t handled = 0;
   while (handled < kBatch) {
@@ -121,14 +121,6 @@ std::size_t LcmCommandInput::handle(std::int64_t now_ns,
   return handled;
 }
 
-void LcmCommandInput::count(bridge::FrameUse use, LcmChannelCounts& counts) noexcept {
-  if (use == bridge::FrameUse::kUsed) {
-    ++counts.used;
-  } else {
-    ++counts.ignored;
-  }
-}
-
 void LcmCommandInput::on_command(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   ++command_counts_.received;
   dbw::UlcCmd cmd;
@@ -142,7 +134,12 @@ void LcmCommandInput::on_command(const lcm::ReceiveBuffer* rbuf, const std::stri
     last_rejection_is_config_ = false;
     return;
   }
-  count(assembler_->put_command(cmd, now_ns_), command_counts_);
+  if (assembler_ == nullptr) {
+    ++command_counts_.ignored;
+    return;
+  }
+  assembler_->put_command(cmd, now_ns_);
+  ++command_counts_.used;
 }
 
 void LcmCommandInput::on_config(const lcm::ReceiveBuffer* rbuf, const std::string&) {
@@ -158,7 +155,12 @@ void LcmCommandInput::on_config(const lcm::ReceiveBuffer* rbuf, const std::strin
     last_rejection_is_config_ = true;
     return;
   }
-  count(assembler_->put_config(cfg, now_ns_), config_counts_);
+  if (assembler_ == nullptr) {
+    ++config_counts_.ignored;
+    return;
+  }
+  assembler_->put_config(cfg, now_ns_);
+  ++config_counts_.used;
 }
 
 std::string LcmCommandInput::last_rejection() const {

@@ -11,9 +11,9 @@
 //             other than 0 and 1: counted and dropped whole, never half-used; the previous command
 //             stays in force and keeps ageing, so a stack that sends only bad messages times out
 //             like one that went silent
-//   else      given to InputAssembler::put_command / put_config stamped now_ns (the time it is
-//             handled): used when the command source is direct, counted as ignored when it is
-//             the bus (ulc_node --command-source can)
+//   else      given to DirectInputAssembler::put_command / put_config stamped now_ns (the time
+//             it is handled) and used; with no assembler (the command source is the bus:
+//             ulc_node --command-source can) counted as ignored
 //
 // Real-time rules: handle() allocates nothing of its own and throws nothing (messages decode into
 // members; a rejection keeps pointers to literals, formatted only by to_string()). Inside LCM:
@@ -86,9 +86,10 @@ class LcmCommandInput {
   /// LCM's descriptor: readable when a message waits. -1 after LCM failed (see failed()).
   int fd() const noexcept { return failed_ ? -1 : fd_; }
 
-  /// Handles up to kBatch waiting messages, each stamped now_ns, into `assembler`. Never
-  /// blocks. Returns the number handled.
-  std::size_t handle(std::int64_t now_ns, bridge::InputAssembler& assembler) noexcept;
+  /// Handles up to kBatch waiting messages, each stamped now_ns, into `assembler`; null: the
+  /// command source is the bus, valid messages are counted as ignored. Never blocks. Returns
+  /// the number handled.
+  std::size_t handle(std::int64_t now_ns, bridge::DirectInputAssembler* assembler) noexcept;
 
   /// LCM reported an error while handling: the input is dead (fd() is -1), the command ages.
   bool failed() const noexcept { return failed_; }
@@ -104,7 +105,6 @@ class LcmCommandInput {
  private:
   void on_command(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   void on_config(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  void count(bridge::FrameUse use, LcmChannelCounts& counts) noexcept;
 
   lcm::LCM& lcm_;
   std::string command_channel_;
@@ -115,7 +115,7 @@ class LcmCommandInput {
   bool failed_ = false;
 
   // Valid during handle() only.
-  bridge::InputAssembler* assembler_ = nullptr;
+  bridge::DirectInputAssembler* assembler_ = nullptr;
   std::int64_t now_ns_ = 0;
 
   ulc_lcm::ulc_command_t command_msg_{};

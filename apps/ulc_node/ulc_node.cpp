@@ -23,8 +23,11 @@ UlcNode::UlcNode(can_io::Transport& bus, core::LatLonController& controller,
       telemetry_(telemetry),
       lcm_commands_(lcm_commands),
       source_(source),
-      assembler_(source == CommandSource::kLcm ? bridge::CommandSource::kDirect
-                                               : bridge::CommandSource::kBus) {}
+      assembler_(source == CommandSource::kLcm
+                     ? decltype(assembler_){std::in_place_type<bridge::DirectInputAssembler>}
+                     : decltype(assembler_){std::in_place_type<bridge::InputAssembler>}),
+      rx_assembler_(std::visit([](auto& a) -> bridge::AssemblerBase* { return &a; }, assembler_)),
+      direct_assembler_(std::get_if<bridge::DirectInputAssembler>(&assembler_)) {}
 
 std::size_t UlcNode::drain() noexcept {
   std::size_t total = 0;
@@ -32,7 +35,7 @@ std::size_t UlcNode::drain() noexcept {
     const std::size_t n = bus_.receive(rx_.data(), rx_.size());
     for (std::size_t i = 0; i < n; ++i) {
       if (recorder_ != nullptr) recorder_->received(rx_[i]);
-      assembler_.accept(rx_[i]);
+      rx_assembler_->accept(rx_[i]);
     }
     total += n;
     if (n < rx_.size()) return total;
@@ -40,7 +43,7 @@ std::size_t UlcNode::drain() noexcept {
 }
 
 std::size_t UlcNode::handle_lcm(std::int64_t now_ns) noexcept {
-  return lcm_commands_ != nullptr ? lcm_commands_->handle(now_ns, assembler_) : 0;
+  return lcm_commands_ != nullptr ? lcm_commands_->handle(now_ns, direct_assembler_) : 0;
 }
 
 void UlcNode::send(const bridge::CycleFrames& frames, std::int64_t now_ns) noexcept {
@@ -52,7 +55,7 @@ void UlcNode::send(const bridge::CycleFrames& frames, std::int64_t now_ns) noexc
 }
 
 void UlcNode::cycle(std::int64_t now_ns, LoopTiming& timing, bool letting_go) noexcept {
-  inputs_ = assembler_.inputs(now_ns);
+  inputs_ = rx_assembler_->inputs(now_ns);
   if (letting_go) {
     dbw::UlcCmd& c = inputs_.command.msg;
     c.steer = c.pedals = c.shift = c.park = c.clear = false;
@@ -74,7 +77,7 @@ void UlcNode::release(std::int64_t now_ns) noexcept { send(encoder_.release(), n
 
 BusCounts UlcNode::bus_counts() const noexcept {
   const can_io::TransportCounters& t = bus_.counters();
-  const bridge::AssemblerCounters& a = assembler_.counters();
+  const bridge::AssemblerCounters& a = rx_assembler_->counters();
   BusCounts b;
   b.frames_received = t.rx_frames;
   b.frames_used = a.used;
@@ -91,8 +94,8 @@ CommandCounts UlcNode::command_counts() const noexcept {
   CommandCounts c;
   c.source = source_;
   if (source_ == CommandSource::kLcm) {
-    c.can_cmd_ignored = assembler_.stats(bridge::Slot::kUlcCmd).other_source;
-    c.can_cfg_ignored = assembler_.stats(bridge::Slot::kUlcCfg).other_source;
+    c.can_cmd_ignored = rx_assembler_->stats(bridge::Slot::kUlcCmd).other_source;
+    c.can_cfg_ignored = rx_assembler_->stats(bridge::Slot::kUlcCfg).other_source;
   }
   if (lcm_commands_ != nullptr) {
     c.lcm_cmd = lcm_commands_->command_counts();

@@ -10,8 +10,9 @@
 //
 // Command source (CommandSource): the ULC command and config come from the bus (0x076/0x077) or
 // from LCM (LcmCommandInput), never both; the other source's messages are counted and ignored
-// (command_counts()). Either way they enter the same InputAssembler slot, so the controller sees
-// an LCM command exactly as it would the decoded frame.
+// (command_counts()). Either way they enter the same slot of the assembler (a bridge::InputAssembler
+// for CAN, a bridge::DirectInputAssembler for LCM), so the controller sees an LCM command exactly
+// as it would the decoded frame.
 //
 // Shutdown ("letting go"): for LoopOptions::release_cycles cycles the node steps with the
 // command's STEER, PEDALS, SHIFT, PARK and CLEAR bits cleared, so the core releases its axes
@@ -25,6 +26,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <variant>
 
 #include "apps/lcm/command_input.hpp"
 #include "apps/lcm/telemetry_publisher.hpp"
@@ -55,6 +57,8 @@ class UlcNode {
   UlcNode(can_io::Transport& bus, core::LatLonController& controller, FrameRecorder* recorder,
           lcm_io::TelemetryPublisher* telemetry, lcm_io::LcmCommandInput* lcm_commands = nullptr,
           CommandSource source = CommandSource::kCan);
+  UlcNode(const UlcNode&) = delete;  // rx_assembler_ points into assembler_
+  UlcNode& operator=(const UlcNode&) = delete;
 
   /// Reads every frame waiting on the transport. Returns how many.
   std::size_t drain() noexcept;
@@ -80,7 +84,7 @@ class UlcNode {
   CommandCounts command_counts() const noexcept;
   CommandSource command_source() const noexcept { return source_; }
   const lcm_io::LcmCommandInput* lcm_commands() const noexcept { return lcm_commands_; }
-  const bridge::InputAssembler& assembler() const noexcept { return assembler_; }
+  const bridge::AssemblerBase& assembler() const noexcept { return *rx_assembler_; }
   const bridge::OutputEncoder& encoder() const noexcept { return encoder_; }
   const can_io::Transport& transport() const noexcept { return bus_; }
 
@@ -93,7 +97,10 @@ class UlcNode {
   lcm_io::TelemetryPublisher* telemetry_;
   lcm_io::LcmCommandInput* lcm_commands_;
   CommandSource source_;
-  bridge::InputAssembler assembler_;
+  // The assembler of the command source: InputAssembler (CAN) or DirectInputAssembler (LCM).
+  std::variant<bridge::InputAssembler, bridge::DirectInputAssembler> assembler_;
+  bridge::AssemblerBase* rx_assembler_;                // assembler_'s
+  bridge::DirectInputAssembler* direct_assembler_;  // assembler_'s with LCM as the source, else null
   bridge::OutputEncoder encoder_;
   TelemetryBuilder telemetry_builder_;
   std::array<TimedFrame, kRxBatch> rx_{};

@@ -1,6 +1,6 @@
 // ulc._ulc, core part: the controller's step (ulc::core::Controller on core::Inputs, giving
 // core::Outputs), and the bridge that turns received frames into Inputs and Outputs into
-// frames (ulc::bridge::InputAssembler, OutputEncoder).
+// frames (ulc::bridge::InputAssembler, DirectInputAssembler, OutputEncoder).
 //
 // Inputs, Outputs and Diagnostics are the C++ structs as Python objects, field for field
 // (ulc/core/io.hpp). Their nested members are references into the object:
@@ -241,16 +241,16 @@ void bind_core(py::module_& m) {
       .value("USED", bridge::FrameUse::kUsed).value("REJECTED", bridge::FrameUse::kRejected)
       .value("IGNORED", bridge::FrameUse::kIgnored).value("OTHER_SOURCE", bridge::FrameUse::kOtherSource);
 
-  py::class_<bridge::InputAssembler>(m, "InputAssembler",
-                                     "Received frames into Inputs (bridge/input_assembler.hpp); 0x076 "
-                                     "and 0x077 come as frames too.")
-      .def(py::init<>())
-      .def("accept", [](bridge::InputAssembler& a, std::int64_t t_ns, std::uint32_t can_id, const py::bytes& data) {
+  py::class_<bridge::AssemblerBase>(m, "AssemblerBase",
+                                    "What InputAssembler and DirectInputAssembler share: received "
+                                    "frames into Inputs (bridge/input_assembler.hpp).")
+      .def("accept", [](bridge::AssemblerBase& a, std::int64_t t_ns, std::uint32_t can_id, const py::bytes& data) {
         return a.accept(TimedFrame{t_ns, make_frame(can_id, data)});
       }, py::arg("t_ns"), py::arg("can_id"), py::arg("data"), "One received frame with its receive time.")
-      .def("inputs", &bridge::InputAssembler::inputs, py::arg("now_ns"),
+      .def("inputs", &bridge::AssemblerBase::inputs, py::arg("now_ns"),
            "The latest of every message with its age at now_ns.")
-      .def_property_readonly("counters", [](const bridge::InputAssembler& a) {
+      .def("reset", &bridge::AssemblerBase::reset, "Forgets every message and count.")
+      .def_property_readonly("counters", [](const bridge::AssemblerBase& a) {
         const bridge::AssemblerCounters& c = a.counters();
         py::dict d;
         d["frames"] = c.frames;
@@ -260,6 +260,18 @@ void bind_core(py::module_& m) {
         d["other_source"] = c.other_source;
         return d;
       });
+  py::class_<bridge::InputAssembler, bridge::AssemblerBase>(
+      m, "InputAssembler", "Every message from the bus as frames, 0x076 and 0x077 included.")
+      .def(py::init<>());
+  py::class_<bridge::DirectInputAssembler, bridge::AssemblerBase>(
+      m, "DirectInputAssembler",
+      "The car's reports as frames; the ULC command and config given directly (put_command, "
+      "put_config), always used. 0x076 / 0x077 frames are counted as OTHER_SOURCE and ignored.")
+      .def(py::init<>())
+      .def("put_command", &bridge::DirectInputAssembler::put_command, py::arg("command"),
+           py::arg("received_ns"), "A UlcCmd received at received_ns: now the latest command.")
+      .def("put_config", &bridge::DirectInputAssembler::put_config, py::arg("config"),
+           py::arg("received_ns"), "A UlcCfg received at received_ns: now the latest config.");
 
   py::class_<bridge::OutputEncoder>(m, "OutputEncoder", "Outputs into frames, watchdog COUNT included.")
       .def(py::init<>())

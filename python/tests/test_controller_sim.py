@@ -74,3 +74,18 @@ def test_python_closed_loop_shifts_out_of_park_and_reaches_the_commanded_speed()
     assert out.diag.pedals.active and out.diag.steering.active
     assert rx.counters["rejected"] == 0
     assert car.counters["frames_rejected"] == 0
+
+
+def test_a_direct_assembler_uses_every_command_given_and_ignores_0x076_frames():
+    rx = ulc.DirectInputAssembler()
+    cmd = ulc.UlcCmd()
+    cmd.lin_vel_mps = 3.0
+    cmd.steer = True
+    rx.put_command(cmd, 1_000_000_000)
+    assert rx.accept(1_010_000_000, 0x076, ulc.encode("UlcCmd", lin_vel_mps=20.0)) == ulc.FrameUse.OTHER_SOURCE
+    inputs = rx.inputs(1_020_000_000)
+    assert inputs.command.msg.lin_vel_mps == 3.0
+    assert inputs.command.count == 1
+    assert inputs.command.age_s == pytest.approx(0.020)
+    assert rx.counters["other_source"] == 1
+    assert not hasattr(ulc.InputAssembler(), "put_command")

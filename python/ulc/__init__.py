@@ -28,6 +28,7 @@ from ulc._ulc import (  # noqa: F401  (the public API)
     BrakeReport,
     Controller,
     Diagnostics,
+    DirectInputAssembler,
     ForeignCommands,
     FrameUse,
     Gear,

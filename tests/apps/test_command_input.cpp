@@ -109,7 +109,7 @@ TEST(ToUlcCfg, ANegativeOrNonFiniteLimitIsRejectedByName) {
 struct MemqRig {
   std::unique_ptr<lcm::LCM> lcm = open_lcm("memq://");
   LcmCommandInput input{*lcm, "ULC_COMMAND", "ULC_CONFIG"};
-  bridge::InputAssembler assembler{bridge::CommandSource::kDirect};
+  bridge::DirectInputAssembler assembler;
 };
 
 TEST(LcmCommandInput, APublishedCommandReachesTheAssemblerStampedWhenHandled) {
@@ -119,7 +119,7 @@ TEST(LcmCommandInput, APublishedCommandReachesTheAssemblerStampedWhenHandled) {
   rig.lcm->publish("ULC_COMMAND", &c);
   const ulc_lcm::ulc_config_t cfg = config(1.5, 2.0, 3.0, 1.0);
   rig.lcm->publish("ULC_CONFIG", &cfg);
-  EXPECT_EQ(rig.input.handle(5 * kMs, rig.assembler), 2U);
+  EXPECT_EQ(rig.input.handle(5 * kMs, &rig.assembler), 2U);
   const core::Inputs in = rig.assembler.inputs(20 * kMs);
   EXPECT_EQ(in.command.msg.lin_vel_mps, 4.5);
   EXPECT_EQ(in.command.msg.yaw_cmd, 0.1);
@@ -131,17 +131,17 @@ TEST(LcmCommandInput, APublishedCommandReachesTheAssemblerStampedWhenHandled) {
   EXPECT_EQ(rig.input.command_counts().received, 1U);
   EXPECT_EQ(rig.input.command_counts().used, 1U);
   EXPECT_EQ(rig.input.config_counts().used, 1U);
-  EXPECT_EQ(rig.input.handle(6 * kMs, rig.assembler), 0U);  // nothing left: never blocks
+  EXPECT_EQ(rig.input.handle(6 * kMs, &rig.assembler), 0U);  // nothing left: never blocks
 }
 
 TEST(LcmCommandInput, ARejectedCommandLeavesThePreviousOneToAge) {
   MemqRig rig;
   ulc_lcm::ulc_command_t good = command(6.0);
   rig.lcm->publish("ULC_COMMAND", &good);
-  rig.input.handle(0, rig.assembler);
+  rig.input.handle(0, &rig.assembler);
   ulc_lcm::ulc_command_t bad = command(kNaN);
   rig.lcm->publish("ULC_COMMAND", &bad);
-  rig.input.handle(40 * kMs, rig.assembler);
+  rig.input.handle(40 * kMs, &rig.assembler);
   const core::Inputs in = rig.assembler.inputs(120 * kMs);
   EXPECT_EQ(in.command.msg.lin_vel_mps, 6.0);
   EXPECT_EQ(in.command.count, 1U);
@@ -158,7 +158,7 @@ TEST(LcmCommandInput, AnotherTypeOnTheChannelIsRejectedAsUndecodable) {
   rig.lcm->publish("ULC_COMMAND", &cfg);
   const std::uint8_t garbage[3] = {1, 2, 3};
   rig.lcm->publish("ULC_CONFIG", garbage, sizeof garbage);
-  rig.input.handle(0, rig.assembler);
+  rig.input.handle(0, &rig.assembler);
   EXPECT_EQ(rig.input.command_counts().rejected, 1U);
   EXPECT_EQ(rig.input.config_counts().rejected, 1U);
   EXPECT_EQ(rig.input.last_rejection(),
@@ -174,20 +174,18 @@ TEST(LcmCommandInput, TrailingBytesMakeAMessageUndecodable) {
   std::vector<std::uint8_t> bytes(static_cast<std::size_t>(c.getEncodedSize()) + 1, 0);
   ASSERT_EQ(c.encode(bytes.data(), 0, c.getEncodedSize()), c.getEncodedSize());
   rig.lcm->publish("ULC_COMMAND", bytes.data(), static_cast<unsigned>(bytes.size()));
-  rig.input.handle(0, rig.assembler);
+  rig.input.handle(0, &rig.assembler);
   EXPECT_EQ(rig.input.command_counts().rejected, 1U);
   EXPECT_EQ(rig.assembler.inputs(0).command.count, 0U);
 }
 
 TEST(LcmCommandInput, WithTheBusAsSourceValidMessagesAreCountedAsIgnored) {
   MemqRig rig;
-  bridge::InputAssembler bus_source;  // CommandSource::kBus
   ulc_lcm::ulc_command_t c = command(3.0);
   rig.lcm->publish("ULC_COMMAND", &c);
   ulc_lcm::ulc_command_t bad = command(kInf);
   rig.lcm->publish("ULC_COMMAND", &bad);
-  rig.input.handle(0, bus_source);
-  EXPECT_EQ(bus_source.inputs(0).command.count, 0U);
+  rig.input.handle(0, nullptr);  // the command source is the bus
   const LcmChannelCounts& n = rig.input.command_counts();
   EXPECT_EQ(n.received, 2U);
   EXPECT_EQ(n.ignored, 1U);
@@ -202,8 +200,8 @@ TEST(LcmCommandInput, OneCallHandlesAtMostABatchAndTheRestWaits) {
     ulc_lcm::ulc_command_t c = command(static_cast<double>(i));
     rig.lcm->publish("ULC_COMMAND", &c);
   }
-  EXPECT_EQ(rig.input.handle(0, rig.assembler), LcmCommandInput::kBatch);
-  EXPECT_EQ(rig.input.handle(1, rig.assembler), 5U);
+  EXPECT_EQ(rig.input.handle(0, &rig.assembler), LcmCommandInput::kBatch);
+  EXPECT_EQ(rig.input.handle(1, &rig.assembler), 5U);
   EXPECT_EQ(rig.assembler.inputs(1).command.msg.lin_vel_mps, static_cast<double>(n - 1));
   EXPECT_EQ(rig.input.command_counts().used, n);
 }
@@ -213,7 +211,7 @@ TEST(LcmCommandInput, OtherChannelsAreNotItsBusiness) {
   ulc_lcm::ulc_command_t c = command(3.0);
   rig.lcm->publish("ULC_COMMAND_2", &c);  // a subscription's channel is matched whole
   rig.lcm->publish("ULC_TELEMETRY", &c);
-  EXPECT_EQ(rig.input.handle(0, rig.assembler), 0U);
+  EXPECT_EQ(rig.input.handle(0, &rig.assembler), 0U);
   EXPECT_EQ(rig.input.command_counts().received, 0U);
 }
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <random>
+#include <type_traits>
+#include <utility>
 
 #include "ulc/bridge/input_assembler.hpp"
 
@@ -169,10 +171,34 @@ TEST(InputAssembler, ResetForgetsEverything) {
 }
 
 TEST(InputAssembler, ResetKeepsTheCommandSource) {
-  InputAssembler a(CommandSource::kDirect);
+  DirectInputAssembler a;
   a.reset();
-  EXPECT_EQ(a.command_source(), CommandSource::kDirect);
+  EXPECT_EQ(a.accept(raw(kS, 0x076, {0, 0, 0, 0, 0, 0, 0, 0})), FrameUse::kOtherSource);
+  a.put_command(dbw::UlcCmd{}, kS);
+  EXPECT_EQ(a.inputs(kS).command.count, 1U);
 }
+
+// The command source is the assembler's type: a command in engineering units cannot be given to
+// the assembler that takes 0x076 from the bus (it would not use it), and one given to the
+// direct assembler is always used, so there is no status to forget to check.
+template <class A, class = void>
+struct TakesDirectCommands : std::false_type {};
+template <class A>
+struct TakesDirectCommands<A, std::void_t<decltype(std::declval<A&>().put_command(
+                                  dbw::UlcCmd{}, std::int64_t{}))>> : std::true_type {};
+template <class A, class = void>
+struct TakesDirectConfigs : std::false_type {};
+template <class A>
+struct TakesDirectConfigs<A, std::void_t<decltype(std::declval<A&>().put_config(
+                                 dbw::UlcCfg{}, std::int64_t{}))>> : std::true_type {};
+static_assert(!TakesDirectCommands<InputAssembler>::value);
+static_assert(!TakesDirectConfigs<InputAssembler>::value);
+static_assert(!TakesDirectCommands<AssemblerBase>::value);
+static_assert(TakesDirectCommands<DirectInputAssembler>::value);
+static_assert(TakesDirectConfigs<DirectInputAssembler>::value);
+static_assert(std::is_void_v<decltype(std::declval<DirectInputAssembler&>().put_command(
+                  dbw::UlcCmd{}, std::int64_t{}))>);
+static_assert(!std::is_default_constructible_v<AssemblerBase>);
 
 // A command given directly and the same command decoded from its 0x076 frame (each with the
 // source that takes it) reach the controller identically: the same message, count and age.
@@ -188,9 +214,9 @@ TEST(InputAssembler, ADirectCommandIsSeenExactlyLikeItsDecodedFrame) {
   InputAssembler bus;
   ASSERT_EQ(bus.accept(encoded(kS, cmd)), FrameUse::kUsed);
   ASSERT_EQ(bus.accept(encoded(kS + 3, cfg)), FrameUse::kUsed);
-  InputAssembler direct(CommandSource::kDirect);
-  ASSERT_EQ(direct.put_command(cmd, kS), FrameUse::kUsed);
-  ASSERT_EQ(direct.put_config(cfg, kS + 3), FrameUse::kUsed);
+  DirectInputAssembler direct;
+  direct.put_command(cmd, kS);
+  direct.put_config(cfg, kS + 3);
 
   const std::int64_t now = kS + 90'000'000;
   const core::Inputs b = bus.inputs(now);
@@ -211,7 +237,7 @@ TEST(InputAssembler, ADirectCommandIsSeenExactlyLikeItsDecodedFrame) {
 }
 
 TEST(InputAssembler, WithTheDirectSourceBusCommandsAreCountedAndIgnored) {
-  InputAssembler a(CommandSource::kDirect);
+  DirectInputAssembler a;
   dbw::UlcCmd direct;
   direct.lin_vel_mps = 3.0;
   a.put_command(direct, kS);
@@ -235,26 +261,8 @@ TEST(InputAssembler, WithTheDirectSourceBusCommandsAreCountedAndIgnored) {
   EXPECT_EQ(a.counters().frames, 3U);
 }
 
-TEST(InputAssembler, WithTheBusSourceDirectCommandsAreCountedAndIgnored) {
-  InputAssembler a;
-  dbw::UlcCmd on_bus;
-  on_bus.lin_vel_mps = 5.0;
-  a.accept(encoded(kS, on_bus));
-  dbw::UlcCmd direct;
-  direct.lin_vel_mps = 9.0;
-  EXPECT_EQ(a.put_command(direct, kS + 5), FrameUse::kOtherSource);
-  EXPECT_EQ(a.put_config(dbw::UlcCfg{}, kS + 5), FrameUse::kOtherSource);
-  const core::Inputs in = a.inputs(kS + 20'000'000);
-  EXPECT_DOUBLE_EQ(in.command.msg.lin_vel_mps, 5.0);
-  EXPECT_EQ(in.command.count, 1U);
-  EXPECT_NEAR(in.command.age_s, 0.020, 1e-12);
-  EXPECT_EQ(in.config.count, 0U);
-  EXPECT_EQ(a.stats(Slot::kUlcCmd).other_source, 1U);
-  EXPECT_EQ(a.stats(Slot::kUlcCfg).other_source, 1U);
-}
-
 TEST(InputAssembler, WithTheDirectSourceReportsStillComeFromTheBus) {
-  InputAssembler a(CommandSource::kDirect);
+  DirectInputAssembler a;
   dbw::SteeringReport r;
   r.angle_deg = 7.5;
   EXPECT_EQ(a.accept(encoded(kS, r)), FrameUse::kUsed);

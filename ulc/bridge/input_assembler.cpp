@@ -42,7 +42,7 @@ std::uint32_t slot_id(Slot slot) noexcept { return kSlots[index(slot)].id; }
 const char* slot_name(Slot slot) noexcept { return kSlots[index(slot)].name; }
 
 template <class Msg>
-void InputAssembler::keep(const Msg& msg, std::int64_t received_ns, Slot slot,
+void AssemblerBase::keep(const Msg& msg, std::int64_t received_ns, Slot slot,
                           core::Stamped<Msg>& latest) noexcept {
   latest.msg = msg;
   ++latest.count;
@@ -51,7 +51,7 @@ void InputAssembler::keep(const Msg& msg, std::int64_t received_ns, Slot slot,
 }
 
 template <class Msg>
-FrameUse InputAssembler::take(const TimedFrame& frame, Slot slot,
+FrameUse AssemblerBase::take(const TimedFrame& frame, Slot slot,
                               core::Stamped<Msg>& latest) noexcept {
   SlotStats& st = stats_[index(slot)];
   Msg decoded{};
@@ -70,35 +70,30 @@ FrameUse InputAssembler::take(const TimedFrame& frame, Slot slot,
 }
 
 template <class Msg>
-FrameUse InputAssembler::take_command(const TimedFrame& frame, Slot slot,
+FrameUse AssemblerBase::take_command(const TimedFrame& frame, Slot slot,
                                       core::Stamped<Msg>& latest) noexcept {
-  if (source_ == CommandSource::kBus) return take(frame, slot, latest);
+  if (!commands_direct_) return take(frame, slot, latest);
   ++stats_[index(slot)].other_source;
   ++counters_.other_source;
   return FrameUse::kOtherSource;
 }
 
-template <class Msg>
-FrameUse InputAssembler::put(const Msg& msg, std::int64_t received_ns, Slot slot,
-                             core::Stamped<Msg>& latest) noexcept {
-  if (source_ != CommandSource::kDirect) {
-    ++stats_[index(slot)].other_source;
-    return FrameUse::kOtherSource;
-  }
-  keep(msg, received_ns, slot, latest);
-  return FrameUse::kUsed;
+void AssemblerBase::keep_command(const dbw::UlcCmd& command, std::int64_t received_ns) noexcept {
+  keep(command, received_ns, Slot::kUlcCmd, latest_.command);
 }
 
-FrameUse InputAssembler::put_command(const dbw::UlcCmd& command,
-                                     std::int64_t received_ns) noexcept {
-  return put(command, received_ns, Slot::kUlcCmd, latest_.command);
+void AssemblerBase::keep_config(const dbw::UlcCfg& config, std::int64_t received_ns) noexcept {
+  keep(config, received_ns, Slot::kUlcCfg, latest_.config);
 }
 
-FrameUse InputAssembler::put_config(const dbw::UlcCfg& config, std::int64_t received_ns) noexcept {
-  return put(config, received_ns, Slot::kUlcCfg, latest_.config);
+void AssemblerBase::reset() noexcept {
+  latest_ = core::Inputs{};
+  received_ns_ = {};
+  stats_ = {};
+  counters_ = {};
 }
 
-FrameUse InputAssembler::accept(const TimedFrame& frame) noexcept {
+FrameUse AssemblerBase::accept(const TimedFrame& frame) noexcept {
   ++counters_.frames;
   // Extended-id frames belong to other protocols on the same bus; error frames never reach
   // here (transports decode them), but are no message of ours either.
@@ -125,7 +120,7 @@ FrameUse InputAssembler::accept(const TimedFrame& frame) noexcept {
   }
 }
 
-core::Inputs InputAssembler::inputs(std::int64_t now_ns) const noexcept {
+core::Inputs AssemblerBase::inputs(std::int64_t now_ns) const noexcept {
   core::Inputs in = latest_;
   const auto& t = received_ns_;
   set_age(in.command, t[index(Slot::kUlcCmd)], now_ns);
