@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -345,13 +346,24 @@ class Writer {
   }
   void put_bits(unsigned start, std::uint64_t bits) { payload_ |= bits << start; }
 
-  /// Finishes: writes the frame when nothing was refused.
-  EncodeStatus finish(const MessageDescriptor& d, CanFrame& out) const {
+  /// Finishes: writes the frame when nothing was refused. The message's id and length are
+  /// constants and the payload is stored as one word (a byte loop over the length was a sixth
+  /// of MiscReport's and License's encode).
+  template <std::uint32_t Id, std::uint8_t Length>
+  EncodeStatus finish(CanFrame& out) const {
+    static_assert(Length <= 8, "a classic CAN frame");
     if (status_.ok()) {
       CanFrame f;
-      f.id = d.id;
-      f.len = d.length;
-      for (unsigned i = 0; i < d.length; ++i) f.data[i] = static_cast<std::uint8_t>(payload_ >> (8 * i));
+      f.id = Id;
+      f.len = Length;
+      // Bytes past the length stay zero (CanFrame's invariant).
+      constexpr std::uint64_t kKept = Length >= 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * Length)) - 1;
+      const std::uint64_t p = payload_ & kKept;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+      std::memcpy(f.data.data(), &p, sizeof p);  // the payload is little-endian, as the host
+#else
+      for (unsigned i = 0; i < 8; ++i) f.data[i] = static_cast<std::uint8_t>(p >> (8 * i));
+#endif
       out = f;
     }
     return status_;
@@ -450,7 +462,8 @@ EncodeStatus encode_message(const Msg& m, CanFrame& out, const EncodeOptions& op
   const std::int64_t mode = mode_of(m);
   write_members<Msg>(m, w, mode, std::make_index_sequence<kMemberCount<Msg>>{});
   write_extra(m, w, mode);
-  return w.finish(*Binding<Msg>::kSpec.descriptor, out);
+  constexpr const MessageDescriptor& d = *Binding<Msg>::kSpec.descriptor;
+  return w.finish<d.id, d.length>(out);
 }
 
 }  // namespace

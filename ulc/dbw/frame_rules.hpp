@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <utility>
 
 #include "ulc/common/can_frame.hpp"
@@ -16,10 +17,17 @@ namespace ulc::dbw::detail {
 
 /// The payload of a frame as one little-endian word; only the first min(len, 8) bytes count.
 inline std::uint64_t load(const CanFrame& f) {
-  std::uint64_t p = 0;
   const unsigned n = f.len < 8 ? f.len : 8;
-  for (unsigned i = 0; i < n; ++i) p |= std::uint64_t{f.data[i]} << (8 * i);
-  return p;
+  const std::uint64_t kept = n == 8 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * n)) - 1;
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+  std::uint64_t p = 0;
+  std::memcpy(&p, f.data.data(), sizeof p);  // one word, not a loop over the length
+  return p & kept;
+#else
+  std::uint64_t p = 0;
+  for (unsigned i = 0; i < 8; ++i) p |= std::uint64_t{f.data[i]} << (8 * i);
+  return p & kept;
+#endif
 }
 
 /// The first closed field of S whose raw value is not defined, or nullptr.
