@@ -1,6 +1,6 @@
 # ulc_decode: candump log -> decoded lines (text or JSON). The work is in a library so the
 # tests and the benchmark drive exactly what the program runs.
-add_library(ulc_decode_lib STATIC decode_log.cpp dbc.cpp)
+add_library(ulc_decode_lib STATIC decode_log.cpp dbc.cpp field_tables.cpp)
 ulc_project_options(ulc_decode_lib)
 target_link_libraries(ulc_decode_lib PUBLIC ulc::dbw ulc::can_io)
 

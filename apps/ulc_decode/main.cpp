@@ -18,9 +18,11 @@
 #include <exception>
 #include <string>
 
+#include "apps/common/checked_output.hpp"
 #include "apps/common/version_text.hpp"
 #include "apps/ulc_decode/dbc.hpp"
 #include "apps/ulc_decode/decode_log.hpp"
+#include "apps/ulc_decode/field_tables.hpp"
 #include "can_io/candump.hpp"
 #include "ulc/dbw/pacifica.hpp"
 
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
   bool summary_only = false;
   bool no_summary = false;
   bool dbc = false;
+  bool markdown_fields = false;
+  std::string field_tables_doc;
   app.add_option("log", path, "candump log file; \"-\" (the default) reads stdin");
   auto* json_opt = app.add_flag("--json", json,
                                 "one JSON object per frame: {\"t\", \"iface\", \"id\", \"name\", \"signals\"}; "
@@ -50,12 +54,33 @@ int main(int argc, char** argv) {
                                "print the DBC of the protocol, generated from its message descriptions "
                                "(ulc/dbw/pacifica_dbw.dbc is this output), and exit");
   dbc_opt->excludes(json_opt, only_opt, none_opt);
+  auto* md_opt = app.add_flag("--markdown-fields", markdown_fields,
+                              "print docs/protocol.md's field tables, generated from the message "
+                              "descriptions, and exit");
+  auto* write_opt = app.add_option("--write-field-tables", field_tables_doc,
+                                   "replace the field tables between <!-- message-fields:begin --> and "
+                                   "<!-- message-fields:end --> in this file (docs/protocol.md) with "
+                                   "--markdown-fields' output, and exit");
+  md_opt->excludes(json_opt, only_opt, none_opt, dbc_opt, write_opt);
+  write_opt->excludes(json_opt, only_opt, none_opt, dbc_opt);
   only_opt->excludes(json_opt);
   only_opt->excludes(none_opt);
   CLI11_PARSE(app, argc, argv);
 
-  if (dbc) {
-    const std::string text = ulc::apps::dbc_text(ulc::dbw::pacifica::kPlatform);
+  if (!field_tables_doc.empty()) {
+    try {
+      ulc::apps::replace_marked_section(field_tables_doc, "message-fields",
+                                        ulc::apps::markdown_field_tables(ulc::dbw::pacifica::kPlatform),
+                                        "the field tables");
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "ulc_decode: %s\n", e.what());
+      return 3;
+    }
+    return 0;
+  }
+  if (dbc || markdown_fields) {
+    const std::string text = dbc ? ulc::apps::dbc_text(ulc::dbw::pacifica::kPlatform)
+                                 : ulc::apps::markdown_field_tables(ulc::dbw::pacifica::kPlatform);
     errno = 0;
     if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
       std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n", errno != 0 ? std::strerror(errno) : "write error");

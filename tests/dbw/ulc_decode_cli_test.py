@@ -9,6 +9,7 @@ import math
 import os
 import subprocess
 import sys
+import tempfile
 
 FAILURES = []
 
@@ -135,6 +136,32 @@ def main():
     check(r.returncode == 0 and r.stdout == read(dbc_path),
           "ulc/dbw/pacifica_dbw.dbc differs from `ulc_decode --dbc` (regenerate it: "
           "ulc_decode --dbc > ulc/dbw/pacifica_dbw.dbc)")
+
+    # docs/protocol.md's field tables are exactly what the descriptions generate.
+    r = run([exe, "--markdown-fields"])
+    doc_path = os.path.join(a.source_dir, "docs", "protocol.md")
+    doc = read(doc_path)
+    begin, end = "<!-- message-fields:begin -->\n", "<!-- message-fields:end -->"
+    check(begin in doc and end in doc, "docs/protocol.md lacks the message-fields markers")
+    shipped = doc[doc.index(begin) + len(begin):doc.index(end)]
+    check(r.returncode == 0 and r.stdout == shipped,
+          "docs/protocol.md's field tables differ from `ulc_decode --markdown-fields` (regenerate "
+          "them: build/dev/apps/ulc_decode --write-field-tables docs/protocol.md)")
+    check("| MAX_ANG | 48-54 | uint7 | 5 | deg | 0 .. 635 |" in r.stdout and
+          "| SVEL | 24-31 | uint8 | 2 | deg/s | 2 .. 500 |" in r.stdout,
+          "--markdown-fields lists the spec's MAX_ANG and SVEL:\n" + r.stdout[:400])
+    with tempfile.TemporaryDirectory() as tmp:
+        copy = os.path.join(tmp, "protocol.md")
+        with open(copy, "w") as f:
+            f.write(doc.replace(shipped, "stale\n"))
+        r = run([exe, "--write-field-tables", copy])
+        check(r.returncode == 0 and read(copy) == doc, "--write-field-tables rewrites the section: " + r.stderr)
+        bare = os.path.join(tmp, "bare.md")
+        with open(bare, "w") as f:
+            f.write("no markers\n")
+        r = run([exe, "--write-field-tables", bare])
+        check(r.returncode == 3 and bare in r.stderr and "message-fields:begin" in r.stderr,
+              "a file without the markers: exit 3 naming it: " + r.stderr)
 
     # Output that cannot be written is an error naming stdout and the reason, exit 3.
     with open("/dev/full", "w") as full:
