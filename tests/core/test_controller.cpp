@@ -565,9 +565,12 @@ TEST_F(ControllerTest, ReportCarriesTheState) {
   EXPECT_NEAR(r.speed_meas_mps, 20.0, 1e-9);
   EXPECT_TRUE(r.curv);
   EXPECT_TRUE(r.mode);
-  EXPECT_NEAR(r.max_ang_deg, 20.832, 1e-3);
-  EXPECT_NEAR(r.max_rate_degps, 208.33, 0.01);
-  EXPECT_EQ(r.max_rate_degps, o.steering.svel_degps);
+  // The bounds in force, 20.832 deg and 208.33 deg/s (test_parts.cpp), rounded up to 0x078's
+  // steps: MAX_ANG 5 deg/LSB -> 25 deg (raw 5), MAX_RATE 8 deg/s/LSB -> 216 deg/s (raw 27).
+  EXPECT_NEAR(o.diag.steering.max_ang_deg, 20.832, 1e-3);
+  EXPECT_EQ(r.max_ang_deg, 25.0);
+  EXPECT_NEAR(o.steering.svel_degps, 208.33, 0.01);  // SVEL sent: the bound itself
+  EXPECT_EQ(r.max_rate_degps, 216.0);
   EXPECT_FALSE(r.override || r.tmout || r.pre_st || r.pre_pd);
   EXPECT_EQ(r.accel_ref_mps2, 0.0);
 }

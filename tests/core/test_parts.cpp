@@ -7,6 +7,7 @@
 #include "tests/core/fixtures.hpp"
 #include "ulc/core/bicycle_model.hpp"
 #include "ulc/core/gear_manager.hpp"
+#include "ulc/core/limits.hpp"
 #include "ulc/core/grade_estimator.hpp"
 #include "ulc/core/speed_controller.hpp"
 #include "ulc/core/speed_estimator.hpp"
@@ -496,14 +497,30 @@ params::SteeringParams open_loop() {
 
 TEST(Steering, MaxAngAt20MpsWithLatAccel2IsTheBicycleAngleOfTheBound) {
   // kappa_max = 2 / 400 = 0.005 1/m;
-  // swa = 16.2 (atan(3.089 * 0.005) + 0.0035 * 400 * 0.005) rad = 20.832 deg -> MAX_ANG 20.
+  // swa = 16.2 (atan(3.089 * 0.005) + 0.0035 * 400 * 0.005) rad = 20.832 deg; 0x078 reports it
+  // rounded up to 5 deg steps: MAX_ANG 25 (Controller::make_report).
   SteeringController s(test::pacifica(), open_loop());
   const SteeringBounds b = s.bounds(20.0, 1.0, 2.0, 1.0);
   EXPECT_DOUBLE_EQ(b.curvature_max_1pm, 0.005);
   const double swa = 16.2 * (std::atan(3.089 * 0.005) + 0.0035 * 2.0) * 180.0 / kPi;
   EXPECT_NEAR(b.max_ang_deg, swa, 1e-9);
   EXPECT_NEAR(b.max_ang_deg, 20.832, 1e-3);
-  EXPECT_EQ(std::lround(std::floor(b.max_ang_deg / 5.0)) * 5, 20);
+  EXPECT_EQ(round_up_to(b.max_ang_deg, kMaxAngStep_deg), 25.0);
+}
+
+TEST(Steering, TheReportStepsAndTheRateCapComeFromTheDescription) {
+  EXPECT_EQ(kMaxAngStep_deg, 5.0);       // 0x078 MAX_ANG, 5 deg/LSB (NOTES.md)
+  EXPECT_EQ(kMaxRateStep_degps, 8.0);    // 0x078 MAX_RATE, 8 deg/s/LSB
+  EXPECT_EQ(kSteeringRateCap_degps, 496.0);  // SVEL 0xFA = 500 deg/s, down to 62 * 8
+}
+
+TEST(Limits, RoundUpToGivesTheSmallestWholeStepNotBelow) {
+  EXPECT_EQ(round_up_to(20.832, 5.0), 25.0);
+  EXPECT_EQ(round_up_to(45.0, 5.0), 45.0);  // a whole step stays
+  EXPECT_EQ(round_up_to(0.0, 5.0), 0.0);
+  EXPECT_EQ(round_up_to(208.33, 8.0), 216.0);
+  EXPECT_EQ(round_up_to(496.0, 8.0), 496.0);
+  EXPECT_TRUE(std::isnan(round_up_to(std::nan(""), 8.0)));
 }
 
 TEST(Steering, MaxRateIsTheWheelRateOfAngAccel) {
@@ -518,7 +535,8 @@ TEST(Steering, AtLowSpeedBoundsAreThePhysicalOnes) {
   SteeringController s(test::pacifica(), open_loop());
   const SteeringBounds b = s.bounds(0.5, 1.0, 4.0, 1.0);
   EXPECT_DOUBLE_EQ(b.max_ang_deg, 550.0);
-  EXPECT_DOUBLE_EQ(b.max_rate_degps, 500.0);
+  // SVEL's 500 deg/s in whole 8 deg/s MAX_RATE steps: 0x078 can report it exactly (raw 62).
+  EXPECT_DOUBLE_EQ(b.max_rate_degps, 496.0);
   EXPECT_TRUE(b.curvature_max_is_stop);
 }
 

@@ -17,6 +17,7 @@
 #include <random>
 
 #include "tests/core/fixtures.hpp"
+#include "ulc/dbw/codec.hpp"
 
 namespace ulc::core {
 namespace {
@@ -156,7 +157,7 @@ void run_properties(std::uint32_t seed, int cycles) {
 
     // --- Within the limits in force.
     ASSERT_LE(o.report.max_ang_deg, vehicle.max_steering_wheel_angle_deg);
-    ASSERT_LE(o.report.max_rate_degps, 500.0);
+    ASSERT_LE(o.report.max_rate_degps, kSteeringRateCap_degps);
     ASSERT_GE(o.report.max_rate_degps, 0.0);
     ASSERT_GE(diag.intake.config.lin_accel_mps2, 0.3);
     ASSERT_LE(diag.intake.config.lin_accel_mps2, 3.0);
@@ -173,7 +174,19 @@ void run_properties(std::uint32_t seed, int cycles) {
     if (o.send_steering && o.steering.en) {
       ASSERT_EQ(o.steering.cmd_type, dbw::SteerCmdType::kAngle);
       ASSERT_LE(std::fabs(o.steering.scmd), o.report.max_ang_deg + 1e-9);
-      ASSERT_EQ(o.steering.svel_degps, o.report.max_rate_degps);
+      ASSERT_LE(o.steering.svel_degps, o.report.max_rate_degps);
+      // On the wire too: 0x078's MAX_ANG and MAX_RATE (5 deg and 8 deg/s steps) never below
+      // the SCMD (0.1 deg) and SVEL (2 deg/s) of the 0x064 sent with them.
+      CanFrame report_frame;
+      CanFrame steering_frame;
+      ASSERT_TRUE(dbw::encode(o.report, report_frame).ok());
+      ASSERT_TRUE(dbw::encode(o.steering, steering_frame).ok());
+      dbw::UlcReport wire_report;
+      dbw::SteeringCmd wire_steering;
+      ASSERT_TRUE(dbw::decode(report_frame, wire_report).ok());
+      ASSERT_TRUE(dbw::decode(steering_frame, wire_steering).ok());
+      ASSERT_LE(std::fabs(wire_steering.scmd), wire_report.max_ang_deg);
+      ASSERT_LE(wire_steering.svel_degps, wire_report.max_rate_degps);
       const bool bound_moved = diag.limits[Limit::kCurvatureLatAccel] || diag.limits[Limit::kSteeringAngleCap];
       // From the last command, or from the measured angle on engagement: no step.
       const double from = last_steer_enabled ? last_enabled_swa

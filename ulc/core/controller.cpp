@@ -472,8 +472,9 @@ dbw::UlcReport Controller::make_report(const Inputs& in, const Diagnostics& d) n
   r.curv = in.command.msg.curv;
   r.accel_ref_mps2 = d.reference.accel_mps2;
   r.accel_meas_mps2 = d.measurements.speed.accel_mps2;
-  r.max_ang_deg = d.steering.max_ang_deg;
-  r.max_rate_degps = d.steering.max_rate_degps;
+  // Rounded up to 0x078's steps: never below the SCMD and SVEL sent (steering_controller.hpp).
+  r.max_ang_deg = round_up_to(d.steering.max_ang_deg, kMaxAngStep_deg);
+  r.max_rate_degps = round_up_to(d.steering.max_rate_degps, kMaxRateStep_degps);
   r.pre_st = sup.steering.reason == AxisReason::kPreempted;
   r.pre_pd = sup.pedals.reason == AxisReason::kPreempted;
   return r;

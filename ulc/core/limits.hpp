@@ -44,6 +44,11 @@ inline double interpolate(const params::LinAccelTable& t, double speed_mps) noex
   return t.accel_mps2[t.size - 1];
 }
 
+/// v rounded up to a whole number of steps (step > 0): the smallest k * step >= v. For a bound
+/// reported on a coarser grid than the values it bounds (0x078 MAX_ANG, MAX_RATE), so that the
+/// report never understates it. NaN stays NaN.
+inline double round_up_to(double v, double step) noexcept { return std::ceil(v / step) * step; }
+
 /// +1, -1 or 0.
 constexpr double sign_of(double v) noexcept { return v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0); }
 

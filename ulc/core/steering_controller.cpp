@@ -8,7 +8,6 @@
 namespace ulc::core {
 namespace {
 
-constexpr double kSvelMax_degps = 500.0;  // SVEL's largest value (spec 4.1.1)
 constexpr double kMinSpeedSquared = 1e-6;  // (m/s)^2, keeps LAT_ACCEL / v^2 finite
 
 }  // namespace
@@ -17,7 +16,7 @@ SteeringController::SteeringController(const params::VehicleParams& v,
                                        const params::SteeringParams& p) noexcept
     : model_(v),
       max_swa_deg_(v.max_steering_wheel_angle_deg),
-      max_rate_degps_(std::min(v.max_steering_wheel_rate_degps, kSvelMax_degps)),
+      max_rate_degps_(std::min(v.max_steering_wheel_rate_degps, kSteeringRateCap_degps)),
       p_(p) {}
 
 SteeringBounds SteeringController::bounds(double speed_mps, double direction,

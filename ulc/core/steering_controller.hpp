@@ -22,16 +22,31 @@
 //   kappa_cmd  = clamp(kappa_ramp + kappa_fb + t_lead d(kappa_ramp)/dt, +-kappa_max)
 //   swa        = ratio (atan(L kappa_cmd) + K v^2 kappa_cmd)      (BicycleModel)
 //   MAX_ANG    = ratio (atan(L kappa_max) + K v^2 kappa_max), at most the physical stop
-//   MAX_RATE   = min(ratio (L + K v^2) ANG_ACCEL / |v_eff|, max wheel rate, 500 deg/s)
+//   MAX_RATE   = min(ratio (L + K v^2) ANG_ACCEL / |v_eff|, max wheel rate, 496 deg/s)
 //   swa_out    = swa_prev + clamp(swa - swa_prev, +-MAX_RATE dt), then |swa_out| <= MAX_ANG
 // SVEL = MAX_RATE goes out with the command, so the module enforces the same rate.
+// 496 deg/s (kSteeringRateCap_degps) is SVEL's largest value, 500 deg/s, down to a whole number
+// of 0x078 MAX_RATE steps (8 deg/s): the report, rounded up to its steps, then never exceeds
+// what SVEL can carry, and never understates the SVEL sent (Controller::make_report).
 // At engagement the ramp starts at the measured steering-wheel angle (no step).
 
 #include "ulc/core/bicycle_model.hpp"
+#include "ulc/dbw/pacifica.hpp"
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 
 namespace ulc::core {
+
+/// The steps in which 0x078 reports MAX_ANG (5 deg) and MAX_RATE (8 deg/s), from the
+/// description (ulc/dbw/pacifica.hpp).
+inline constexpr double kMaxAngStep_deg = dbw::pacifica::kUlcReport.field("MAX_ANG")->scale.step();
+inline constexpr double kMaxRateStep_degps =
+    dbw::pacifica::kUlcReport.field("MAX_RATE")->scale.step();
+/// SVEL's largest value (500 deg/s, spec 4.1.1) in whole MAX_RATE steps: 496 deg/s.
+inline constexpr double kSteeringRateCap_degps =
+    static_cast<double>(static_cast<int>(dbw::pacifica::kSteeringCmd.field("SVEL")->max_value() /
+                                         kMaxRateStep_degps)) *
+    kMaxRateStep_degps;
 
 struct SteeringInput {
   double yaw_cmd = 0.0;         ///< rad/s (yaw-rate mode) or 1/m (curvature mode)

@@ -250,6 +250,16 @@ struct MessageSpec {
 
   constexpr const FieldSpec* begin() const { return fields; }
   constexpr const FieldSpec* end() const { return fields + field_count; }
+  /// The field named `spec_name` (its spec name), or nullptr: for constants derived from the
+  /// description at compile time (the core's MAX_ANG and MAX_RATE steps).
+  constexpr const FieldSpec* field(const char* spec_name) const {
+    for (const FieldSpec& f : *this) {
+      std::size_t k = 0;
+      while (f.name[k] != '\0' && f.name[k] == spec_name[k]) ++k;
+      if (f.name[k] == spec_name[k]) return &f;
+    }
+    return nullptr;
+  }
   /// The bits the frame's fields use in `mode` (every bit outside them is reserved). For a
   /// mode the message does not define (a frame about to be rejected), the bits of any mode.
   constexpr std::uint64_t used_bits(std::int64_t mode) const {
