@@ -7,9 +7,10 @@
 #   <prefix>/bin/ulc_node, ulc_decode, ulc_scenarios
 #   <prefix>/share/ulc/params/ (pacifica.yaml, controller.yaml, ..., scenarios/)
 #   <prefix>/share/ulc/dbc/pacifica_dbw.dbc, share/ulc/lcm/*.lcm, share/ulc/python/ulc_lcm/
+#   <prefix>/share/ulc/python/ulc/ (the Python package, python/CMakeLists.txt, when built)
 #   <prefix>/share/java/ulc_lcm_types.jar (with a JDK and liblcm-java)
 #   <prefix>/lib/systemd/system/ulc_node@.service
-#   <prefix>/share/doc/ulc/ (LICENSE, CHANGELOG.md, README.md, docs/*.md)
+#   <prefix>/share/doc/ulc/ (LICENSE, CHANGELOG.md, README.md, docs/*.md, examples/)
 include(CMakePackageConfigHelpers)
 
 set(ULC_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/ulc)

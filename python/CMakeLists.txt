@@ -1,7 +1,9 @@
 # The `ulc` Python package (docs/python.md): the pybind11 extension ulc._ulc built from the
 # project's libraries, next to the package's pure-Python files, in build/<preset>/python/ulc/.
 # scripts/test.sh points the venv at build/<preset>/python with a .pth file; ctest runs pytest
-# and the sweep example with PYTHONPATH set to it.
+# with PYTHONPATH set to it. `cmake --install` puts the package in <prefix>/share/ulc/python/ulc/
+# (next to the LCM types' ulc_lcm/), where it finds the installed params/; the sweep example runs
+# against that install in the ctest test install.consumers (scripts/test_install.sh).
 
 # A sanitizer build's module could only load into a Python started with the sanitizer runtimes
 # preloaded; the package is built and tested in the plain presets (dev, release) only.
@@ -42,7 +44,7 @@ ulc_project_options(ulc_python)
 # bindings instantiate them (false positives in third-party code the module cannot change); the
 # project's own libraries keep the warning as an error.
 target_compile_options(ulc_python PRIVATE -Wno-null-dereference)
-target_link_libraries(ulc_python PRIVATE
+target_link_libraries(ulc_python PRIVATE ${CMAKE_DL_LIBS}
   ulc_scenario_runner ulc::baseline ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim
   ulc::params ulc::dbw)
 target_compile_definitions(ulc_python PRIVATE ULC_PARAMS_DIR="${PROJECT_SOURCE_DIR}/params")
@@ -68,15 +70,19 @@ foreach(f ${ULC_PY_FILES})
   configure_file(${f} ${ULC_PYTHON_DIR}/ulc/${name} COPYONLY)
 endforeach()
 
+# The interpreter the module is built for, for scripts/test_install.sh (the installed sweep).
+file(GENERATE OUTPUT ${ULC_PYTHON_DIR}/interpreter.txt CONTENT "${Python3_EXECUTABLE}\n")
+
+install(TARGETS ulc_python LIBRARY DESTINATION ${CMAKE_INSTALL_DATADIR}/ulc/python/ulc)
+install(FILES ${ULC_PY_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/ulc/python/ulc)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/examples/python_sweep.py
+        DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
+
 if(ULC_BUILD_TESTS)
   set(env "PYTHONPATH=${ULC_PYTHON_DIR}" "ULC_PARAMS_DIR=${PROJECT_SOURCE_DIR}/params")
   add_test(NAME python_pytest
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  add_test(NAME python_sweep_example
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/python_sweep.py
-                   --masses 2000 2600 --scenario speed_steps --duration 20 --out ${CMAKE_CURRENT_BINARY_DIR}/python_sweep.png
-           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(python_pytest python_sweep_example PROPERTIES
+  set_tests_properties(python_pytest PROPERTIES
                        ENVIRONMENT "${env}" LABELS python TIMEOUT 300)
 endif()

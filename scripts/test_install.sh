@@ -6,6 +6,8 @@
 #   - every installed program's --version; ulc_node and ulc_scenarios run from / and find
 #     their parameters in the install; ULC_DATA_DIR overrides that;
 #   - examples/ built against the install with find_package(ulc), each run;
+#   - when the build has the Python package: python/examples/python_sweep.py run from / against
+#     the installed package (share/ulc/python), which finds the installed parameters;
 #   - examples/subproject: ULC through FetchContent/add_subdirectory with apps, simulator and
 #     LCM off and every package but yaml-cpp hidden, building and running link_controller.
 # Usage: scripts/test_install.sh BUILD_DIR [SOURCE_DIR]   (ctest runs it as install.consumers)
@@ -85,6 +87,26 @@ grep -q ' UlcReport SPEED_REF=' "$tmp/decoded.txt" || fail "decode_log printed n
 "$tmp/examples/link_controller" || fail "link_controller exit $?"
 "$tmp/examples/own_transport" || fail "own_transport exit $?"
 "$tmp/examples/drive_with_client" || fail "drive_with_client exit $?"
+
+python="$(cat "$build/python/interpreter.txt" 2>/dev/null || true)"
+if [ -f "$build/python/ulc/__init__.py" ] && [ -n "$python" ]; then
+  step "the Python sweep example against the installed package"
+  pkg="$prefix/share/ulc/python"
+  [ -e "$pkg/ulc/__init__.py" ] || fail "not installed: share/ulc/python/ulc"
+  [ -e "$prefix/share/doc/ulc/examples/python_sweep.py" ] || fail "not installed: the Python sweep example"
+  # PYTHONPATH comes before the venv's site-packages (and its ulc-build.pth): the installed
+  # package is the one imported, which the check below proves; no ULC_PARAMS_DIR.
+  where="$(cd / && env -u ULC_PARAMS_DIR PYTHONPATH="$pkg" "$python" -c \
+    'import ulc; print(ulc.__file__); print(ulc.default_params_dir())')" || fail "import the installed ulc"
+  [ "$(echo "$where" | sed -n 1p)" = "$pkg/ulc/__init__.py" ] || fail "imported ulc from: $where"
+  [ "$(echo "$where" | sed -n 2p)" = "$prefix/share/ulc/params" ] ||
+    fail "the installed ulc takes its parameters from: $(echo "$where" | sed -n 2p)"
+  (cd / && env -u ULC_PARAMS_DIR PYTHONPATH="$pkg" "$python" \
+     "$prefix/share/doc/ulc/examples/python_sweep.py" --masses 2000 2600 --scenario speed_steps \
+     --duration 20 --out "$tmp/python_sweep.png" >"$tmp/sweep.log" 2>&1) ||
+    { tail -20 "$tmp/sweep.log"; fail "python_sweep.py against the install"; }
+  [ -s "$tmp/python_sweep.png" ] || fail "python_sweep.py wrote no plot"
+fi
 
 step "examples/subproject: FetchContent of the source tree, yaml-cpp as the only dependency"
 hidden=()

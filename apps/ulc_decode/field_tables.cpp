@@ -26,14 +26,14 @@ std::string integer(std::int64_t v) {
 /// 0x0NN, 0xNN: `digits` upper-case hex digits.
 std::string hex(std::int64_t v, int digits) {
   char buf[24];
-  std::snprintf(buf, sizeof buf, "0x%0*llX", digits, static_cast<unsigned long long>(v));
-  return buf;
+  const int n = std::snprintf(buf, sizeof buf, "0x%0*llX", digits, static_cast<unsigned long long>(v));
+  return n > 0 ? std::string(buf) : std::string();
 }
 
 /// The scale as a decimal when that is short (0.1, 0.0625, 6.1e-06), else as the exact
 /// fraction (1/65535, 1/128).
 std::string scale_text(const dbw::Scale& s) {
-  const std::string decimal = number(s.step());
+  std::string decimal = number(s.step());
   if (s.den == 1 || decimal.size() <= 8) return decimal;
   return integer(s.num) + "/" + integer(s.den);
 }

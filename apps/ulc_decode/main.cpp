@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
                                         ulc::apps::markdown_field_tables(ulc::dbw::pacifica::kPlatform),
                                         "the field tables");
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "ulc_decode: %s\n", e.what());
+      (void)std::fprintf(stderr, "ulc_decode: %s\n", e.what());
       return 3;
     }
     return 0;
