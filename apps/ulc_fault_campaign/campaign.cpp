@@ -460,26 +460,20 @@ CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup) {
   return r;
 }
 
-std::string markdown_table(const std::vector<CaseResult>& results,
-                           const std::vector<std::string>& known) {
+std::string markdown_table(const std::vector<CaseResult>& results) {
   std::ostringstream o;
   o << "| fault | what is injected | condition | engaged | release | reason | flags | forbidden "
        "| recovery | verdict |\n"
     << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::size_t passed = 0;
-  std::size_t known_failed = 0;
   for (const CaseResult& r : results) {
-    const bool is_known = std::find(known.begin(), known.end(), r.name) != known.end();
     if (r.pass()) ++passed;
-    if (!r.pass() && is_known) ++known_failed;
     o << "| " << r.name << " | " << r.description << " | " << (r.at_speed ? "10 m/s" : "at rest")
       << " | " << r.engaged.text << " | " << r.release.text << " | " << r.reason.text << " | "
       << r.flags.text << " | " << r.forbidden.text << " | " << r.recovery.text << " | "
-      << (r.pass() ? "pass" : is_known ? "**FAIL** (known defect)" : "**FAIL**") << " |\n";
+      << (r.pass() ? "pass" : "**FAIL**") << " |\n";
   }
-  o << "\n" << passed << " passed, " << results.size() - passed << " failed";
-  if (known_failed > 0) o << " (" << known_failed << " of them known defects)";
-  o << "\n";
+  o << "\n" << passed << " passed, " << results.size() - passed << " failed\n";
   return o.str();
 }
 

@@ -92,9 +92,7 @@ struct Setup {
 /// Plays one case (at speed or at rest) and judges it.
 CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup);
 
-/// The markdown table of the results (one row per case and condition) and a closing count line;
-/// the failures of the cases named in `known` are marked as known defects.
-std::string markdown_table(const std::vector<CaseResult>& results,
-                           const std::vector<std::string>& known);
+/// The markdown table of the results (one row per case and condition) and a closing count line.
+std::string markdown_table(const std::vector<CaseResult>& results);
 
 }  // namespace ulc::campaign

@@ -1,8 +1,7 @@
 // ulc_fault_campaign: every fault the virtual Pacifica can inject (and the node's clock jumps),
 // at speed and at rest, against the ULC in closed loop; prints the verdict table and, with
 // --markdown FILE, puts it between the <!-- faults:begin --> and <!-- faults:end --> markers of
-// FILE (docs/reliability.md). Exit status: 0 every case passed (or failed as --known-failure
-// says), 1 a case failed, 2 bad input or an output that could not be written.
+// FILE (docs/reliability.md). Exit status: 0 every case passed, 1 a case failed, 2 bad input or an output that could not be written.
 
 #include <CLI/CLI.hpp>
 
@@ -23,7 +22,6 @@ namespace {
 int run(int argc, char** argv) {
   std::string params_dir = ULC_DEFAULT_PARAMS_DIR;
   std::vector<std::string> only;
-  std::vector<std::string> known;
   std::string markdown;
   bool list = false;
   CLI::App app{
@@ -40,10 +38,6 @@ int run(int argc, char** argv) {
   app.add_option("--markdown", markdown,
                  "Replace the section between <!-- faults:begin --> and <!-- faults:end --> of "
                  "this file with the table (docs/reliability.md)");
-  app.add_option("--known-failure", known,
-                 "Faults that fail for a known defect (reported, not counted); one that passes "
-                 "fails the run, so that the list is kept honest")
-      ->delimiter(',');
   app.add_flag("--list", list, "List the faults and exit");
   CLI11_PARSE(app, argc, argv);
   {
@@ -55,12 +49,10 @@ int run(int argc, char** argv) {
       if (!err.empty()) throw std::runtime_error(err);
       return 0;
     }
-    for (const auto* names : {&only, &known}) {
-      for (const std::string& name : *names) {
-        bool found = false;
-        for (const c::FaultCase& f : cases) found = found || f.name == name;
-        if (!found) throw std::invalid_argument("no fault '" + name + "' (see --list)");
-      }
+    for (const std::string& name : only) {
+      bool found = false;
+      for (const c::FaultCase& f : cases) found = found || f.name == name;
+      if (!found) throw std::invalid_argument("no fault '" + name + "' (see --list)");
     }
     c::Setup setup;
     setup.vehicle = ulc::params::load_vehicle_file(params_dir + "/pacifica.yaml");
@@ -71,23 +63,16 @@ int run(int argc, char** argv) {
       if (!only.empty() && std::find(only.begin(), only.end(), f.name) == only.end()) continue;
       for (const bool at_speed : {true, false}) results.push_back(c::run_case(f, at_speed, setup));
     }
-    const std::string table = c::markdown_table(results, known);
+    const std::string table = c::markdown_table(results);
     std::cout << table;
     if (!markdown.empty()) ulc::apps::replace_marked_section(markdown, "faults", table, "fault table");
     const std::string err = ulc::apps::flush_stdout();
     if (!err.empty()) throw std::runtime_error(err);
     int status = 0;
     for (const c::CaseResult& r : results) {
-      const bool is_known = std::find(known.begin(), known.end(), r.name) != known.end();
-      const char* where = r.at_speed ? "at speed" : "at rest";
-      if (!r.pass() && is_known) {
-        std::cerr << "ulc_fault_campaign: " << r.name << " " << where << " fails (known)\n";
-      } else if (!r.pass()) {
-        std::cerr << "ulc_fault_campaign: " << r.name << " " << where << " FAILS\n";
-        status = 1;
-      } else if (is_known) {
-        std::cerr << "ulc_fault_campaign: " << r.name << " " << where
-                  << " passes: remove it from --known-failure\n";
+      if (!r.pass()) {
+        std::cerr << "ulc_fault_campaign: " << r.name << " " << (r.at_speed ? "at speed" : "at rest")
+                  << " FAILS\n";
         status = 1;
       }
     }

@@ -410,20 +410,41 @@ TEST_F(ControllerTest, AnEnabledForeignFrameStillPreemptsForTheFullCommandTimeou
   EXPECT_TRUE(s.step(in).report.pre_st);
 }
 
-TEST_F(ControllerTest, ForeignPedalsPreemptThePedals) {
-  for (int which = 0; which < 2; ++which) {
+TEST_F(ControllerTest, AForeignPedalSenderSilencesOnlyItsOwnIdTheOtherPedalSendsEnZero) {
+  // Spec 7.1: once the pedals have been active, a stream that stops is a command timeout for
+  // its module (and an unintended disable with the counter armed). A foreign 0x060 (0x062)
+  // releases the pedals axis, but the other pedal's stream goes on with EN=0, COUNT +1.
+  for (const bool brake : {true, false}) {
+    SCOPED_TRACE(brake ? "foreign 0x060" : "foreign 0x062");
     Controller c(test::pacifica(), test::shipped());
     Stepper st(c);
     Inputs in = healthy(10.0, 10.0);
-    st.step(in);
-    auto& f = which == 0 ? in.foreign.brake.msg.en : in.foreign.throttle.msg.en;
-    f = true;
-    (which == 0 ? in.foreign.brake.age_s : in.foreign.throttle.age_s) = 0.01;
-    const Outputs o = st.step(in);
-    EXPECT_TRUE(o.report.pre_pd);
-    EXPECT_FALSE(o.send_brake || o.send_throttle);
-    EXPECT_FALSE(o.report.pedals);
-    EXPECT_TRUE(o.report.steer);
+    const Outputs before = st.step(in);
+    ASSERT_TRUE(before.brake.en && before.throttle.en);
+    (brake ? in.foreign.brake.msg.en : in.foreign.throttle.msg.en) = true;
+    (brake ? in.foreign.brake.age_s : in.foreign.throttle.age_s) = 0.01;
+    for (int k = 1; k <= 4; ++k) {
+      const Outputs o = st.step(in);
+      EXPECT_TRUE(o.report.pre_pd);
+      EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kPreempted);
+      EXPECT_EQ(o.diag.supervisor.brake_preempted, brake);
+      EXPECT_EQ(o.diag.supervisor.throttle_preempted, !brake);
+      EXPECT_FALSE(o.report.pedals);
+      EXPECT_TRUE(o.report.steer);
+      EXPECT_TRUE(o.send_steering && o.steering.en);
+      // The preempted id is silent; the other keeps its stream, disabled, counting on.
+      EXPECT_EQ(o.send_brake, !brake);
+      EXPECT_EQ(o.send_throttle, brake);
+      if (brake) {
+        EXPECT_FALSE(o.throttle.en);
+        EXPECT_EQ(o.throttle.pcmd, 0.0);
+        EXPECT_EQ(o.throttle.count, static_cast<std::uint8_t>(before.throttle.count + k));
+      } else {
+        EXPECT_FALSE(o.brake.en);
+        EXPECT_EQ(o.brake.pcmd, 0.0);
+        EXPECT_EQ(o.brake.count, static_cast<std::uint8_t>(before.brake.count + k));
+      }
+    }
   }
 }
 

@@ -215,7 +215,14 @@ void run_properties(std::uint32_t seed, int cycles) {
       ASSERT_FALSE(o.send_steering);
     }
     if (diag.supervisor.pedals_preempted || o.report.pre_pd) {
-      ASSERT_FALSE(o.send_brake || o.send_throttle);
+      ASSERT_FALSE(pedals_on);
+    }
+    // Only the id another sender uses falls silent; the other pedal keeps its stream (EN=0).
+    if (diag.supervisor.brake_preempted) {
+      ASSERT_FALSE(o.send_brake);
+    }
+    if (diag.supervisor.throttle_preempted) {
+      ASSERT_FALSE(o.send_throttle);
     }
     if (o.send_gear && o.gear.gcmd != dbw::Gear::kNone) {
       ASSERT_TRUE(diag.supervisor.shift.active);

@@ -24,11 +24,7 @@ ulc_add_test(NAME test_scenario_sim SOURCES test_sim_program.cpp
 
 # The fault campaign (docs/reliability.md): every fault at speed and at rest, judged; fails when
 # any case fails. The table in docs/reliability.md comes from the same program (--markdown).
-# Known defect (core, reported in docs/reliability.md): preempting one pedal silences the other
-# pedal's stream, whose module then times out and the watchdog latches; the case fails until it
-# is fixed, and then this list must lose it (the program fails on a known failure that passes).
-add_test(NAME fault_campaign
-  COMMAND ulc_fault_campaign --known-failure foreign_brake,foreign_throttle)
+add_test(NAME fault_campaign COMMAND ulc_fault_campaign)
 set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 600)
 
 # The robustness sweep's mode, on a small subset (the full sweep is a benchmark-style program,

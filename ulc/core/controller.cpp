@@ -403,10 +403,13 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
   const bool clear = sup.clear_forward;
   const CommandChannel::Decision sd = steering_channel_.decide(
       sup.steering.active, sup.steering_preempted || sup.foreign_steering_present, clear);
+  // Each pedal id is silent only while another sender uses that id: a foreign 0x060 releases
+  // the pedals axis, but the throttle stream goes on with EN=0 and a live COUNT (and the other
+  // way round), else the throttle module's watchdog would see its command stop (spec 7.1).
   const CommandChannel::Decision bd = brake_channel_.decide(
-      sup.pedals.active, sup.pedals_preempted || sup.foreign_brake_present, clear);
+      sup.pedals.active, sup.brake_preempted || sup.foreign_brake_present, clear);
   const CommandChannel::Decision td = throttle_channel_.decide(
-      sup.pedals.active, sup.pedals_preempted || sup.foreign_throttle_present, clear);
+      sup.pedals.active, sup.throttle_preempted || sup.foreign_throttle_present, clear);
 
   // While silent on an id another sender uses, continue its COUNT (only fresh frames count).
   const double foreign_s = params_.timeouts.foreign_command_s;

@@ -159,7 +159,9 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, now_ns, s_.throttle_preempt);
   r.foreign_ulc_present = fresh(in.foreign.ulc_report.age_s, t_.foreign_ulc_s);
   r.steering_preempted = active(s_.steering_preempt, now_ns);
-  r.pedals_preempted = active(s_.brake_preempt, now_ns) || active(s_.throttle_preempt, now_ns);
+  r.brake_preempted = active(s_.brake_preempt, now_ns);
+  r.throttle_preempted = active(s_.throttle_preempt, now_ns);
+  r.pedals_preempted = r.brake_preempted || r.throttle_preempted;
 
   // --- Module TMOUT latches: released by clearing the axis request, or by CLEAR.
   const bool steer_requested = r.command_fresh && cmd.steer;

@@ -21,7 +21,9 @@
 // send the next one within a period), for foreign_command_s after an EN=1 frame.
 // foreign_release_s (50 ms) is below the modules' 100 ms command timeout: after a sender lets
 // go with EN=0 the ULC's stream resumes, continuing the id's COUNT (Controller), before the
-// module's watchdog sees the id fall silent (spec 7.1, which would latch FLTWDC).
+// module's watchdog sees the id fall silent (spec 7.1, which would latch FLTWDC). Preemption is
+// kept per id (brake_preempted, throttle_preempted) so that the Controller silences only the id
+// another sender uses; pedals_preempted, either of them, releases the pedals axis.
 //
 // Another ULC: a fresh 0x078 that this ULC did not send (Inputs::foreign.ulc_report, age
 // 0 <= age <= foreign_ulc_s) means a second controller, e.g. a module's firmware ULC, answers
@@ -60,7 +62,9 @@ struct SupervisorResult {
   bool override_latched = false;
   bool clear_forward = false;   ///< CLEAR goes out this step
   bool steering_preempted = false;  ///< a foreign 0x064 is active
-  bool pedals_preempted = false;    ///< a foreign 0x060 or 0x062 is active
+  bool pedals_preempted = false;    ///< a foreign 0x060 or 0x062 is active (brake or throttle)
+  bool brake_preempted = false;     ///< a foreign 0x060 is active
+  bool throttle_preempted = false;  ///< a foreign 0x062 is active
   bool foreign_steering_present = false;  ///< a foreign 0x064 (any EN) is fresh
   bool foreign_brake_present = false;     ///< a foreign 0x060 (any EN) is fresh
   bool foreign_throttle_present = false;  ///< a foreign 0x062 (any EN) is fresh
