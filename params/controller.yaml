@@ -12,6 +12,8 @@ controller:
     foreign_command_s: 0.1      # foreign 0x064/0x060/0x062 preempt this long after their last EN
     foreign_release_s: 0.05     # after a foreign EN=0 frame the id is free once silent this long
     foreign_ulc_s: 1.0          # a foreign 0x078 (second ULC) blocks enabling until this old
+    module_enable_s: 0.15       # a module reporting EN=1 this long after our (and any foreign
+                                # sender's) last EN=1 frame on its id: a second ULC too
                                 # (< the modules' 100 ms timeout: the ULC takes over in time)
     steering_report_s: 0.1      # 0x065 every 20 ms: 5 periods (spec 7.1 report timeout 100 ms)
     wheel_speed_s: 0.05         # 0x06A every 10 ms: 5 periods

@@ -19,11 +19,20 @@ void RunObserver::after_cycle(std::int64_t now_ns, const UlcNode& node, bool let
   const core::Diagnostics& d = node.outputs().diag;
   if (d.supervisor.foreign_ulc_present && !foreign_ulc_) {
     if (progress_ && tty_ && drawn_) std::fputc('\n', stderr);
-    std::fputs(
-        "ulc_node: error: a 0x078 ULC report this node did not send is on the bus: another ULC "
-        "(a module's firmware ULC?) is running; refusing to enable any axis while it is there "
-        "and for timeouts.foreign_ulc_s after its last 0x078\n",
-        stderr);
+    if (d.supervisor.foreign_ulc_id == dbw::id::kUlcReport) {
+      (void)std::fputs(
+          "ulc_node: error: a 0x078 ULC report this node did not send is on the bus: another ULC "
+          "(a module's firmware ULC?) is running; refusing to enable any axis while it is there "
+          "and for timeouts.foreign_ulc_s after its last 0x078\n",
+          stderr);
+    } else {
+      (void)std::fprintf(stderr,
+                   "ulc_node: error: report 0x%03X shows its module enabled although neither this "
+                   "node nor any sender on the bus commanded it: another ULC (a module's firmware "
+                   "ULC?) is running; refusing to enable any axis while it is there and for "
+                   "timeouts.foreign_ulc_s after the last such report\n",
+                   static_cast<unsigned>(d.supervisor.foreign_ulc_id));
+    }
   }
   foreign_ulc_ = d.supervisor.foreign_ulc_present;
   if (world_ != nullptr) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "tests/core/fixtures.hpp"
@@ -339,6 +340,123 @@ TEST_F(ControllerTest, AForeignUlcReportRefusesEveryAxisUntilItHasBeenGoneForOne
   EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present);
   EXPECT_TRUE(o.diag.supervisor.steering.active);
   EXPECT_TRUE(o.diag.supervisor.pedals.active);
+}
+
+TEST_F(ControllerTest, AModuleEnabledByNothingOnTheBusIsAnotherUlcAndRefusesEveryAxis) {
+  // A firmware ULC drives its own module internally: 0x065 reports EN=1 although neither this
+  // ULC nor any sender on the bus sent EN=1 on 0x064.
+  Inputs in = healthy(10.0, 10.0);
+  in.command.msg.steer = false;  // the stack asks for pedals only: the ULC never enables 0x064
+  ASSERT_TRUE(s.steps(in, 3).diag.supervisor.pedals.active);
+  in.steering.msg.en = true;
+  Outputs o = s.step(in);
+  EXPECT_TRUE(o.diag.supervisor.foreign_ulc_present);
+  EXPECT_EQ(o.diag.supervisor.foreign_ulc_id, dbw::id::kSteeringReport);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kForeignUlc);
+  EXPECT_TRUE(o.send_brake && !o.brake.en);  // released with EN = 0
+  EXPECT_FALSE(o.report.pedals);
+  // The module lets go: still refused until that report is foreign_ulc_s (1 s) old.
+  in.steering.msg.en = false;
+  o = s.steps(in, 49);
+  EXPECT_EQ(o.diag.supervisor.pedals.reason, AxisReason::kForeignUlc);
+  o = s.step(in);
+  EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present);
+  EXPECT_EQ(o.diag.supervisor.foreign_ulc_id, 0u);
+  EXPECT_TRUE(o.diag.supervisor.pedals.active);
+}
+
+TEST_F(ControllerTest, AModuleStillEnabledShortlyAfterTheUlcsLastEnabledFrameIsNoOtherUlc) {
+  // The module's report lags the command, and a lost EN=0 frame leaves the module enabled until
+  // its 100 ms timeout: module_enable_s (0.15 s) after the ULC's last EN=1 frame is explained.
+  Inputs in = healthy(10.0, 10.0);
+  in.steering.age_s = 0.0;  // each report received in the step that reads it
+  s.steps(in, 3);
+  in.steering.msg.en = true;
+  in.brake.msg.enabled = true;
+  in.throttle.msg.enabled = true;
+  ASSERT_FALSE(s.step(in).diag.supervisor.foreign_ulc_present);  // enabled by this ULC
+  in.command.msg.steer = false;  // the ULC releases steering: EN = 0 from now on
+  for (int k = 0; k < 7; ++k) {  // up to 140 ms: within the window
+    const Outputs o = s.step(in);
+    EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present) << "step " << k;
+    EXPECT_TRUE(o.diag.supervisor.pedals.active);
+  }
+  s.step(in);  // 160 ms after the last EN=1 on 0x064: > module_enable_s
+  const Outputs late = s.step(in);
+  EXPECT_TRUE(late.diag.supervisor.foreign_ulc_present);
+  EXPECT_EQ(late.diag.supervisor.foreign_ulc_id, dbw::id::kSteeringReport);
+  EXPECT_EQ(late.diag.supervisor.pedals.reason, AxisReason::kForeignUlc);
+}
+
+TEST_F(ControllerTest, AnUnexplainedEnableOnEitherPedalReportIsAnotherUlc) {
+  for (const bool brake : {true, false}) {
+    SCOPED_TRACE(brake ? "0x061" : "0x063");
+    Controller c(test::pacifica(), test::shipped());
+    Stepper st(c);
+    Inputs in = healthy(10.0, 10.0);
+    in.command.msg.pedals = false;  // steering only: the ULC never enables the pedals
+    ASSERT_TRUE(st.steps(in, 3).diag.supervisor.steering.active);
+    (brake ? in.brake.msg.enabled : in.throttle.msg.enabled) = true;
+    const Outputs o = st.step(in);
+    EXPECT_EQ(o.diag.supervisor.foreign_ulc_id, brake ? dbw::id::kBrakeReport : dbw::id::kThrottleReport);
+    EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kForeignUlc);
+  }
+}
+
+TEST_F(ControllerTest, AModuleEnabledByAForeignSenderOnItsIdIsPreemptionNotAnotherUlc) {
+  Inputs in = healthy(10.0, 10.0);
+  s.steps(in, 3);
+  in.foreign.steering.msg.en = true;  // another sender enables 0x064; the module follows it
+  in.foreign.steering.age_s = 0.005;
+  in.steering.msg.en = true;
+  Outputs o = s.step(in);
+  EXPECT_EQ(o.diag.supervisor.steering.reason, AxisReason::kPreempted);
+  EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present);
+  // It stops without EN=0: the module stays enabled up to its 100 ms timeout, then reports.
+  for (int k = 0; k < 6; ++k) {
+    in.foreign.steering.age_s += 0.02;
+    o = s.step(in);
+    EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present) << "step " << k;
+  }
+}
+
+TEST_F(ControllerTest, AClockJumpIsNotTakenForAModuleEnabledWithoutTheUlc) {
+  Controller c(test::pacifica(), test::shipped());
+  Inputs in = healthy(10.0, 10.0);
+  std::int64_t now = 1'000'000'000;
+  for (int k = 0; k < 5; ++k, now += 20'000'000) {
+    in.command.count = static_cast<std::uint32_t>(k + 1);
+    c.step(in, now);
+    // The modules follow the ULC's EN=1 frames.
+    in.steering.msg.en = true;
+    in.brake.msg.enabled = true;
+    in.throttle.msg.enabled = true;
+  }
+  for (const std::int64_t jump : {std::int64_t{1'000'000'000}, std::int64_t{-1'000'000'000}}) {
+    now += jump;
+    in.command.count += 1;
+    const Outputs o = c.step(in, now);
+    EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present) << "jump " << jump;
+    now += 20'000'000;
+  }
+}
+
+TEST_F(ControllerTest, ClockJumpsAcrossTheWholeInt64RangeAreJumpsNotOverflows) {
+  // A library caller may pass any timestamp: from the lowest to the highest and back, the
+  // time since the last step does not fit in int64; it saturates and counts as a jump.
+  Controller c(test::pacifica(), test::shipped());
+  Inputs in = healthy(10.0, 10.0);
+  const std::int64_t lo = std::numeric_limits<std::int64_t>::min();
+  const std::int64_t hi = std::numeric_limits<std::int64_t>::max();
+  std::uint32_t n = 1;
+  for (const std::int64_t now : {lo, hi, lo, hi}) {
+    in.command.count = ++n;
+    const Outputs o = c.step(in, now);
+    EXPECT_FALSE(o.diag.supervisor.foreign_ulc_present) << now;
+    in.steering.msg.en = true;  // the modules follow the ULC's EN=1 frames
+    in.brake.msg.enabled = true;
+    in.throttle.msg.enabled = true;
+  }
 }
 
 TEST_F(ControllerTest, ForeignSteeringPreemptsWithinOneCycleAndRecoversAfterSilence) {

@@ -374,5 +374,30 @@ scenario:
   EXPECT_TRUE(r.trace[180].report.steer);
 }
 
+// A firmware ULC whose 0x078 does not reach the node, steering its module from inside: 0x065
+// reports EN=1 that no 0x064 commanded. The ULC takes it for another ULC too, releases and
+// refuses every axis while it lasts and for foreign_ulc_s (1 s) after the last such report.
+TEST(ClosedLoopFirmwareUlc, AModuleEnabledByASilentFirmwareUlcIsRefusedLikeItsReport) {
+  const RunSetup setup = pacifica_setup();
+  core::Controller ulc(setup.vehicle, params::load_controller_file(kRoot + "/params/controller.yaml"));
+  const RunResult r = run_closed_loop(from_text(R"(
+scenario:
+  duration_s: 5
+  commands: [{t_s: 0, lin_vel_mps: 0, steer: false, pedals: true}]
+  events: [{t_s: 0.5, type: firmware_ulc, reports: false, duration_s: 2}]
+)"), ulc, setup);
+  ASSERT_EQ(r.trace.size(), 250u);
+  EXPECT_TRUE(r.trace[20].sample.sent_pedals_en);  // 0.40 s: engaged (pedals only)
+  EXPECT_FALSE(r.trace[20].sample.steering_enabled);
+  EXPECT_TRUE(r.trace[40].sample.steering_enabled);  // 0.80 s: the firmware ULC steers
+  for (std::size_t k = 32; k < 170; ++k) {           // 0.64 s .. 3.38 s
+    EXPECT_FALSE(r.trace[k].sample.sent_pedals_en) << k;
+    EXPECT_FALSE(r.trace[k].report.pedals) << k;
+  }
+  // It stops at 2.5 s; the module times out 100 ms later; 1 s after its last EN=1 report:
+  EXPECT_FALSE(r.trace[190].sample.steering_enabled);  // 3.80 s
+  EXPECT_TRUE(r.trace[190].sample.sent_pedals_en);
+}
+
 }  // namespace
 }  // namespace ulc::runner

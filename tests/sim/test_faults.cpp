@@ -112,6 +112,18 @@ TEST(FaultInjector, AFirmwareUlcSendsAUlcReportEvery20MsInItsWindow) {
   EXPECT_EQ(b.car.faults().counters().firmware_ulc_reports, 50u);
 }
 
+TEST(FaultInjector, ASilentFirmwareUlcEnablesTheSteeringModuleAndSendsNoUlcReport) {
+  Bench b;
+  b.car.faults().firmware_ulc({1 * kSec, 2 * kSec}, /*reports=*/false);
+  EXPECT_FALSE(b.car.faults().firmware_ulc_active(1 * kSec));
+  EXPECT_TRUE(b.car.faults().firmware_ulc_steering(1 * kSec));
+  b.run_until(1 * kSec + 500'000'000);
+  EXPECT_TRUE(b.car.truth().steering.enabled);
+  b.run_until(3 * kSec);
+  EXPECT_EQ(count_in(b.rec, id::kUlcReport, 0, 3 * kSec), 0u);
+  EXPECT_FALSE(b.car.truth().steering.enabled);  // its window ended: the module's timeout
+}
+
 TEST(FaultInjector, ModuleFaultsAreReportedAndBlockEnabling) {
   Bench b;
   b.brake = {brake_torque_cmd(300.0), true, 0};

@@ -204,6 +204,8 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   d.steering = control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
   make_frames(in, d, out);
   d.guard = guard(d.speed, out, lim);
+  supervisor_.sent(out.send_steering && out.steering.en, out.send_brake && out.brake.en,
+                   out.send_throttle && out.throttle.en, now_ns);
   out.report = make_report(in, d);
   count(d, out);
   d.counters = s_.counters;

@@ -48,6 +48,7 @@ bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::i
   if (f.msg.en) {
     const std::int64_t until = add_ns(received_ns, seconds_to_ns(t.foreign_command_s));
     if (!w.seen || until > w.until_ns) w.until_ns = until;
+    if (!w.seen || received_ns > w.enabled_ns) w.enabled_ns = received_ns;
     w.seen = true;
     return true;
   }
@@ -57,6 +58,23 @@ bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::i
 
 bool active(const Supervisor::ForeignWindow& w, std::int64_t now_ns) noexcept {
   return w.seen && now_ns < w.until_ns;
+}
+
+// a - b without signed overflow (saturating at the int64 limits).
+std::int64_t diff_ns(std::int64_t a, std::int64_t b) noexcept {
+  std::int64_t d = 0;
+  if (__builtin_sub_overflow(a, b, &d)) {
+    return a < b ? std::numeric_limits<std::int64_t>::min() : std::numeric_limits<std::int64_t>::max();
+  }
+  return d;
+}
+
+// A fresh report with EN=1 received at report_ns is explained when an EN=1 frame on its id, this
+// ULC's (sent, at sent_ns) or a foreign sender's (w), is at most window_ns older than it.
+bool enable_explained(std::int64_t report_ns, bool sent, std::int64_t sent_ns,
+                      const Supervisor::ForeignWindow& w, std::int64_t window_ns) noexcept {
+  const std::int64_t oldest = add_ns(report_ns, -window_ns);
+  return (sent && sent_ns >= oldest) || (w.seen && w.enabled_ns >= oldest);
 }
 
 // WDCSRC values (0x061/0x063) of a watchdog fault raised by the brake or the throttle: OTHER_BRAKE,
@@ -93,6 +111,17 @@ Supervisor::Supervisor(const params::ControllerParams& p) noexcept
     : t_(p.timeouts), clear_grace_s_(p.supervisor.clear_grace_s) {}
 
 void Supervisor::reset() noexcept { s_ = State{}; }
+
+void Supervisor::sent(bool steering_en, bool brake_en, bool throttle_en, std::int64_t now_ns) noexcept {
+  const auto note = [now_ns](bool en, EnableWatch& w) {
+    if (!en) return;
+    w.sent = true;
+    w.sent_ns = now_ns;
+  };
+  note(steering_en, s_.steering_watch);
+  note(brake_en, s_.brake_watch);
+  note(throttle_en, s_.throttle_watch);
+}
 
 SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, double dt) noexcept {
   SupervisorResult r;
@@ -157,7 +186,57 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.foreign_steering_present = track_foreign(in.foreign.steering, t_, now_ns, s_.steering_preempt);
   r.foreign_brake_present = track_foreign(in.foreign.brake, t_, now_ns, s_.brake_preempt);
   r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, now_ns, s_.throttle_preempt);
-  r.foreign_ulc_present = fresh(in.foreign.ulc_report.age_s, t_.foreign_ulc_s);
+  // Another ULC: a foreign 0x078, or a module enabled by nothing on the bus. After a jump of
+  // the clock (backwards, or ahead by more than the window) the times of the frames this ULC
+  // sent move with it, so that the jump is not taken for time without EN=1 frames.
+  const std::int64_t enable_window_ns = seconds_to_ns(t_.module_enable_s);
+  const std::int64_t since_last_ns = s_.have_now ? diff_ns(now_ns, s_.last_now_ns) : 0;
+  if (since_last_ns < 0 || since_last_ns > enable_window_ns) {
+    // t keeps its distance before the last update, now before this one.
+    const auto rebase = [&](std::int64_t t) {
+      const std::int64_t before_ns = diff_ns(s_.last_now_ns, t);
+      return before_ns == std::numeric_limits<std::int64_t>::min() ? now_ns : add_ns(now_ns, -before_ns);
+    };
+    for (EnableWatch* w : {&s_.steering_watch, &s_.brake_watch, &s_.throttle_watch}) {
+      w->sent_ns = rebase(w->sent_ns);
+      w->back_ns = rebase(w->back_ns);
+    }
+  }
+  s_.have_now = true;
+  s_.last_now_ns = now_ns;
+  // A report back after a gap may carry old news (a delayed frame): its EN counts once it
+  // has been fresh again for the window.
+  const auto unexplained = [&](double age_s, double limit_s, bool en, EnableWatch& watch,
+                               const ForeignWindow& w, std::uint32_t id) {
+    const bool is_fresh = fresh(age_s, limit_s);
+    if (is_fresh && !watch.was_fresh) watch.back_ns = now_ns;
+    if (!is_fresh && watch.was_fresh) watch.gap = true;
+    watch.was_fresh = is_fresh;
+    if (!en || !is_fresh) return;
+    if (watch.gap && diff_ns(now_ns, watch.back_ns) < enable_window_ns) return;
+    const std::int64_t received_ns = add_ns(now_ns, -seconds_to_ns(age_s));
+    if (enable_explained(received_ns, watch.sent, watch.sent_ns, w, enable_window_ns)) return;
+    const std::int64_t until = add_ns(received_ns, seconds_to_ns(t_.foreign_ulc_s));
+    if (!s_.unexplained_enable_seen || until >= s_.unexplained_enable_until_ns) {
+      s_.unexplained_enable_until_ns = until;
+      s_.unexplained_enable_id = id;
+    }
+    s_.unexplained_enable_seen = true;
+  };
+  unexplained(in.steering.age_s, t_.steering_report_s, in.steering.msg.en, s_.steering_watch,
+              s_.steering_preempt, dbw::id::kSteeringReport);
+  unexplained(in.brake.age_s, t_.brake_report_s, in.brake.msg.enabled, s_.brake_watch, s_.brake_preempt,
+              dbw::id::kBrakeReport);
+  unexplained(in.throttle.age_s, t_.throttle_report_s, in.throttle.msg.enabled, s_.throttle_watch,
+              s_.throttle_preempt, dbw::id::kThrottleReport);
+  const bool unexplained_enable = s_.unexplained_enable_seen && now_ns < s_.unexplained_enable_until_ns;
+  const bool ulc_report = fresh(in.foreign.ulc_report.age_s, t_.foreign_ulc_s);
+  r.foreign_ulc_present = ulc_report || unexplained_enable;
+  if (ulc_report) {
+    r.foreign_ulc_id = dbw::id::kUlcReport;
+  } else if (unexplained_enable) {
+    r.foreign_ulc_id = s_.unexplained_enable_id;
+  }
   r.steering_preempted = active(s_.steering_preempt, now_ns);
   r.brake_preempted = active(s_.brake_preempt, now_ns);
   r.throttle_preempted = active(s_.throttle_preempt, now_ns);

@@ -28,7 +28,14 @@
 // Another ULC: a fresh 0x078 that this ULC did not send (Inputs::foreign.ulc_report, age
 // 0 <= age <= foreign_ulc_s) means a second controller, e.g. a module's firmware ULC, answers
 // 0x076 too. Every axis refuses to enable (kForeignUlc) while it is there and for foreign_ulc_s
-// after its last 0x078; foreign_ulc_present says so.
+// after its last 0x078; foreign_ulc_present says so. The other sign: a fresh module report
+// (0x065, 0x061, 0x063) with EN=1 when neither this ULC (Supervisor::sent) nor a foreign sender
+// on that id has sent an EN=1 frame within module_enable_s before the report was received:
+// something the bus does not show enabled the module, as a firmware ULC does with its own
+// module. It refuses every axis for foreign_ulc_s after the last such report, like a 0x078;
+// foreign_ulc_id names the frame that showed the other ULC. A report back after a gap counts
+// once it has been fresh again for module_enable_s (a delayed frame carries old news); a clock
+// jump moves the times of this ULC's frames with it.
 //
 // Module faults: FLTPWR, FLTWDC, FLT1, FLT2, FLTCAL of 0x065 disable steering (FLTWDC not when
 // a fresh 0x061/0x063 names the brake or throttle as its source, WDCSRC: spec 7.2 keeps
@@ -68,7 +75,10 @@ struct SupervisorResult {
   bool foreign_steering_present = false;  ///< a foreign 0x064 (any EN) is fresh
   bool foreign_brake_present = false;     ///< a foreign 0x060 (any EN) is fresh
   bool foreign_throttle_present = false;  ///< a foreign 0x062 (any EN) is fresh
-  bool foreign_ulc_present = false;  ///< a foreign 0x078 is younger than foreign_ulc_s
+  bool foreign_ulc_present = false;  ///< another ULC's sign is younger than foreign_ulc_s
+  /// The id of the frame that last showed another ULC: 0x078, or 0x065 / 0x061 / 0x063
+  /// reporting EN=1 that nothing on the bus commanded; 0 when none is present.
+  std::uint32_t foreign_ulc_id = 0;
   bool wheel_speed_fresh = false;   ///< 0x06A fresh and finite
   bool steering_report_fresh = false;  ///< 0x065 fresh and finite
   bool brake_info_fresh = false;
@@ -90,12 +100,25 @@ class Supervisor {
   struct ForeignWindow {
     bool seen = false;          ///< an enabled foreign frame has been seen
     std::int64_t until_ns = 0;  ///< preempted while now < this
+    std::int64_t enabled_ns = 0;  ///< when the last enabled foreign frame was received
+  };
+
+  /// One module's EN as this ULC commanded it and as its report shows it.
+  struct EnableWatch {
+    bool sent = false;          ///< this ULC has sent an EN=1 frame on the id
+    std::int64_t sent_ns = 0;   ///< when it sent the last one
+    bool was_fresh = false;     ///< the report was fresh in the last update
+    bool gap = false;           ///< the report has been stale at some time
+    std::int64_t back_ns = 0;   ///< when it became fresh again
   };
 
   explicit Supervisor(const params::ControllerParams& p) noexcept;
 
   /// dt: this step's dt (0 on a repeated timestamp). The result's axes are final.
   SupervisorResult update(const Inputs& in, std::int64_t now_ns, double dt) noexcept;
+
+  /// What the Controller sent this step: EN=1 on 0x064, 0x060, 0x062 (for the other-ULC sign).
+  void sent(bool steering_en, bool brake_en, bool throttle_en, std::int64_t now_ns) noexcept;
 
   void reset() noexcept;
 
@@ -114,6 +137,15 @@ class Supervisor {
     ForeignWindow throttle_preempt;  // 0x062
     double steering_active_s = 0.0;  // time the steering axis has been continuously active
     double pedals_active_s = 0.0;
+    EnableWatch steering_watch;  // 0x064 sent / 0x065 reported
+    EnableWatch brake_watch;     // 0x060 / 0x061
+    EnableWatch throttle_watch;  // 0x062 / 0x063
+    bool have_now = false;  // the time of the last update
+    std::int64_t last_now_ns = 0;
+    // Another ULC shown by a module's unexplained EN=1: refused while now < this.
+    bool unexplained_enable_seen = false;
+    std::int64_t unexplained_enable_until_ns = 0;
+    std::uint32_t unexplained_enable_id = 0;
     bool steering_module_timeout = false;  // latched
     bool brake_module_timeout = false;
     bool throttle_module_timeout = false;

@@ -35,6 +35,12 @@ struct TimeoutParams {
   /// A 0x078 report this ULC did not send means a second ULC (a module's firmware one) is on
   /// the bus: every axis refuses to enable until its last 0x078 is this old.
   double foreign_ulc_s = 1.0;
+  /// A module that reports EN=1 (0x065, 0x061, 0x063) when this ULC's last EN=1 frame on its
+  /// id, and any foreign sender's, is older than this was enabled by a controller the bus does
+  /// not show: a firmware ULC drives its own module internally. That is a second ULC, like a
+  /// foreign 0x078. Above the modules' 100 ms command timeout (a lost EN=0 frame leaves the
+  /// module enabled that long) plus a report period.
+  double module_enable_s = 0.15;
   double steering_report_s = 0.1;  ///< 0x065, every 20 ms
   double wheel_speed_s = 0.05;     ///< 0x06A, every 10 ms
   double brake_info_s = 0.1;       ///< 0x074, every 20 ms

@@ -72,6 +72,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.timeouts.foreign_command_s = to.number("foreign_command_s", 0.02, 1.0, "s");
   p.timeouts.foreign_release_s = to.number("foreign_release_s", 0.02, p.timeouts.foreign_command_s, "s");
   p.timeouts.foreign_ulc_s = to.number("foreign_ulc_s", 0.1, 10.0, "s");
+  p.timeouts.module_enable_s = to.number("module_enable_s", 0.12, 1.0, "s");
   p.timeouts.steering_report_s = to.number("steering_report_s", 0.02, 0.1, "s");
   p.timeouts.wheel_speed_s = to.number("wheel_speed_s", 0.01, 0.1, "s");
   p.timeouts.brake_info_s = to.number("brake_info_s", 0.02, 0.1, "s");

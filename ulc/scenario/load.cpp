@@ -239,8 +239,10 @@ void read_events(Section& root, Scenario& sc) {
       case T::kDrop:
       case T::kStallReport: e.can_id = static_cast<std::uint32_t>(s.integer("id", 0, 0x7FF)); break;
       case T::kModuleFault: e.module = read_module(s); break;
-      case T::kCutBus:
       case T::kFirmwareUlc:
+        if (s.has("reports")) e.reports = s.boolean("reports");
+        break;
+      case T::kCutBus:
       case T::kCommandLoss: break;
       case T::kForeignSteering: e.value = s.number("angle_deg", -550.0, 550.0, "deg"); break;
       case T::kForeignBrake: e.value = s.number("torque_nm", 0.0, 12282.0, "N-m"); break;

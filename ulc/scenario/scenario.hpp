@@ -107,6 +107,9 @@ struct Event {
   Module module = Module::kSteering;  ///< kModuleFault
   dbw::Gear gear = dbw::Gear::kNone;  ///< kDriverShift
   Counter counter = Counter::kContinue;  ///< kForeignSteering, kForeignBrake, kForeignThrottle
+  /// kFirmwareUlc: its 0x078 reaches the bus; false: it does not, and the firmware ULC steers
+  /// the steering module from inside (0x065 EN=1 that nothing on the bus commanded).
+  bool reports = true;
 
   /// True for the types that have no end.
   bool instantaneous() const noexcept {

@@ -71,7 +71,7 @@ void program_simulator(const Scenario& sc, sim::VirtualPacifica& car, sim::Fault
                                                                     : sim::ModuleFault::kFlt1,
                                   window);
         break;
-      case T::kFirmwareUlc: car.faults().firmware_ulc(window); break;
+      case T::kFirmwareUlc: car.faults().firmware_ulc(window, ev.reports); break;
       case T::kCutBus:
         car.faults().cut_bus(window);
         if (stack_link != nullptr) stack_link->cut_bus(window);

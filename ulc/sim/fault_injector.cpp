@@ -88,10 +88,11 @@ void FaultInjector::module_fault(Module module, ModuleFault fault, TimeWindow wi
   add(r);
 }
 
-void FaultInjector::firmware_ulc(TimeWindow window) {
+void FaultInjector::firmware_ulc(TimeWindow window, bool reports) {
   Rule r;
   r.kind = Kind::kFirmwareUlc;
   r.window = window;
+  r.reports = reports;
   add(r);
 }
 
@@ -160,7 +161,17 @@ bool FaultInjector::active(Module module, ModuleFault fault, std::int64_t t_ns) 
 bool FaultInjector::firmware_ulc_active(std::int64_t t_ns) const {
   for (std::size_t i = 0; i < n_; ++i) {
     const Rule& r = rules_[i];
-    if (r.kind == Kind::kFirmwareUlc && r.window.contains(t_ns)) {
+    if (r.kind == Kind::kFirmwareUlc && r.reports && r.window.contains(t_ns)) {
+      return true;
+    }
+  }
+  return false;
+}
+
+bool FaultInjector::firmware_ulc_steering(std::int64_t t_ns) const {
+  for (std::size_t i = 0; i < n_; ++i) {
+    const Rule& r = rules_[i];
+    if (r.kind == Kind::kFirmwareUlc && !r.reports && r.window.contains(t_ns)) {
       return true;
     }
   }

@@ -14,7 +14,10 @@
 //   module_fault  FLT1, FLT2, FLTPWR, FLTCAL (steering, brake, throttle) or FLTBUS (gear,
 //                 misc) is raised; the module cannot enable meanwhile
 //   firmware_ulc  a module's firmware ULC is running: the car sends a 0x078 ULC report every
-//                 20 ms (a second controller on the bus, which ulc_node must refuse to share)
+//                 20 ms (a second controller on the bus, which ulc_node must refuse to share);
+//                 with reports = false its 0x078 never reaches the bus, but it steers: the
+//                 steering module is enabled from inside (holding the wheel where it is), so
+//                 0x065 reports EN=1 that no 0x064 on the bus commanded
 // Every fault is active in its window [from_ns, until_ns). Rules are added before or between
 // advance_to() calls (adding beyond kMaxRules throws); applying them allocates nothing.
 
@@ -59,7 +62,7 @@ class FaultInjector {
   /// Throws std::invalid_argument for a fault the module does not have (FLTCAL is steering
   /// only; FLTBUS is gear and misc only; gear and misc have only FLTBUS).
   void module_fault(Module module, ModuleFault fault, TimeWindow window);
-  void firmware_ulc(TimeWindow window);
+  void firmware_ulc(TimeWindow window, bool reports = true);
   /// Removes every rule (counters stay).
   void clear();
 
@@ -69,6 +72,8 @@ class FaultInjector {
   bool stalled(std::uint32_t id, std::int64_t t_ns) const;
   bool active(Module module, ModuleFault fault, std::int64_t t_ns) const;
   bool firmware_ulc_active(std::int64_t t_ns) const;
+  /// A firmware_ulc(reports = false) rule is active: it steers the steering module itself.
+  bool firmware_ulc_steering(std::int64_t t_ns) const;
   /// Counts a 0x078 the car sent because of firmware_ulc().
   void count_firmware_ulc_report() { ++counters_.firmware_ulc_reports; }
   /// Counts a report the car did not transmit because of stall_report().
@@ -90,6 +95,7 @@ class FaultInjector {
     std::uint8_t mask = 0;
     Module module = Module::kSteering;
     ModuleFault fault = ModuleFault::kFlt1;
+    bool reports = true;  // kFirmwareUlc: sends 0x078 (else steers, silent)
   };
 
   void add(const Rule& r);

@@ -240,6 +240,19 @@ void VirtualPacifica::step(FrameSink& out) {
     inbox_n_ -= taken;
   }
 
+  // A silent firmware ULC steers from inside the module, after the frames of the bus.
+  if (faults_.firmware_ulc_steering(t)) {
+    const Axis axis = Axis::kSteering;
+    const bool blocked = watchdog_.blocks(axis);
+    gates_[index(axis)].command(t, GateCommand{true, false, false}, blocked);
+    if (!blocked) {
+      steer_.cmd = dbw::SteeringCmd{};
+      steer_.cmd.en = true;
+      steer_.cmd.scmd = truth_.steering_wheel_angle_deg;  // holds the wheel where it is
+      steer_.have = true;
+    }
+  }
+
   // 3. Modules, 4. plant, 5. reports.
   update_modules(t, driver_now_);
   step_plant(driver_now_);
