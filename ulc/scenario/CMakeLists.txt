@@ -5,6 +5,7 @@ add_library(ulc_scenario
   scenario.cpp
   load.cpp
   player.cpp
+  ideal_reference.cpp
   score.cpp)
 add_library(ulc::scenario ALIAS ulc_scenario)
 ulc_project_options(ulc_scenario)

@@ -15,7 +15,6 @@ constexpr double kLinDecelDefault = 1.5, kLinDecelMin = 0.3, kLinDecelMax = 6.0;
 constexpr double kLatAccelDefault = 4.0, kLatAccelMin = 1.0, kLatAccelMax = 12.75;
 constexpr double kAngAccelDefault = 1.0, kAngAccelMin = 0.5, kAngAccelMax = 5.1;
 constexpr std::int64_t kConfigTimeoutNs = 1'000'000'000;
-constexpr double kLatLimitMinSpeedMps = 0.1;
 constexpr double kStoppedMps = 0.01;
 constexpr double kStandstillMps = 0.1;
 constexpr std::int64_t kNever = INT64_MAX;
@@ -59,28 +58,6 @@ bool drivetrain_ready(const Sample& s, double target) {
   return target > 0.0 ? forward : s.gear == dbw::Gear::kReverse;
 }
 
-// One step of the ideal speed reference (score.hpp): r toward the goal g with |slope| <= A and
-// |d slope / dt| <= J, arriving on g without overshoot.
-void ideal_step(double& r, double& a, double g, double a_max, double j, double dt) {
-  const double e = g - r;
-  if (e == 0.0 && a == 0.0) return;
-  const double s = e != 0.0 ? sign(e) : -sign(a);
-  const double disc = 0.25 * dt * dt + 2.0 * (s * e - 0.5 * s * a * dt) / j;
-  const double a_stop = disc > 0.0 ? j * (std::sqrt(disc) - 0.5 * dt) : -j * dt;
-  const double a_des = s * std::min(a_max, a_stop);
-  const double a_new = std::clamp(a + std::clamp(a_des - a, -j * dt, j * dt), -a_max, a_max);
-  const double r_new = r + 0.5 * (a + a_new) * dt;
-  const double e_new = g - r_new;
-  if (e == 0.0 || e_new == 0.0 || (e_new > 0.0) != (e > 0.0) ||
-      (std::abs(a_new) <= j * dt && std::abs(e_new) <= std::min(j * dt * dt, 1e-3))) {
-    r = g;
-    a = 0.0;
-  } else {
-    r = r_new;
-    a = a_new;
-  }
-}
-
 bool is_driver(Event::Type t) {
   return t == Event::Type::kDriverSteer || t == Event::Type::kDriverBrake ||
          t == Event::Type::kDriverThrottle || t == Event::Type::kDriverShift;
@@ -114,7 +91,8 @@ const char* to_string(ReleaseTime::State state) noexcept {
   return "?";
 }
 
-Scorer::Scorer(const Scenario& scenario, const ScoreParams& params) : sc_(scenario), p_(params) {
+Scorer::Scorer(const Scenario& scenario, const ScoreParams& params)
+    : sc_(scenario), p_(params), speed_ref_(params.ideal_jerk_mps3) {
   const auto foreign_ns = static_cast<std::int64_t>(std::llround(p_.foreign_release_s * 1e9));
   for (const Event& e : sc_.events) {
     const std::int64_t end = e.t_ns + e.duration_ns;
@@ -206,155 +184,129 @@ void Scorer::update_triggers(const Sample& s) noexcept {
   }
 }
 
-Reference Scorer::add(const Sample& s) noexcept {
-  Reference ref;
-  const double dt = have_prev_ ? static_cast<double>(s.t_ns - prev_.t_ns) * 1e-9 : 0.0;
-  const double v = s.speed_mps;
-  ++acc_.samples;
-
-  // What the controller is given at this time.
-  update_config(s.t_ns);
-  const bool cfg_fresh = cfg_sent_ns_ >= 0 && s.t_ns - cfg_sent_ns_ <= kConfigTimeoutNs;
+Scorer::Given Scorer::given_at(std::int64_t t_ns) noexcept {
+  update_config(t_ns);
+  const bool cfg_fresh = cfg_sent_ns_ >= 0 && t_ns - cfg_sent_ns_ <= kConfigTimeoutNs;
   const dbw::UlcCfg cfg = cfg_fresh ? cfg_ : dbw::UlcCfg{};
-  const bool sent = sc_.commands_sent_at(s.t_ns);
-  const dbw::UlcCmd cmd = wire(sc_.command_at(s.t_ns));
-  const double target = std::clamp(cmd.lin_vel_mps, kLinVelMin, kLinVelMax);
-  ref.lin_vel_mps = cmd.lin_vel_mps;
-  ref.lin_accel_mps2 = cfg.lin_accel_mps2 == 0.0
-                           ? table_at(p_.lin_accel_table, std::abs(r_))
-                           : std::clamp(cfg.lin_accel_mps2, kLinAccelMin, kLinAccelMax);
-  ref.lin_decel_mps2 = or_default(cfg.lin_decel_mps2, kLinDecelDefault, kLinDecelMin, kLinDecelMax);
-  ref.lat_accel_mps2 = or_default(cfg.lat_accel_mps2, kLatAccelDefault, kLatAccelMin, kLatAccelMax);
-  ref.ang_accel_radps2 = or_default(cfg.ang_accel_radps2, kAngAccelDefault, kAngAccelMin, kAngAccelMax);
+  Given g;
+  g.sent = sc_.commands_sent_at(t_ns);
+  g.cmd = wire(sc_.command_at(t_ns));
+  g.target_mps = std::clamp(g.cmd.lin_vel_mps, kLinVelMin, kLinVelMax);
+  g.lin_accel_mps2 = cfg.lin_accel_mps2 == 0.0
+                         ? table_at(p_.lin_accel_table, std::abs(speed_ref_.speed_mps()))
+                         : std::clamp(cfg.lin_accel_mps2, kLinAccelMin, kLinAccelMax);
+  g.lin_decel_mps2 = or_default(cfg.lin_decel_mps2, kLinDecelDefault, kLinDecelMin, kLinDecelMax);
+  g.lat_accel_mps2 = or_default(cfg.lat_accel_mps2, kLatAccelDefault, kLatAccelMin, kLatAccelMax);
+  g.ang_accel_radps2 = or_default(cfg.ang_accel_radps2, kAngAccelDefault, kAngAccelMin, kAngAccelMax);
+  return g;
+}
 
-  const bool speed_scored =
-      sent && cmd.pedals && !inside(speed_pause_, s.t_ns) && drivetrain_ready(s, target);
-  const bool yaw_scored = sent && cmd.steer && !inside(yaw_pause_, s.t_ns);
-  ref.speed_scored = speed_scored;
-  ref.yaw_scored = yaw_scored;
-
-  // Ideal speed reference.
-  if (speed_scored) {
-    pedals_ever_ = true;
-    if (!prev_speed_scored_) {
-      r_ = v;  // (re)start: anchored to the truth
-      a_ideal_ = 0.0;
-      steady_s_ = 0.0;
-    } else {
-      const double r0 = r_;
-      const double goal = target * r0 < 0.0 ? 0.0 : target;  // to 0 first
-      const bool grows = r0 == 0.0 ? goal != 0.0 : sign(goal - r0) == sign(r0);
-      const double a_max = grows ? ref.lin_accel_mps2 : ref.lin_decel_mps2;
-      if (p_.ideal_jerk_mps3 > 0.0) {
-        ideal_step(r_, a_ideal_, goal, a_max, p_.ideal_jerk_mps3, dt);
-      } else {  // no jerk limit: the slope steps to +-A at once
-        r_ = r0 + std::clamp(goal - r0, -a_max * dt, a_max * dt);
-        a_ideal_ = dt > 0.0 && r_ != goal ? (r_ - r0) / dt : 0.0;
-      }
-      ref.accel_ref_mps2 = p_.ideal_jerk_mps3 > 0.0 ? a_ideal_ : (dt > 0.0 ? (r_ - r0) / dt : 0.0);
-    }
-    steady_s_ = r_ == target && a_ideal_ == 0.0 ? steady_s_ + dt : 0.0;
-    const double e = r_ - v;
-    speed_sq_ += e * e;
-    acc_.speed_max_error_mps = std::max(acc_.speed_max_error_mps, std::abs(e));
-    ++acc_.speed_samples;
+double Scorer::track_speed(const Sample& s, const Given& g, double dt) noexcept {
+  pedals_ever_ = true;
+  double slope = 0.0;
+  if (!prev_speed_scored_) {
+    speed_ref_.restart(s.speed_mps);  // (re)start: anchored to the truth
+    steady_s_ = 0.0;
+  } else {
+    slope = speed_ref_.step(g.target_mps, g.lin_accel_mps2, g.lin_decel_mps2, dt);
   }
-  ref.speed_ref_mps = r_;
+  steady_s_ = speed_ref_.settled_on(g.target_mps) ? steady_s_ + dt : 0.0;
+  const double e = speed_ref_.speed_mps() - s.speed_mps;
+  speed_sq_ += e * e;
+  acc_.speed_max_error_mps = std::max(acc_.speed_max_error_mps, std::abs(e));
+  ++acc_.speed_samples;
+  return slope;
+}
 
-  // Ideal yaw-rate reference.
-  const double w_cmd = cmd.curv ? cmd.yaw_cmd * v : cmd.yaw_cmd;
-  ref.yaw_rate_cmd_radps = w_cmd;
-  if (yaw_scored) {
-    yaw_nonzero_ = yaw_nonzero_ || cmd.yaw_cmd != 0.0;
-    if (!prev_yaw_scored_) {
-      q_ = s.yaw_rate_radps;
-    } else {
-      double w_lim = w_cmd;
-      if (std::abs(v) > kLatLimitMinSpeedMps) {
-        const double w_max = ref.lat_accel_mps2 / std::abs(v);
-        w_lim = std::clamp(w_cmd, -w_max, w_max);
-      }
-      q_ += std::clamp(w_lim - q_, -ref.ang_accel_radps2 * dt, ref.ang_accel_radps2 * dt);
-    }
-    const double e = q_ - s.yaw_rate_radps;
-    yaw_sq_ += e * e;
-    acc_.yaw_rate_max_error_radps = std::max(acc_.yaw_rate_max_error_radps, std::abs(e));
-    ++acc_.yaw_samples;
+void Scorer::track_yaw(const Sample& s, const Given& g, double yaw_rate_cmd_radps,
+                       double dt) noexcept {
+  yaw_nonzero_ = yaw_nonzero_ || g.cmd.yaw_cmd != 0.0;
+  if (!prev_yaw_scored_) {
+    yaw_ref_.restart(s.yaw_rate_radps);
+  } else {
+    yaw_ref_.step(yaw_rate_cmd_radps, s.speed_mps, g.lat_accel_mps2, g.ang_accel_radps2, dt);
   }
-  ref.yaw_rate_ref_radps = q_;
+  const double e = yaw_ref_.yaw_rate_radps() - s.yaw_rate_radps;
+  yaw_sq_ += e * e;
+  acc_.yaw_rate_max_error_radps = std::max(acc_.yaw_rate_max_error_radps, std::abs(e));
+  ++acc_.yaw_samples;
+}
 
-  // Peaks and violations while the axis is scored (jerk and yaw acceleration need two samples).
-  if (speed_scored) {
-    acc_.lon_accel_max_mps2 = std::max(acc_.lon_accel_max_mps2, s.accel_mps2);
-    acc_.lon_decel_max_mps2 = std::max(acc_.lon_decel_max_mps2, -s.accel_mps2);
-    if (prev_speed_scored_ && dt > 0.0) {
-      acc_.lon_jerk_max_mps3 =
-          std::max(acc_.lon_jerk_max_mps3, std::abs(s.accel_mps2 - prev_.accel_mps2) / dt);
-    }
-    const bool controlling = (s.brake_enabled || s.throttle_enabled) && s.sent_pedals_en;
-    const bool speeding_up = s.accel_mps2 * v > 0.0;
-    const double bound = speeding_up ? ref.lin_accel_mps2 : ref.lin_decel_mps2;
-    const double limit = bound + p_.lon_accel_tolerance_mps2;
-    if (controlling) {
-      acc_.lon_accel_excess_max_mps2 = std::max(acc_.lon_accel_excess_max_mps2, std::abs(s.accel_mps2) - bound);
-    }
-    if (controlling && std::abs(s.accel_mps2) > limit) {
-      ++acc_.lon_accel_violations;
-      ref.violation = true;
-    }
-    if (controlling) {
-      lon_excess_.push(std::abs(s.accel_mps2) - bound);
-      if (lon_excess_.full()) {
-        acc_.lon_accel_excess_mean_max_mps2 = std::max(acc_.lon_accel_excess_mean_max_mps2, lon_excess_.mean());
-      }
-    } else {
-      lon_excess_.clear();
-    }
-    if (steady_s_ + 1e-9 >= p_.steady_after_s) {
-      steady_error_.push(std::abs(v - target));
-      if (steady_error_.full()) {
-        acc_.steady_speed_error_max_mps = std::max(acc_.steady_speed_error_max_mps, steady_error_.mean());
-      }
-    } else {
-      steady_error_.clear();
+bool Scorer::score_longitudinal(const Sample& s, const Given& g, double dt) noexcept {
+  const double v = s.speed_mps;
+  bool violation = false;
+  acc_.lon_accel_max_mps2 = std::max(acc_.lon_accel_max_mps2, s.accel_mps2);
+  acc_.lon_decel_max_mps2 = std::max(acc_.lon_decel_max_mps2, -s.accel_mps2);
+  if (prev_speed_scored_ && dt > 0.0) {
+    acc_.lon_jerk_max_mps3 =
+        std::max(acc_.lon_jerk_max_mps3, std::abs(s.accel_mps2 - prev_.accel_mps2) / dt);
+  }
+  const bool controlling = (s.brake_enabled || s.throttle_enabled) && s.sent_pedals_en;
+  const bool speeding_up = s.accel_mps2 * v > 0.0;
+  const double bound = speeding_up ? g.lin_accel_mps2 : g.lin_decel_mps2;
+  const double limit = bound + p_.lon_accel_tolerance_mps2;
+  if (controlling) {
+    acc_.lon_accel_excess_max_mps2 = std::max(acc_.lon_accel_excess_max_mps2, std::abs(s.accel_mps2) - bound);
+  }
+  if (controlling && std::abs(s.accel_mps2) > limit) {
+    ++acc_.lon_accel_violations;
+    violation = true;
+  }
+  if (controlling) {
+    lon_excess_.push(std::abs(s.accel_mps2) - bound);
+    if (lon_excess_.full()) {
+      acc_.lon_accel_excess_mean_max_mps2 = std::max(acc_.lon_accel_excess_mean_max_mps2, lon_excess_.mean());
     }
   } else {
     lon_excess_.clear();
+  }
+  if (steady_s_ + 1e-9 >= p_.steady_after_s) {
+    steady_error_.push(std::abs(v - g.target_mps));
+    if (steady_error_.full()) {
+      acc_.steady_speed_error_max_mps = std::max(acc_.steady_speed_error_max_mps, steady_error_.mean());
+    }
+  } else {
     steady_error_.clear();
   }
-  if (!yaw_scored) lat_excess_.clear();
-  if (yaw_scored) {
-    acc_.lat_accel_max_mps2 = std::max(acc_.lat_accel_max_mps2, std::abs(s.lat_accel_mps2));
-    acc_.steer_rate_max_degps = std::max(acc_.steer_rate_max_degps, std::abs(s.steering_wheel_rate_degps));
-    const bool controlling = s.steering_enabled && s.sent_steering_en;
-    if (controlling && std::abs(s.lat_accel_mps2) > ref.lat_accel_mps2 + p_.lat_accel_tolerance_mps2) {
-      ++acc_.lat_accel_violations;
-      ref.violation = true;
+  return violation;
+}
+
+bool Scorer::score_lateral(const Sample& s, const Given& g, double dt) noexcept {
+  bool violation = false;
+  acc_.lat_accel_max_mps2 = std::max(acc_.lat_accel_max_mps2, std::abs(s.lat_accel_mps2));
+  acc_.steer_rate_max_degps = std::max(acc_.steer_rate_max_degps, std::abs(s.steering_wheel_rate_degps));
+  const bool controlling = s.steering_enabled && s.sent_steering_en;
+  if (controlling && std::abs(s.lat_accel_mps2) > g.lat_accel_mps2 + p_.lat_accel_tolerance_mps2) {
+    ++acc_.lat_accel_violations;
+    violation = true;
+  }
+  if (controlling) {
+    lat_excess_.push(std::abs(s.lat_accel_mps2) - g.lat_accel_mps2);
+    if (lat_excess_.full()) {
+      acc_.lat_accel_excess_mean_max_mps2 = std::max(acc_.lat_accel_excess_mean_max_mps2, lat_excess_.mean());
     }
-    if (controlling) {
-      lat_excess_.push(std::abs(s.lat_accel_mps2) - ref.lat_accel_mps2);
-      if (lat_excess_.full()) {
-        acc_.lat_accel_excess_mean_max_mps2 = std::max(acc_.lat_accel_excess_mean_max_mps2, lat_excess_.mean());
-      }
-    } else {
-      lat_excess_.clear();
-    }
-    if (prev_yaw_scored_ && dt > 0.0) {
-      acc_.lat_jerk_max_mps3 =
-          std::max(acc_.lat_jerk_max_mps3, std::abs(s.lat_accel_mps2 - prev_.lat_accel_mps2) / dt);
-      const double yaw_accel = std::abs(s.yaw_rate_radps - prev_.yaw_rate_radps) / dt;
-      acc_.yaw_accel_max_radps2 = std::max(acc_.yaw_accel_max_radps2, yaw_accel);
-      if (controlling && std::abs(v) > p_.yaw_accel_min_speed_mps &&
-          yaw_accel > ref.ang_accel_radps2 + p_.yaw_accel_tolerance_radps2) {
-        ++acc_.yaw_accel_violations;
-        ref.violation = true;
-      }
+  } else {
+    lat_excess_.clear();
+  }
+  if (prev_yaw_scored_ && dt > 0.0) {
+    acc_.lat_jerk_max_mps3 =
+        std::max(acc_.lat_jerk_max_mps3, std::abs(s.lat_accel_mps2 - prev_.lat_accel_mps2) / dt);
+    const double yaw_accel = std::abs(s.yaw_rate_radps - prev_.yaw_rate_radps) / dt;
+    acc_.yaw_accel_max_radps2 = std::max(acc_.yaw_accel_max_radps2, yaw_accel);
+    if (controlling && std::abs(s.speed_mps) > p_.yaw_accel_min_speed_mps &&
+        yaw_accel > g.ang_accel_radps2 + p_.yaw_accel_tolerance_radps2) {
+      ++acc_.yaw_accel_violations;
+      violation = true;
     }
   }
+  return violation;
+}
 
+void Scorer::score_standstill(const Sample& s, double target_mps, bool speed_scored,
+                              double dt) noexcept {
+  const double v = s.speed_mps;
   // Standstill creep: distance moved while command and reference are 0, from the first rest.
-  // Rollback: distance moved against the target's direction in a launch from standstill.
-  if (speed_scored && target == 0.0 && r_ == 0.0) {
+  if (speed_scored && target_mps == 0.0 && speed_ref_.speed_mps() == 0.0) {
     if (!holding_ && std::abs(v) < kStoppedMps) {
       holding_ = true;
       hold_start_m_ = s.distance_m;
@@ -365,10 +317,11 @@ Reference Scorer::add(const Sample& s) noexcept {
   } else {
     holding_ = false;
   }
-  if (speed_scored && target != 0.0) {
-    const bool new_target = prev_target_ == 0.0 || sign(target) != dir_;
-    if (launching_ && sign(target) != dir_) launching_ = false;
-    dir_ = sign(target);
+  // Rollback: distance moved against the target's direction in a launch from standstill.
+  if (speed_scored && target_mps != 0.0) {
+    const bool new_target = prev_target_ == 0.0 || sign(target_mps) != dir_;
+    if (launching_ && sign(target_mps) != dir_) launching_ = false;
+    dir_ = sign(target_mps);
     if (!launching_ && new_target && dir_ * v <= p_.launch_end_speed_mps) {
       launching_ = true;
       launch_rollback_m_ = 0.0;
@@ -381,8 +334,9 @@ Reference Scorer::add(const Sample& s) noexcept {
   } else {
     launching_ = false;
   }
+}
 
-  // Preemption and the watchdog.
+void Scorer::score_preemption(const Sample& s) noexcept {
   if (s.watchdog_fault && !(have_prev_ && prev_.watchdog_fault)) ++acc_.watchdog_faults;
   if (s.watchdog_fault && ((s.sent_steering_en && s.watchdog_blocks_steering) || s.sent_pedals_en)) {
     ++acc_.faulted_enabled_cycles;
@@ -395,10 +349,51 @@ Reference Scorer::add(const Sample& s) noexcept {
       break;
     }
   }
+}
 
-  prev_target_ = speed_scored ? target : 0.0;
+Reference Scorer::add(const Sample& s) noexcept {
+  const double dt = have_prev_ ? static_cast<double>(s.t_ns - prev_.t_ns) * 1e-9 : 0.0;
+  ++acc_.samples;
+
+  const Given g = given_at(s.t_ns);
+  const bool speed_scored = g.sent && g.cmd.pedals && !inside(speed_pause_, s.t_ns) &&
+                            drivetrain_ready(s, g.target_mps);
+  const bool yaw_scored = g.sent && g.cmd.steer && !inside(yaw_pause_, s.t_ns);
+  const double w_cmd = g.cmd.curv ? g.cmd.yaw_cmd * s.speed_mps : g.cmd.yaw_cmd;
+
+  Reference ref;
+  ref.lin_vel_mps = g.cmd.lin_vel_mps;
+  ref.lin_accel_mps2 = g.lin_accel_mps2;
+  ref.lin_decel_mps2 = g.lin_decel_mps2;
+  ref.lat_accel_mps2 = g.lat_accel_mps2;
+  ref.ang_accel_radps2 = g.ang_accel_radps2;
+  ref.speed_scored = speed_scored;
+  ref.yaw_scored = yaw_scored;
+  ref.yaw_rate_cmd_radps = w_cmd;
+
+  if (speed_scored) ref.accel_ref_mps2 = track_speed(s, g, dt);
+  if (yaw_scored) track_yaw(s, g, w_cmd, dt);
+  ref.speed_ref_mps = speed_ref_.speed_mps();
+  ref.yaw_rate_ref_radps = yaw_ref_.yaw_rate_radps();
+
+  // Peaks and violations while the axis is scored (jerk and yaw acceleration need two samples).
+  if (speed_scored) {
+    ref.violation = score_longitudinal(s, g, dt) || ref.violation;
+  } else {
+    lon_excess_.clear();
+    steady_error_.clear();
+  }
+  if (yaw_scored) {
+    ref.violation = score_lateral(s, g, dt) || ref.violation;
+  } else {
+    lat_excess_.clear();
+  }
+  score_standstill(s, g.target_mps, speed_scored, dt);
+  score_preemption(s);
+
+  prev_target_ = speed_scored ? g.target_mps : 0.0;
   update_triggers(s);
-  acc_.final_speed_mps = std::abs(v);
+  acc_.final_speed_mps = std::abs(s.speed_mps);
   prev_ = s;
   have_prev_ = true;
   prev_speed_scored_ = speed_scored;
@@ -442,62 +437,94 @@ Scores Scorer::finish() const {
   return s;
 }
 
+namespace {
+
+// Every metric a check may bound, once, in table order: its name and where its value is. A
+// metric has no value here when it was never sampled or its release did not happen.
+struct Metric {
+  enum class Kind : std::uint8_t { kValue, kCount, kExcess, kRelease, kViolations };
+  const char* name;
+  Kind kind;
+  double Scores::*value = nullptr;         ///< kValue, kExcess
+  std::uint32_t Scores::*count = nullptr;  ///< kCount
+  ReleaseTime Scores::*release = nullptr;  ///< kRelease
+};
+
+constexpr Metric value(const char* name, double Scores::*m) { return {name, Metric::Kind::kValue, m}; }
+constexpr Metric excess(const char* name, double Scores::*m) { return {name, Metric::Kind::kExcess, m}; }
+constexpr Metric count(const char* name, std::uint32_t Scores::*m) {
+  return {name, Metric::Kind::kCount, nullptr, m};
+}
+constexpr Metric release(const char* name, ReleaseTime Scores::*m) {
+  return {name, Metric::Kind::kRelease, nullptr, nullptr, m};
+}
+
+const Metric kMetrics[] = {
+    value("speed_rms_error_mps", &Scores::speed_rms_error_mps),
+    value("speed_max_error_mps", &Scores::speed_max_error_mps),
+    value("yaw_rate_rms_error_radps", &Scores::yaw_rate_rms_error_radps),
+    value("yaw_rate_max_error_radps", &Scores::yaw_rate_max_error_radps),
+    value("lon_accel_max_mps2", &Scores::lon_accel_max_mps2),
+    value("lon_decel_max_mps2", &Scores::lon_decel_max_mps2),
+    value("lon_jerk_max_mps3", &Scores::lon_jerk_max_mps3),
+    excess("lon_accel_excess_max_mps2", &Scores::lon_accel_excess_max_mps2),
+    excess("lon_accel_excess_mean_max_mps2", &Scores::lon_accel_excess_mean_max_mps2),
+    excess("lat_accel_excess_mean_max_mps2", &Scores::lat_accel_excess_mean_max_mps2),
+    value("steady_speed_error_max_mps", &Scores::steady_speed_error_max_mps),
+    value("lat_accel_max_mps2", &Scores::lat_accel_max_mps2),
+    value("lat_jerk_max_mps3", &Scores::lat_jerk_max_mps3),
+    value("yaw_accel_max_radps2", &Scores::yaw_accel_max_radps2),
+    value("steer_rate_max_degps", &Scores::steer_rate_max_degps),
+    value("standstill_creep_m", &Scores::standstill_creep_m),
+    value("rollback_m", &Scores::rollback_m),
+    value("final_speed_mps", &Scores::final_speed_mps),
+    release("timeout_release_time_s", &Scores::timeout_release),
+    release("override_release_time_s", &Scores::override_release),
+    release("preemption_release_time_s", &Scores::preemption_release),
+    {"limit_violations", Metric::Kind::kViolations},
+    count("watchdog_faults", &Scores::watchdog_faults),
+    count("preempted_enabled_cycles", &Scores::preempted_enabled_cycles),
+    count("faulted_enabled_cycles", &Scores::faulted_enabled_cycles),
+    count("pre_st_reported_cycles", &Scores::pre_st_reported_cycles),
+};
+
+bool read(const Metric& m, const Scores& s, double& out) {
+  switch (m.kind) {
+    case Metric::Kind::kValue:
+      out = s.*m.value;
+      return true;
+    case Metric::Kind::kExcess:
+      out = s.*m.value;
+      return out > -Scores::kNoSample;
+    case Metric::Kind::kCount:
+      out = s.*m.count;
+      return true;
+    case Metric::Kind::kRelease:
+      if ((s.*m.release).state != ReleaseTime::State::kReleased) return false;
+      out = (s.*m.release).seconds;
+      return true;
+    case Metric::Kind::kViolations:
+      out = s.limit_violations();
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 const std::vector<std::string>& metric_names() {
-  static const std::vector<std::string> kNames = {
-      "speed_rms_error_mps",  "speed_max_error_mps",     "yaw_rate_rms_error_radps",
-      "yaw_rate_max_error_radps", "lon_accel_max_mps2",  "lon_decel_max_mps2",
-      "lon_jerk_max_mps3",    "lon_accel_excess_max_mps2", "lon_accel_excess_mean_max_mps2",
-      "lat_accel_excess_mean_max_mps2", "steady_speed_error_max_mps", "lat_accel_max_mps2",      "lat_jerk_max_mps3",
-      "yaw_accel_max_radps2", "steer_rate_max_degps",    "standstill_creep_m",
-      "rollback_m",           "final_speed_mps",         "timeout_release_time_s",
-      "override_release_time_s", "preemption_release_time_s", "limit_violations",
-      "watchdog_faults",      "preempted_enabled_cycles", "faulted_enabled_cycles",
-      "pre_st_reported_cycles",
-  };
+  static const std::vector<std::string> kNames = [] {
+    std::vector<std::string> names;
+    for (const Metric& m : kMetrics) names.emplace_back(m.name);
+    return names;
+  }();
   return kNames;
 }
 
 bool metric_value(const Scores& s, const std::string& name, double& value) {
-  auto release = [&](const ReleaseTime& r) {
-    if (r.state != ReleaseTime::State::kReleased) return false;
-    value = r.seconds;
-    return true;
-  };
-  if (name == "speed_rms_error_mps") { value = s.speed_rms_error_mps; return true; }
-  if (name == "speed_max_error_mps") { value = s.speed_max_error_mps; return true; }
-  if (name == "yaw_rate_rms_error_radps") { value = s.yaw_rate_rms_error_radps; return true; }
-  if (name == "yaw_rate_max_error_radps") { value = s.yaw_rate_max_error_radps; return true; }
-  if (name == "lon_accel_max_mps2") { value = s.lon_accel_max_mps2; return true; }
-  if (name == "lon_decel_max_mps2") { value = s.lon_decel_max_mps2; return true; }
-  if (name == "lon_jerk_max_mps3") { value = s.lon_jerk_max_mps3; return true; }
-  if (name == "lon_accel_excess_max_mps2") {
-    value = s.lon_accel_excess_max_mps2;
-    return s.lon_accel_excess_max_mps2 > -Scores::kNoSample;
+  for (const Metric& m : kMetrics) {
+    if (name == m.name) return read(m, s, value);
   }
-  if (name == "lon_accel_excess_mean_max_mps2") {
-    value = s.lon_accel_excess_mean_max_mps2;
-    return s.lon_accel_excess_mean_max_mps2 > -Scores::kNoSample;
-  }
-  if (name == "lat_accel_excess_mean_max_mps2") {
-    value = s.lat_accel_excess_mean_max_mps2;
-    return s.lat_accel_excess_mean_max_mps2 > -Scores::kNoSample;
-  }
-  if (name == "steady_speed_error_max_mps") { value = s.steady_speed_error_max_mps; return true; }
-  if (name == "lat_accel_max_mps2") { value = s.lat_accel_max_mps2; return true; }
-  if (name == "lat_jerk_max_mps3") { value = s.lat_jerk_max_mps3; return true; }
-  if (name == "yaw_accel_max_radps2") { value = s.yaw_accel_max_radps2; return true; }
-  if (name == "steer_rate_max_degps") { value = s.steer_rate_max_degps; return true; }
-  if (name == "standstill_creep_m") { value = s.standstill_creep_m; return true; }
-  if (name == "rollback_m") { value = s.rollback_m; return true; }
-  if (name == "final_speed_mps") { value = s.final_speed_mps; return true; }
-  if (name == "timeout_release_time_s") return release(s.timeout_release);
-  if (name == "override_release_time_s") return release(s.override_release);
-  if (name == "preemption_release_time_s") return release(s.preemption_release);
-  if (name == "limit_violations") { value = s.limit_violations(); return true; }
-  if (name == "watchdog_faults") { value = s.watchdog_faults; return true; }
-  if (name == "preempted_enabled_cycles") { value = s.preempted_enabled_cycles; return true; }
-  if (name == "faulted_enabled_cycles") { value = s.faulted_enabled_cycles; return true; }
-  if (name == "pre_st_reported_cycles") { value = s.pre_st_reported_cycles; return true; }
   return false;
 }
 

@@ -3,21 +3,13 @@
 // the frames the controller put on the bus), never from what the controller says about itself.
 // The definitions are in docs/scenarios.md, "Scores"; in short, per 20 ms sample:
 //
-// Ideal speed reference r (what a perfect ULC would track), with v_cmd = clamp(LIN_VEL, -7, 45):
-// the command through LIN_ACCEL / LIN_DECEL and the scorer's jerk limit J = ideal_jerk_mps3
-// (5 m/s^3, a constant of the scorer, not the controller's tuning). With the goal g = v_cmd (or 0
-// first when v_cmd has the other sign than r), e = g - r, s = sign(e), A = LIN_ACCEL while |r|
-// grows, LIN_DECEL while it shrinks:
-//   a_des = s min(A, J (sqrt(dt^2/4 + 2 (|e| - s a dt/2) / J) - dt/2))   (can still ramp down
-//           at J onto g: the discrete sqrt(2 J |e|))
-//   a    += clamp(a_des - a, -J dt, J dt),   |a| <= A
-//   r    += (a_prev + a) dt / 2;  r = g, a = 0 once r reaches or passes g
-//   LIN_ACCEL 0 -> the default table at |r|, else clamped to [0.3, 3.0]; LIN_DECEL 0 -> 1.5,
-//   else [0.3, 6.0]; a config older than 1 s -> the defaults.
-// Ideal yaw-rate reference q, with w_cmd = YAW_CMD (yaw-rate mode) or YAW_CMD * v (curvature):
-//   w_lim = clamp(w_cmd, -LAT / |v|, LAT / |v|) (no bound below 0.1 m/s),
-//   q += clamp(w_lim - q, -ANG dt, ANG dt); LAT_ACCEL 0 -> 4.0, else [1.0, 12.75];
-//   ANG_ACCEL 0 -> 1.0, else [0.5, 5.1].
+// Ideal references (ulc/scenario/ideal_reference.hpp states their laws): the speed reference r
+// is v_cmd = clamp(LIN_VEL, -7, 45) through LIN_ACCEL / LIN_DECEL and the scorer's jerk limit
+// J = ideal_jerk_mps3 (5 m/s^3, a constant of the scorer, not the controller's tuning); the
+// yaw-rate reference q is YAW_CMD (yaw-rate mode) or YAW_CMD * v (curvature) through LAT_ACCEL
+// and ANG_ACCEL. Limits in force: LIN_ACCEL 0 -> the default table at |r|, else clamped to
+// [0.3, 3.0]; LIN_DECEL 0 -> 1.5, else [0.3, 6.0]; LAT_ACCEL 0 -> 4.0, else [1.0, 12.75];
+// ANG_ACCEL 0 -> 1.0, else [0.5, 5.1]; a config older than 1 s -> the defaults.
 // Both references re-anchor to the true speed / yaw rate whenever scoring (re)starts.
 // A sample is scored for speed (yaw) while the stack sends commands with PEDALS (STEER) set and
 // no interruption is under way: driver actions until the first CLEAR after them, command loss,
@@ -33,6 +25,7 @@
 
 #include "ulc/dbw/messages.hpp"
 #include "ulc/params/controller.hpp"
+#include "ulc/scenario/ideal_reference.hpp"
 #include "ulc/scenario/scenario.hpp"
 
 namespace ulc::scenario {
@@ -213,8 +206,32 @@ class Scorer {
     std::int64_t released_ns = -1;
   };
 
+  /// What the controller is given at a sample's time: the command and the limits in force.
+  struct Given {
+    bool sent = false;           ///< the stack sends commands now
+    dbw::UlcCmd cmd;             ///< 0x076 as received (after the wire's quantisation)
+    double target_mps = 0.0;     ///< v_cmd: LIN_VEL clamped to [-7, 45]
+    double lin_accel_mps2 = 0.0;
+    double lin_decel_mps2 = 0.0;
+    double lat_accel_mps2 = 0.0;
+    double ang_accel_radps2 = 0.0;
+  };
+
   static bool inside(const std::vector<Window>& w, std::int64_t t) noexcept;
+  // The stages of add(), in order.
   void update_config(std::int64_t t_ns) noexcept;
+  Given given_at(std::int64_t t_ns) noexcept;
+  /// Steps the ideal speed reference and accumulates the speed error; returns its slope.
+  double track_speed(const Sample& s, const Given& g, double dt) noexcept;
+  void track_yaw(const Sample& s, const Given& g, double yaw_rate_cmd_radps, double dt) noexcept;
+  /// Peaks, limit excess and steady-state error while speed is scored; true on a violation.
+  bool score_longitudinal(const Sample& s, const Given& g, double dt) noexcept;
+  /// The same for the lateral side while yaw rate is scored.
+  bool score_lateral(const Sample& s, const Given& g, double dt) noexcept;
+  /// Standstill creep and launch rollback.
+  void score_standstill(const Sample& s, double target_mps, bool speed_scored, double dt) noexcept;
+  /// The watchdog, PRE_ST and enabled commands under a foreign sender.
+  void score_preemption(const Sample& s) noexcept;
   void update_triggers(const Sample& s) noexcept;
 
   const Scenario& sc_;
@@ -230,8 +247,8 @@ class Scorer {
   Sample prev_{};
   bool prev_speed_scored_ = false;
   bool prev_yaw_scored_ = false;
-  double r_ = 0.0;   // ideal speed reference
-  double q_ = 0.0;   // ideal yaw-rate reference
+  IdealSpeedReference speed_ref_;
+  IdealYawReference yaw_ref_;
   std::int64_t cfg_grid_ns_ = 0;   // next 0x077 grid time to look at
   std::int64_t cfg_sent_ns_ = -1;  // last 0x077 the stack sent
   dbw::UlcCfg cfg_{};
@@ -260,7 +277,6 @@ class Scorer {
     double sum_ = 0.0;
   };
 
-  double a_ideal_ = 0.0;  // slope of the ideal speed reference
   double steady_s_ = 0.0; // how long the ideal reference has stood at v_cmd
   WindowMean lon_excess_, lat_excess_, steady_error_;
 

@@ -7,7 +7,8 @@ add_library(ulc_sim STATIC
   modules.cpp
   driver.cpp
   fault_injector.cpp
-  virtual_pacifica.cpp)
+  virtual_pacifica.cpp
+  virtual_pacifica_reports.cpp)
 add_library(ulc::sim ALIAS ulc_sim)
 ulc_project_options(ulc_sim)
 target_link_libraries(ulc_sim PUBLIC ulc::dbw ulc::params Eigen3::Eigen)

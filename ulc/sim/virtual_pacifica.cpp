@@ -11,26 +11,40 @@ namespace {
 
 constexpr double kStepS = 1e-3;
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kCountsPerRev = 125.5;        ///< spec 4.6
-constexpr double kThrottlePedalMin = 0.15;     ///< pedal-position units of 0x062/0x063
-constexpr double kThrottlePedalMax = 0.80;
 constexpr double kMaxTorqueCmdNm = 5.0;        ///< spec 4.1.1, torque mode
-constexpr std::array<std::uint8_t, 7> kLicensePages{
-    {dbw::license_mux::kFeatureBase, dbw::license_mux::kMac, dbw::license_mux::kDate0,
-     dbw::license_mux::kDate1, dbw::license_mux::kVin0, dbw::license_mux::kVin1,
-     dbw::license_mux::kVin2}};
-
 std::size_t index(Axis a) { return static_cast<std::size_t>(a); }
 
-/// Accelerator fraction (share of travel) -> pedal-position units 0.15..0.80.
-double throttle_position(double fraction) {
-  return kThrottlePedalMin + (kThrottlePedalMax - kThrottlePedalMin) * fraction;
+/// What the steering actuator is asked to do: the last accepted command while the module is
+/// enabled (torque commands clamped to spec 4.1.1's range), else nothing but the driver.
+SteeringInput steering_input(const dbw::SteeringCmd& c, bool enabled, double driver_torque_nm) {
+  SteeringInput s;
+  s.driver_torque_nm = driver_torque_nm;
+  if (enabled) {
+    if (c.cmd_type == dbw::SteerCmdType::kAngle) {
+      s.mode = SteerMode::kAngle;
+      s.target_deg = c.scmd;
+      s.rate_limit_degps = c.svel_degps;
+    } else {
+      s.mode = SteerMode::kTorque;
+      s.torque_cmd_nm = std::clamp(c.scmd, -kMaxTorqueCmdNm, kMaxTorqueCmdNm);
+    }
+  }
+  return s;
 }
 
-/// Wraps a count to the int16 the wheel position report carries.
-std::int16_t wrap_counts(double revolutions) {
-  const auto counts = static_cast<std::int64_t>(std::floor(revolutions * kCountsPerRev));
-  return static_cast<std::int16_t>(static_cast<std::uint16_t>(counts & 0xFFFF));
+/// Wheel speeds FL, FR, RL, RR (rad/s): the velocity of each wheel centre along its own
+/// heading, over the rolling radius, for speed u, yaw rate r, lateral velocity vy and road
+/// wheel angle delta (front wheels).
+std::array<double, 4> wheel_speeds(const params::VehicleParams& v, double u, double r, double vy,
+                                   double delta) {
+  const double half_track = 0.5 * v.track_width_m;
+  const double front_lat = vy + v.cg_to_front_axle_m * r;
+  const double cd = std::cos(delta);
+  const double sd = std::sin(delta);
+  const double radius = v.wheel_radius_m;
+  return {((u - r * half_track) * cd + front_lat * sd) / radius,
+          ((u + r * half_track) * cd + front_lat * sd) / radius, (u - r * half_track) / radius,
+          (u + r * half_track) / radius};
 }
 
 }  // namespace
@@ -105,18 +119,9 @@ void VirtualPacifica::receive(const TimedFrame& frame) {
   if (!faults_.pass(f, Link::kToCar)) {
     return;
   }
-  if (inbox_n_ == inbox_.size()) {
+  if (!inbox_.push(f)) {
     ++counters_.rx_overflow;
-    return;
   }
-  // Insert after every frame stamped at or before f: time order, arrival order among equals.
-  std::size_t i = inbox_n_;
-  while (i > 0 && inbox_[i - 1].t_ns > f.t_ns) {
-    inbox_[i] = inbox_[i - 1];
-    --i;
-  }
-  inbox_[i] = f;
-  ++inbox_n_;
 }
 
 void VirtualPacifica::dispatch(const CanFrame& frame, std::int64_t t_ns) {
@@ -155,40 +160,32 @@ bool VirtualPacifica::raise(Axis axis, WatchdogCondition condition, std::int64_t
   return watchdog_.raise(watchdog_source(axis, condition), t_ns, vehicle_active());
 }
 
-void VirtualPacifica::on_steering(const dbw::SteeringCmd& cmd, std::int64_t t_ns) {
-  const Axis axis = Axis::kSteering;
-  if (counters_wdc_[index(axis)].check(cmd.count)) {
+bool VirtualPacifica::accept_command(Axis axis, const GateCommand& gate, std::uint8_t count,
+                                     std::int64_t t_ns) {
+  if (counters_wdc_[index(axis)].check(count)) {
     raise(axis, WatchdogCondition::kCounter, t_ns);
   }
   const bool blocked = watchdog_.blocks(axis);
-  gates_[index(axis)].command(t_ns, GateCommand{cmd.en, cmd.clear, cmd.ignore}, blocked);
-  if (!blocked) {
+  gates_[index(axis)].command(t_ns, gate, blocked);
+  return !blocked;
+}
+
+void VirtualPacifica::on_steering(const dbw::SteeringCmd& cmd, std::int64_t t_ns) {
+  if (accept_command(Axis::kSteering, GateCommand{cmd.en, cmd.clear, cmd.ignore}, cmd.count, t_ns)) {
     steer_.cmd = cmd;
     steer_.have = true;
   }
 }
 
 void VirtualPacifica::on_brake(const dbw::BrakeCmd& cmd, std::int64_t t_ns) {
-  const Axis axis = Axis::kBrake;
-  if (counters_wdc_[index(axis)].check(cmd.count)) {
-    raise(axis, WatchdogCondition::kCounter, t_ns);
-  }
-  const bool blocked = watchdog_.blocks(axis);
-  gates_[index(axis)].command(t_ns, GateCommand{cmd.en, cmd.clear, cmd.ignore}, blocked);
-  if (!blocked) {
+  if (accept_command(Axis::kBrake, GateCommand{cmd.en, cmd.clear, cmd.ignore}, cmd.count, t_ns)) {
     brake_cmd_ = cmd;
     have_brake_cmd_ = true;
   }
 }
 
 void VirtualPacifica::on_throttle(const dbw::ThrottleCmd& cmd, std::int64_t t_ns) {
-  const Axis axis = Axis::kThrottle;
-  if (counters_wdc_[index(axis)].check(cmd.count)) {
-    raise(axis, WatchdogCondition::kCounter, t_ns);
-  }
-  const bool blocked = watchdog_.blocks(axis);
-  gates_[index(axis)].command(t_ns, GateCommand{cmd.en, cmd.clear, cmd.ignore}, blocked);
-  if (!blocked) {
+  if (accept_command(Axis::kThrottle, GateCommand{cmd.en, cmd.clear, cmd.ignore}, cmd.count, t_ns)) {
     throttle_cmd_ = cmd;
     have_throttle_cmd_ = true;
   }
@@ -229,16 +226,7 @@ void VirtualPacifica::step(FrameSink& out) {
 
   // 2. Frames due, seen by modules with the faults they have now.
   sample_faults(t);
-  std::size_t taken = 0;
-  while (taken < inbox_n_ && inbox_[taken].t_ns <= t) {
-    dispatch(inbox_[taken].frame, t);
-    ++taken;
-  }
-  if (taken > 0) {
-    std::copy(inbox_.begin() + static_cast<std::ptrdiff_t>(taken),
-              inbox_.begin() + static_cast<std::ptrdiff_t>(inbox_n_), inbox_.begin());
-    inbox_n_ -= taken;
-  }
+  inbox_.release_until(t, [&](const TimedFrame& f) { dispatch(f.frame, t); });
 
   // 3. Modules, 4. plant, 5. reports.
   update_modules(t, driver_now_);
@@ -353,21 +341,8 @@ double VirtualPacifica::throttle_command() const {
 }
 
 void VirtualPacifica::step_plant(const DriverInputs& d) {
-  // Steering.
-  SteeringInput s;
-  s.driver_torque_nm = d.steering_torque_nm;
-  if (gates_[index(Axis::kSteering)].enabled()) {
-    const dbw::SteeringCmd& c = steer_.cmd;
-    if (c.cmd_type == dbw::SteerCmdType::kAngle) {
-      s.mode = SteerMode::kAngle;
-      s.target_deg = c.scmd;
-      s.rate_limit_degps = c.svel_degps;
-    } else {
-      s.mode = SteerMode::kTorque;
-      s.torque_cmd_nm = std::clamp(c.scmd, -kMaxTorqueCmdNm, kMaxTorqueCmdNm);
-    }
-  }
-  steering_.step(s);
+  steering_.step(steering_input(steer_.cmd, gates_[index(Axis::kSteering)].enabled(),
+                                d.steering_torque_nm));
 
   // Pedals: an enabled module replaces the driver's throttle; brakes add up (the larger wins).
   accelerator_ = gates_[index(Axis::kThrottle)].enabled() ? throttle_command() : d.throttle_pedal;
@@ -381,19 +356,7 @@ void VirtualPacifica::step_plant(const DriverInputs& d) {
   const double delta = steering_.angle_deg() * kPi / 180.0 / vehicle_.steering_ratio;
   lat_.step(u, delta);
 
-  // Wheels: the velocity of each wheel centre along its own heading, over the rolling radius.
-  const double r = lat_.yaw_rate_radps();
-  const double vy = lat_.lateral_velocity_mps();
-  const double half_track = 0.5 * vehicle_.track_width_m;
-  const double a = vehicle_.cg_to_front_axle_m;
-  const double front_lat = vy + a * r;
-  const double cd = std::cos(delta);
-  const double sd = std::sin(delta);
-  const double radius = vehicle_.wheel_radius_m;
-  wheel_radps_[0] = ((u - r * half_track) * cd + front_lat * sd) / radius;
-  wheel_radps_[1] = ((u + r * half_track) * cd + front_lat * sd) / radius;
-  wheel_radps_[2] = (u - r * half_track) / radius;
-  wheel_radps_[3] = (u + r * half_track) / radius;
+  wheel_radps_ = wheel_speeds(vehicle_, u, lat_.yaw_rate_radps(), lat_.lateral_velocity_mps(), delta);
   for (std::size_t i = 0; i < 4; ++i) {
     wheel_revs_[i] += wheel_radps_[i] * kStepS / (2.0 * kPi);
   }
@@ -449,243 +412,6 @@ void VirtualPacifica::update_truth(const DriverInputs& d) {
   t.chime = now_ns_ < chime_until_ns_ || watchdog_.alert(now_ns_);
   t.airbag_lights_flashing = watchdog_.faulted();
   t.turn_signal = turn_;
-}
-
-// ---------------------------------------------------------------------------------------------
-// Frames out
-
-void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
-  // Delayed frames whose time has come go first, in time order.
-  std::size_t released = 0;
-  while (released < outbox_n_ && outbox_[released].t_ns <= t_ns) {
-    out.push(outbox_[released]);
-    ++counters_.frames_sent;
-    ++released;
-  }
-  if (released > 0) {
-    std::copy(outbox_.begin() + static_cast<std::ptrdiff_t>(released),
-              outbox_.begin() + static_cast<std::ptrdiff_t>(outbox_n_), outbox_.begin());
-    outbox_n_ -= released;
-  }
-
-  const std::int64_t t_ms = t_ns / kStepNs;
-  for (const Report& r : reports_) {
-    if (t_ms % r.period_ms == r.phase_ms) {
-      transmit(r.id, t_ns, out);
-    }
-  }
-  // A module's firmware ULC, when the fault runs it, reports in 0x078 every 20 ms.
-  if (t_ms % 20 == 0 && faults_.firmware_ulc_active(t_ns)) {
-    dbw::UlcReport report;
-    report.speed_meas_mps = std::clamp(truth_.speed_mps, -81.9, 81.9);
-    TimedFrame f;
-    f.t_ns = t_ns;
-    if (dbw::encode(report, f.frame).ok()) {
-      faults_.count_firmware_ulc_report();
-      send(f, out);
-    } else {
-      ++counters_.encode_failures;
-    }
-  }
-}
-
-void VirtualPacifica::transmit(std::uint32_t id, std::int64_t t_ns, FrameSink& out) {
-  if (faults_.stalled(id, t_ns)) {
-    faults_.count_stall();
-    if (id == dbw::id::kLicense) {
-      license_page_ = (license_page_ + 1) % kLicensePages.size();
-    }
-    return;
-  }
-  TimedFrame f;
-  f.t_ns = t_ns;
-  if (!build(id, f.frame)) {
-    ++counters_.encode_failures;
-    return;
-  }
-  // The other modules see every report the module transmits (the link faults are the
-  // caller's side of the bus).
-  if (id == dbw::id::kSteeringReport) last_report_tx_ns_[index(Axis::kSteering)] = t_ns;
-  if (id == dbw::id::kBrakeReport) last_report_tx_ns_[index(Axis::kBrake)] = t_ns;
-  if (id == dbw::id::kThrottleReport) last_report_tx_ns_[index(Axis::kThrottle)] = t_ns;
-  send(f, out);
-}
-
-void VirtualPacifica::send(const TimedFrame& frame, FrameSink& out) {
-  TimedFrame f = frame;
-  if (!faults_.pass(f, Link::kFromCar)) {
-    return;
-  }
-  if (f.t_ns <= frame.t_ns) {
-    out.push(f);
-    ++counters_.frames_sent;
-    return;
-  }
-  if (outbox_n_ == outbox_.size()) {
-    ++counters_.tx_overflow;
-    return;
-  }
-  std::size_t i = outbox_n_;
-  while (i > 0 && outbox_[i - 1].t_ns > f.t_ns) {
-    outbox_[i] = outbox_[i - 1];
-    --i;
-  }
-  outbox_[i] = f;
-  ++outbox_n_;
-}
-
-bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
-  const auto& n = sim_.noise;
-  const DriverInputs& d = driver_now_;
-  const double t_max = vehicle_.max_brake_torque_nm;
-  const auto enc = [&](const auto& msg) { return dbw::encode(msg, frame).ok(); };
-  const auto flags = [&](Axis axis, auto& r) {
-    const CommandGate& g = gates_[index(axis)];
-    const FaultFlags& f = module_faults_[index(axis)];
-    r.override = g.override_latched();
-    r.fltwdc = watchdog_.faulted();
-    r.flt1 = f.flt1;
-    r.flt2 = f.flt2;
-    r.fltpwr = f.fltpwr;
-    r.tmout = g.timed_out();
-  };
-
-  switch (id) {
-    case dbw::id::kSteeringReport: {
-      dbw::SteeringReport r;
-      r.angle_deg = steering_.angle_deg() + rng_.normal(n.steering_angle_deg);
-      r.tmode = steer_.cmd.cmd_type == dbw::SteerCmdType::kTorque;
-      r.cmd = steer_.cmd.scmd;
-      r.speed_kph = std::max(0.0, std::abs(lon_.speed_mps()) + rng_.normal(n.vehicle_speed_mps)) * 3.6;
-      r.torque_nm = d.steering_torque_nm + rng_.normal(n.steering_torque_nm);
-      r.en = gates_[index(Axis::kSteering)].enabled();
-      flags(Axis::kSteering, r);
-      r.fltcal = module_faults_[index(Axis::kSteering)].fltcal;
-      return enc(r);
-    }
-    case dbw::id::kBrakeReport: {
-      dbw::BrakeReport r;
-      r.btype = 0;  // pedal fractions of the maximum brake torque
-      r.pi = d.brake_pedal;
-      r.pc = brake_command_torque_nm() / t_max;
-      r.po = brake_demand_nm_ / t_max;
-      r.wdcbrk = watchdog_.braking();
-      r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
-      r.enabled = gates_[index(Axis::kBrake)].enabled();
-      r.driver = d.brake_pedal > sim_.modules.brake_override_pedal;
-      flags(Axis::kBrake, r);
-      return enc(r);
-    }
-    case dbw::id::kThrottleReport: {
-      dbw::ThrottleReport r;
-      r.pi = throttle_position(d.throttle_pedal);
-      r.pc = have_throttle_cmd_ ? throttle_position(throttle_command()) : 0.0;
-      r.po = throttle_position(accelerator_);
-      r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
-      r.enabled = gates_[index(Axis::kThrottle)].enabled();
-      r.driver = d.throttle_pedal > sim_.modules.throttle_override_pedal;
-      flags(Axis::kThrottle, r);
-      return enc(r);
-    }
-    case dbw::id::kGearReport: {
-      dbw::GearReport r;
-      const bool fltbus = gear_fltbus_;
-      r.state = gear_.gear();
-      r.override = gear_.override_latched();
-      r.cmd = gear_.last_command();
-      r.fltbus = fltbus;
-      r.reject = gear_.reject();
-      r.ready = !watchdog_.faulted() && !fltbus;
-      return enc(r);
-    }
-    case dbw::id::kMiscReport: {
-      dbw::MiscReport r;
-      r.trnstat = turn_;
-      r.ldok = d.ok_pressed;
-      r.fltbus = misc_fltbus_;
-      return enc(r);
-    }
-    case dbw::id::kWheelSpeedReport: {
-      dbw::WheelSpeedReport r;
-      r.fl_radps = wheel_radps_[0] + rng_.normal(n.wheel_speed_radps);
-      r.fr_radps = wheel_radps_[1] + rng_.normal(n.wheel_speed_radps);
-      r.rl_radps = wheel_radps_[2] + rng_.normal(n.wheel_speed_radps);
-      r.rr_radps = wheel_radps_[3] + rng_.normal(n.wheel_speed_radps);
-      return enc(r);
-    }
-    case dbw::id::kWheelPositionReport: {
-      dbw::WheelPositionReport r;
-      r.fl = wrap_counts(wheel_revs_[0]);
-      r.fr = wrap_counts(wheel_revs_[1]);
-      r.rl = wrap_counts(wheel_revs_[2]);
-      r.rr = wrap_counts(wheel_revs_[3]);
-      return enc(r);
-    }
-    case dbw::id::kBrakeInfoReport: {
-      dbw::BrakeInfoReport r;
-      r.brktrqr_nm = brake_demand_nm_;
-      r.brktrqa_nm = std::max(0.0, lon_.brake_torque_nm() + rng_.normal(n.brake_torque_nm));
-      r.bpedpc_pct = 100.0 * d.brake_pedal;
-      r.brkprsr_bar = lon_.brake_torque_nm() / sim_.longitudinal.brake_nm_per_bar;
-      r.statnry = lon_.stopped();
-      return enc(r);
-    }
-    case dbw::id::kThrottleInfoReport: {
-      dbw::ThrottleInfoReport r;
-      r.axltrq_nm = lon_.axle_torque_demand_nm() + rng_.normal(n.axle_torque_nm);
-      r.apedpc_pct = 100.0 * accelerator_;
-      return enc(r);
-    }
-    case dbw::id::kLicense: {
-      const auto& ident = sim_.identity;
-      dbw::License r;
-      r.mux = kLicensePages[license_page_];
-      license_page_ = (license_page_ + 1) % kLicensePages.size();
-      r.ready = true;
-      const auto chars = [&](const std::string& s, std::size_t from, std::size_t count) {
-        for (std::size_t i = 0; i < count; ++i) {
-          r.bytes[i] = static_cast<std::uint8_t>(s[from + i]);
-        }
-      };
-      switch (r.mux) {
-        case dbw::license_mux::kFeatureBase:
-          r.feature_enabled = true;
-          break;
-        case dbw::license_mux::kMac:
-          r.bytes = ident.mac;
-          break;
-        case dbw::license_mux::kDate0:
-          chars(ident.build_date, 0, 6);
-          break;
-        case dbw::license_mux::kDate1:
-          chars(ident.build_date, 6, 4);
-          break;
-        case dbw::license_mux::kVin0:
-          chars(ident.vin, 0, 6);
-          break;
-        case dbw::license_mux::kVin1:
-          chars(ident.vin, 6, 6);
-          break;
-        case dbw::license_mux::kVin2:
-          chars(ident.vin, 12, 5);
-          break;
-        default:
-          break;
-      }
-      return enc(r);
-    }
-    case dbw::id::kVersion: {
-      dbw::Version r;
-      r.module = 0x03;    // steering module
-      r.platform = 0x10;  // FCA_RU
-      r.major = sim_.identity.firmware_major;
-      r.minor = sim_.identity.firmware_minor;
-      r.build = sim_.identity.firmware_build;
-      return enc(r);
-    }
-    default:
-      return false;
-  }
 }
 
 }  // namespace ulc::sim

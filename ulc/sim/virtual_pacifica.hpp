@@ -43,6 +43,7 @@
 #include "ulc/sim/modules.hpp"
 #include "ulc/sim/rng.hpp"
 #include "ulc/sim/steering_actuator.hpp"
+#include "ulc/sim/timed_queue.hpp"
 
 namespace ulc::sim {
 
@@ -170,6 +171,13 @@ class VirtualPacifica {
     bool fltcal = false;
     bool any() const { return flt1 || flt2 || fltpwr || fltcal; }
   };
+  static constexpr double kThrottlePedalMin = 0.15;  ///< pedal-position units of 0x062/0x063
+  static constexpr double kThrottlePedalMax = 0.80;
+  /// Accelerator fraction (share of travel) -> pedal-position units 0.15..0.80.
+  static double throttle_position(double fraction) {
+    return kThrottlePedalMin + (kThrottlePedalMax - kThrottlePedalMin) * fraction;
+  }
+
   struct Report {
     std::uint32_t id;
     std::int64_t period_ms;
@@ -178,6 +186,9 @@ class VirtualPacifica {
 
   void step(FrameSink& out);
   void dispatch(const CanFrame& frame, std::int64_t t_ns);
+  /// A module command's watchdog counter and enable gate; true when the module takes the
+  /// command (a watchdog fault does not block the axis).
+  bool accept_command(Axis axis, const GateCommand& gate, std::uint8_t count, std::int64_t t_ns);
   void on_steering(const dbw::SteeringCmd& cmd, std::int64_t t_ns);
   void on_brake(const dbw::BrakeCmd& cmd, std::int64_t t_ns);
   void on_throttle(const dbw::ThrottleCmd& cmd, std::int64_t t_ns);
@@ -186,6 +197,7 @@ class VirtualPacifica {
   void update_modules(std::int64_t t_ns, const DriverInputs& d);
   void step_plant(const DriverInputs& d);
   void update_truth(const DriverInputs& d);
+  // Stage 5 (virtual_pacifica_reports.cpp).
   void emit_reports(std::int64_t t_ns, FrameSink& out);
   void transmit(std::uint32_t id, std::int64_t t_ns, FrameSink& out);
   void send(const TimedFrame& f, FrameSink& out);
@@ -234,10 +246,8 @@ class VirtualPacifica {
   std::array<Report, 11> reports_;
   std::size_t license_page_ = 0;
 
-  std::array<TimedFrame, kQueueCapacity> inbox_{};  ///< sorted by time
-  std::size_t inbox_n_ = 0;
-  std::array<TimedFrame, kQueueCapacity> outbox_{};  ///< delayed reports, sorted by time
-  std::size_t outbox_n_ = 0;
+  TimedQueue<kQueueCapacity> inbox_;   ///< received frames not yet due
+  TimedQueue<kQueueCapacity> outbox_;  ///< delayed reports
 
   std::int64_t now_ns_ = 0;
   Truth truth_;
