@@ -77,7 +77,8 @@ controller:
     yaw_feedback_limit_1pm: 0.01
     yaw_feedback_min_speed_mps: 3.0
     yaw_feedback_model_lag_s: 0.18
-    lead_time_s: 0.1
+    lead_time_s: 0.16
+    lat_accel_feedback_per_s: 4.0
 
   supervisor:
     clear_grace_s: 0.2

@@ -91,7 +91,7 @@ GoalResult evaluate_goal(const RunResult& ulc, const RunResult& baseline, double
   g.rollback_m = u.rollback_m;
   g.rollback_ok = u.rollback_m <= kRollbackMaxM;
   g.steady_error_mps = u.steady_speed_error_max_mps;
-  g.steady_ok = g.fail_safe || g.steady_error_mps <= kSteadyErrorMaxMps;  // the module stops a fail-safe one
+  g.steady_ok = g.steady_error_mps <= kSteadyErrorMaxMps;
   g.speed_rms_mps = u.speed_rms_error_mps;
   g.nominal_speed_ok = g.fail_safe || !u.speed_compared || u.speed_rms_error_mps <= kNominalSpeedRmsMps;
   for (const scenario::CheckResult& c : ulc.checks) {

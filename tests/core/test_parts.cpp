@@ -514,6 +514,27 @@ TEST(Steering, MaxRateIsTheWheelRateOfAngAccel) {
   EXPECT_NEAR(s.bounds(20.0, 1.0, 4.0, 1.0).max_rate_degps, 208.33, 0.01);
 }
 
+TEST(Steering, LatAccelHoldsOnTheMeasuredMotionOfACarThatTurnsMoreThanTheModel) {
+  // 15 m/s, LAT_ACCEL 1.0: kappa_max = 1 / 225 1/m. The car shows 1.5 m/s^2 (r = 0.1 rad/s) at
+  // the bound: the trim grows by k_lat dt (1.5 - 1.0) / v^2 per cycle and the command falls
+  // below kappa_max, reported as the LAT_ACCEL limit; under the limit, the room comes back.
+  SteeringController s(test::pacifica(), open_loop());  // no yaw feedback, no lead: the trim only
+  s.engage(0.0, 15.0);
+  SteeringInput in = yaw(0.3, 15.0, 1.0, 5.0);  // ANG_ACCEL 5: the ramp is at the bound at once
+  in.yaw_rate_valid = true;
+  in.yaw_rate_meas_radps = 0.1;
+  SteeringOutput o;
+  for (int i = 0; i < 10; ++i) o = s.update(in, kDt);
+  const double kappa_max = 1.0 / 225.0;
+  EXPECT_NEAR(o.curvature_trim_1pm, 10 * 4.0 * kDt * 0.5 / 225.0, 1e-12);
+  EXPECT_NEAR(o.curvature_cmd_1pm, kappa_max - o.curvature_trim_1pm, 1e-12);
+  EXPECT_TRUE(o.lat_limited);
+  in.yaw_rate_meas_radps = 0.5 / 15.0;  // 0.5 m/s^2: under the limit
+  for (int i = 0; i < 200; ++i) o = s.update(in, kDt);
+  EXPECT_DOUBLE_EQ(o.curvature_trim_1pm, 0.0);
+  EXPECT_NEAR(o.curvature_cmd_1pm, kappa_max, 1e-12);
+}
+
 TEST(Steering, AtLowSpeedBoundsAreThePhysicalOnes) {
   SteeringController s(test::pacifica(), open_loop());
   const SteeringBounds b = s.bounds(0.5, 1.0, 4.0, 1.0);

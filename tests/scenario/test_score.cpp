@@ -97,6 +97,31 @@ scenario:
   EXPECT_LE(jerk, 2.0 * 5.0 + 1e-6);
 }
 
+TEST(ScoreSteadyState, CountsOnlyWhileTheControllerCommandsThePedals) {
+  // At 5 m/s from t = 0, steady from 3 s. At 6 s the car stops: once with the pedal modules
+  // still the controller's (its error: 5 m/s), once with them taken from it, as a watchdog
+  // fault's stop does (not its error: not counted).
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands:
+    - {t_s: 0, lin_vel_mps: 5, pedals: true}
+)");
+  const auto stop_at_6 = [](bool modules_enabled) {
+    return [modules_enabled](Sample& s) {
+      const bool after = s.t_ns >= 6 * 1'000'000'000LL;
+      s.speed_mps = after ? 0.0 : 5.0;
+      if (after) s.brake_enabled = s.throttle_enabled = modules_enabled;
+    };
+  };
+  Feed controlled(sc);
+  controlled.run(10.0, stop_at_6(true));
+  EXPECT_NEAR(controlled.scorer.finish().steady_speed_error_max_mps, 5.0, 1e-9);
+  Feed fault_stop(sc);
+  fault_stop.run(10.0, stop_at_6(false));
+  EXPECT_DOUBLE_EQ(fault_stop.scorer.finish().steady_speed_error_max_mps, 0.0);
+}
+
 TEST(ScoreViolations, TheGoalsAccelerationExcessIsTheLargestHalfSecondMean) {
   const Scenario sc = from_text(kSpeedStep);  // LIN_ACCEL 1.0
   Feed f(sc);

@@ -125,6 +125,7 @@ void validate(const params::VehicleParams& v, const params::ControllerParams& p)
   require_positive("controller.steering.yaw_feedback_min_speed_mps", st.yaw_feedback_min_speed_mps);
   require_non_negative("controller.steering.yaw_feedback_model_lag_s", st.yaw_feedback_model_lag_s);
   require_non_negative("controller.steering.lead_time_s", st.lead_time_s);
+  require_non_negative("controller.steering.lat_accel_feedback_per_s", st.lat_accel_feedback_per_s);
 
   require_non_negative("controller.supervisor.clear_grace_s", p.supervisor.clear_grace_s);
 }

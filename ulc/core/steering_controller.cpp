@@ -43,6 +43,7 @@ void SteeringController::engage(double swa_meas_deg, double speed_mps) noexcept 
   kappa_ramp_1pm_ = model_.curvature(swa_deg_, speed_mps);
   kappa_fb_1pm_ = 0.0;
   kappa_expected_1pm_ = kappa_ramp_1pm_;
+  kappa_trim_1pm_ = 0.0;
 }
 
 SteeringOutput SteeringController::update(const SteeringInput& in, double dt) noexcept {
@@ -83,9 +84,19 @@ SteeringOutput SteeringController::update(const SteeringInput& in, double dt) no
   }
   out.curvature_feedback_1pm = kappa_fb_1pm_;
 
-  // Lead, then the bound again.
+  // LAT_ACCEL on the measured motion: the bound's trim.
+  if (p_.lat_accel_feedback_per_s > 0.0 && in.yaw_rate_valid && dt > 0.0 &&
+      std::fabs(v) >= p_.yaw_feedback_min_speed_mps) {
+    const double excess = std::fabs(in.yaw_rate_meas_radps * v) - in.lat_accel_mps2;
+    kappa_trim_1pm_ = std::clamp(kappa_trim_1pm_ + p_.lat_accel_feedback_per_s * dt * excess / (v * v),
+                                 0.0, b.curvature_max_1pm);
+  }
+  out.curvature_trim_1pm = kappa_trim_1pm_;
+
+  // Lead, then the bound again (less the trim).
   const double lead = dt > 0.0 ? p_.lead_time_s * (kappa_ramp_1pm_ - prev_ramp) / dt : 0.0;
-  const Limited cmd = clamp_abs(kappa_ramp_1pm_ + kappa_fb_1pm_ + lead, b.curvature_max_1pm);
+  const Limited cmd =
+      clamp_abs(kappa_ramp_1pm_ + kappa_fb_1pm_ + lead, b.curvature_max_1pm - kappa_trim_1pm_);
   (b.curvature_max_is_stop ? out.angle_capped : out.lat_limited) |= cmd.acted;
   out.curvature_cmd_1pm = cmd.value;
 

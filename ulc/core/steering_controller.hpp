@@ -19,7 +19,12 @@
 //                clamped to +-yaw_feedback_limit_1pm (0 gain: off); comparing with the lagged
 //                kappa_exp, not kappa_ramp, integrates model error (understeer, offsets) and
 //                not the lag of every transient
-//   kappa_cmd  = clamp(kappa_ramp + kappa_fb + t_lead d(kappa_ramp)/dt, +-kappa_max)
+//   trim      += k_lat dt (|r_meas v| - LAT_ACCEL) / v^2, clamped to [0, kappa_max]
+//                for |v| >= yaw_feedback_min_speed_mps with a valid yaw rate (k_lat =
+//                lat_accel_feedback_per_s, 0: off): LAT_ACCEL held against the measured
+//                yaw rate times speed, whatever the tyres; it only grows while the car is
+//                over the limit and gives way as soon as it is under
+//   kappa_cmd  = clamp(kappa_ramp + kappa_fb + t_lead d(kappa_ramp)/dt, +-(kappa_max - trim))
 //   swa        = ratio (atan(L kappa_cmd) + K v^2 kappa_cmd)      (BicycleModel)
 //   MAX_ANG    = ratio (atan(L kappa_max) + K v^2 kappa_max), at most the physical stop
 //   MAX_RATE   = min(ratio (L + K v^2) ANG_ACCEL / |v_eff|, max wheel rate, 500 deg/s)
@@ -50,11 +55,12 @@ struct SteeringOutput {
   double curvature_limited_1pm = 0.0;
   double curvature_ramped_1pm = 0.0;
   double curvature_feedback_1pm = 0.0;
+  double curvature_trim_1pm = 0.0;  ///< trim: the bound's cut for the measured LAT_ACCEL excess
   double curvature_cmd_1pm = 0.0;
   double swa_deg = 0.0;
   double max_ang_deg = 0.0;
   double max_rate_degps = 0.0;
-  bool lat_limited = false;       ///< kCurvatureLatAccel
+  bool lat_limited = false;       ///< kCurvatureLatAccel (also: the measured-motion trim cut)
   bool ang_limited = false;       ///< kCurvatureAngAccel
   bool angle_capped = false;      ///< kSteeringAngleCap
   bool rate_capped = false;       ///< kSteeringRateCap
@@ -91,6 +97,7 @@ class SteeringController {
   double kappa_ramp_1pm_ = 0.0;
   double kappa_fb_1pm_ = 0.0;
   double kappa_expected_1pm_ = 0.0;
+  double kappa_trim_1pm_ = 0.0;
   double swa_deg_ = 0.0;
 };
 

@@ -105,7 +105,10 @@ struct SteeringParams {
   double yaw_feedback_limit_1pm = 0.01;   ///< |feedback curvature| bound
   double yaw_feedback_min_speed_mps = 3.0; ///< feedback held below this |speed|
   double yaw_feedback_model_lag_s = 0.18;  ///< steering + yaw lag the feedback expects
-  double lead_time_s = 0.1;               ///< curvature lead against the steering lag
+  double lead_time_s = 0.16;              ///< curvature lead against the steering lag
+  /// LAT_ACCEL on the measured motion: the curvature bound's trim grows at this rate times the
+  /// excess of |yaw rate x speed| over LAT_ACCEL (0 = off)
+  double lat_accel_feedback_per_s = 4.0;
 };
 
 struct SupervisorParams {

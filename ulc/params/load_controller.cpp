@@ -140,6 +140,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
       st.number("yaw_feedback_min_speed_mps", 0.1, 45.0, "m/s");
   p.steering.yaw_feedback_model_lag_s = st.number("yaw_feedback_model_lag_s", 0.0, 2.0, "s");
   p.steering.lead_time_s = st.number("lead_time_s", 0.0, 1.0, "s");
+  p.steering.lat_accel_feedback_per_s = st.number("lat_accel_feedback_per_s", 0.0, 50.0, "1/s");
   st.reject_unknown();
 
   Section sv = c.section("supervisor");

@@ -260,7 +260,9 @@ bool Scorer::score_longitudinal(const Sample& s, const Given& g, double dt) noex
   } else {
     lon_excess_.clear();
   }
-  if (steady_s_ + 1e-9 >= p_.steady_after_s) {
+  // Steady state is the controller's only while it drives the pedals: not once a watchdog fault
+  // has the modules ignore it and brake (a fail-safe scenario's stop).
+  if (controlling && steady_s_ + 1e-9 >= p_.steady_after_s) {
     steady_error_.push(std::abs(v - g.target_mps));
     if (steady_error_.full()) {
       acc_.steady_speed_error_max_mps = std::max(acc_.steady_speed_error_max_mps, steady_error_.mean());

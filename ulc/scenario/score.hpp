@@ -132,7 +132,8 @@ struct Scores {
   /// Largest mean of |a_y| - LAT_ACCEL over mean_window_s while it commands steering.
   double lat_accel_excess_mean_max_mps2 = -kNoSample;
   /// Largest mean |v - v_cmd| over mean_window_s in steady state (the ideal reference at v_cmd
-  /// for steady_after_s), speed scored; 0 when never steady.
+  /// for steady_after_s), speed scored, while the controller commands the pedals (as for the
+  /// acceleration excess); 0 when never steady.
   double steady_speed_error_max_mps = 0.0;
   double lat_accel_max_mps2 = 0.0;
   double lat_jerk_max_mps3 = 0.0;

@@ -77,6 +77,7 @@ controller:
     yaw_feedback_min_speed_mps: 3.0
     yaw_feedback_model_lag_s: 0.18
     lead_time_s: 0.1
+    lat_accel_feedback_per_s: 4.0
 
   supervisor:
     clear_grace_s: 0.2
