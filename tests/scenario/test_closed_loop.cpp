@@ -215,11 +215,14 @@ TEST(Goal, LateralAccelerationRollbackAndSteadyStateErrorAreJudgedToo) {
 TEST(Goal, AFailSafeScenarioIsJudgedByItsChecksNotByTheRatios) {
   RunResult u = fake("ulc", 1.0, 0.02, true);  // as bad as the baseline: the module's doing
   u.fail_safe = true;
-  u.scores.steady_speed_error_max_mps = 12.0;  // stopped by the module
   const GoalResult g = evaluate_goal(u, fake("baseline", 1.0, 0.02, true));
   EXPECT_FALSE(g.speed_applies);
   EXPECT_FALSE(g.yaw_applies);
   EXPECT_TRUE(g.ok());
+  // The steady state is the ULC's own (the scorer leaves out the modules' fault stop), so it is
+  // judged there too.
+  u.scores.steady_speed_error_max_mps = 0.06;
+  EXPECT_EQ(evaluate_goal(u, fake("baseline", 1.0, 0.02, true)).missed(), "steady");
 }
 
 GoalResult speed_goal(const std::string& scenario, double ratio) {
