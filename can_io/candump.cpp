@@ -289,50 +289,107 @@ const char* describe(FormatFault fault) noexcept {
   return "unknown format fault";
 }
 
-/// The line exactly as `candump -L` writes it, "(SSSSSSSSSS.UUUUUU) IFACE III#DD..", with
-/// standard ids, data and nothing else: one pass, no trimming, no error columns. Returns false
-/// for anything else (other forms, blanks, flags, errors): the general parser then decides, so
-/// the fast path accepts exactly what the general parser accepts, with the same result.
-inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept {
-  const char* p = line.data();
-  const char* const end = p + line.size();
-  if (line.size() < 25 || *p != '(') return false;
-  ++p;
+/// Eight bytes from p, the first in the lowest byte (the decimal and hex helpers below read
+/// them as a little-endian word).
+inline std::uint64_t load8(const char* p) noexcept {
+  std::uint64_t v = 0;
+  std::memcpy(&v, p, sizeof v);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  v = __builtin_bswap64(v);
+#endif
+  return v;
+}
+
+/// True when all eight bytes of v are '0'..'9'.
+inline bool eight_digits(std::uint64_t v) noexcept {
+  constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0U;
+  constexpr std::uint64_t kThree = 0x3030303030303030U;
+  return (v & kHigh) == kThree && ((v + 0x0606060606060606U) & kHigh) == kThree;
+}
+
+/// The eight decimal digits of v (first byte most significant) as a number: three multiplies
+/// instead of eight (the SWAR reduction of simdjson / fast_float).
+inline std::uint32_t eight_digits_value(std::uint64_t v) noexcept {
+  constexpr std::uint64_t kMask = 0x000000FF000000FFU;
+  constexpr std::uint64_t kMul1 = 100 + (std::uint64_t{1000000} << 32);
+  constexpr std::uint64_t kMul2 = 1 + (std::uint64_t{10000} << 32);
+  v -= 0x3030303030303030U;
+  v = (v * 10) + (v >> 8);
+  v = (((v & kMask) * kMul1) + (((v >> 16) & kMask) * kMul2)) >> 32;
+  return static_cast<std::uint32_t>(v);
+}
+
+/// How many bytes scan_canonical may read from its start.
+constexpr std::size_t kCanonicalScan = 64;
+
+/// One pass over a line exactly as `candump -L` writes it, "(SSSSSSSSSS.UUUUUU) IFACE
+/// III#DD..\n": standard id, data, nothing else, ended by '\n'. Reads at most kCanonicalScan
+/// bytes from p (the caller guarantees they are readable) and returns the position of the
+/// '\n', or nullptr for anything else (other forms, blanks, flags, errors, '\r'): the general
+/// parser then decides, so this accepts exactly what the general parser accepts, with the same
+/// result. The longest line it accepts (10-digit seconds, 15-character interface, 8 bytes) is
+/// 58 bytes with its '\n'.
+inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
+  if (*p != '(') return nullptr;
+  const char* q = p + 1;  // seconds
   std::uint64_t sec = 0;
-  const char* const sec_begin = p;
-  while (p < end && is_digit(*p)) sec = sec * 10 + static_cast<std::uint64_t>(*p++ - '0');
-  if (p == sec_begin || p - sec_begin > 10 || sec > kMaxSeconds || end - p < 8 || *p != '.') return false;
-  ++p;
-  std::uint64_t usec = 0;
-  for (int k = 0; k < 6; ++k, ++p) {
-    if (!is_digit(*p)) return false;
-    usec = usec * 10 + static_cast<std::uint64_t>(*p - '0');
+  if (const std::uint64_t w = load8(q); eight_digits(w) && is_digit(q[8]) && is_digit(q[9])) {
+    sec = std::uint64_t{eight_digits_value(w)} * 100 + static_cast<std::uint64_t>(q[8] - '0') * 10 +
+          static_cast<std::uint64_t>(q[9] - '0');
+    q += 10;
+  } else {
+    int k = 0;
+    for (; k < 11 && is_digit(q[k]); ++k) sec = sec * 10 + static_cast<std::uint64_t>(q[k] - '0');
+    if (k == 0 || k > 10) return nullptr;
+    q += k;
   }
-  if (*p++ != ')' || p == end || *p++ != ' ') return false;
-  const char* const if_begin = p;
-  while (p < end && iface_char(*p)) ++p;
-  const auto if_len = static_cast<std::size_t>(p - if_begin);
-  if (if_len == 0 || if_len > kMaxIfaceLen || end - p < 5 || *p++ != ' ') return false;
-  const int h0 = hex_value(p[0]);
-  const int h1 = hex_value(p[1]);
-  const int h2 = hex_value(p[2]);
-  if ((h0 | h1 | h2) < 0 || h0 > 7 || p[3] != '#') return false;
+  if (sec > kMaxSeconds) return nullptr;
+  // ".UUUUUU)" as one word: the six digits between '.' and ')' read with '0' in their place.
+  const std::uint64_t w = load8(q);
+  if ((w & 0xFFU) != '.' || (w >> 56) != ')') return nullptr;
+  const std::uint64_t digits = (w & 0x00FFFFFFFFFFFF00U) | 0x3000000000000030U;
+  if (!eight_digits(digits)) return nullptr;
+  const std::uint64_t usec = eight_digits_value(digits) / 10;
+  q += 8;
+  if (*q++ != ' ') return nullptr;
+  const char* const if_begin = q;
+  while (q - if_begin <= static_cast<std::ptrdiff_t>(kMaxIfaceLen) && iface_char(*q)) ++q;
+  const auto if_len = static_cast<std::size_t>(q - if_begin);
+  if (if_len == 0 || if_len > kMaxIfaceLen || *q++ != ' ') return nullptr;
+  const int h0 = hex_value(q[0]);
+  const int h1 = hex_value(q[1]);
+  const int h2 = hex_value(q[2]);
+  if ((h0 | h1 | h2) < 0 || h0 > 7 || q[3] != '#') return nullptr;
   CanFrame f;
   f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
-  p += 4;
-  const auto data_chars = static_cast<std::size_t>(end - p);
-  if (data_chars > std::size_t{2} * kMaxDataLen || (data_chars & 1u) != 0) return false;
-  for (std::size_t k = 0; k < data_chars / 2; ++k) {
-    const int hi = hex_value(p[2 * k]);
-    const int lo = hex_value(p[2 * k + 1]);
-    if ((hi | lo) < 0) return false;
-    f.data[k] = static_cast<std::uint8_t>((hi << 4) | lo);
+  q += 4;
+  std::uint8_t len = 0;
+  for (; len < kMaxDataLen; ++len, q += 2) {
+    const int hi = hex_value(q[0]);
+    if (hi < 0) break;
+    const int lo = hex_value(q[1]);
+    if (lo < 0) return nullptr;
+    f.data[len] = static_cast<std::uint8_t>((hi << 4) | lo);
   }
-  f.len = static_cast<std::uint8_t>(data_chars / 2);
+  if (*q != '\n') return nullptr;
+  f.len = len;
   out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
   out.frame.frame = f;
   out.iface = std::string_view(if_begin, if_len);
   out.direction = Direction::unspecified;
+  return q;
+}
+
+/// scan_canonical on a line given alone (without or with its '\n'): copied into a padded
+/// buffer so the scan never reads past it; out.iface then points back into `line`.
+inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept {
+  if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
+  if (line.size() >= kCanonicalScan - 1) return false;
+  char buf[kCanonicalScan] = {};
+  std::memcpy(buf, line.data(), line.size());
+  buf[line.size()] = '\n';
+  if (scan_canonical(buf, out) != buf + line.size()) return false;
+  out.iface = std::string_view(line.data() + (out.iface.data() - buf), out.iface.size());
   return true;
 }
 
@@ -609,6 +666,17 @@ bool CandumpReader::next_line(std::string_view& line, bool& too_long) noexcept {
 }
 
 CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
+  // The common line in one pass straight from the buffer, its end found by parsing it; any
+  // other line (or the last bytes of a chunk) takes the general path below.
+  if (end_ - begin_ >= kCanonicalScan) {
+    const char* const base = buf_.data();
+    if (const char* const nl = scan_canonical(base + begin_, out); nl != nullptr) {
+      begin_ = static_cast<std::size_t>(nl + 1 - base);
+      ++line_no_;
+      ++frames_;
+      return Status::frame;
+    }
+  }
   std::string_view line;
   bool too_long = false;
   while (next_line(line, too_long)) {

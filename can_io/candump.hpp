@@ -36,7 +36,9 @@
 // terminal), and any text after the frame other than the direction flag.
 //
 // Real-time and speed: parse_candump_line and format_candump_line are pure, noexcept and
-// allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction.
+// allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction;
+// a line exactly as `candump -L` writes it is parsed in one pass straight from the chunk (its
+// end found by parsing it), every other line by the general parser.
 
 #include <cstddef>
 #include <cstdint>

@@ -383,7 +383,11 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
     }
     ++sum.frames;
     const CanFrame& f = rec.frame.frame;
-    dbw::decode_signals(f, s);
+    if (format == OutputFormat::kNone) {
+      dbw::check_signals(f, s);  // the counts need the status only
+    } else {
+      dbw::decode_signals(f, s);
+    }
     if (s.descriptor != nullptr) {
       const auto i = static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data());
       ++sum.frames_per_message[i];

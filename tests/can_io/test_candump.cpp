@@ -545,6 +545,68 @@ TEST(CandumpReader, OpenMissingFileNamesPathAndReason) {
   }
 }
 
+// The reader parses a `candump -L` line in one pass straight from its buffer; every line it
+// does not take there goes to the general parser. Whatever path a line takes, the result is the
+// general parser's (a trailing blank sends a line to the general path).
+TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
+  const std::vector<std::string> lines = {
+      "(1700000000.000400) can0 076#A00F00001C000000",  // the common line
+      "(1700000000.000400) can0 076#a00f00001c000000",  // lower case
+      "(1.000000) can0 065#0011",                       // short seconds
+      "(0000000001.000000) can0 065#",                  // zero-padded seconds, no data
+      "(9223372035.999999) can0 7FF#00",                // the largest seconds
+      "(9223372036.000000) can0 065#00",                // out of range
+      "(12345678901.000000) can0 065#00",               // 11 digits
+      "(1700000000.00040) can0 076#00",                 // 5 fraction digits
+      "(1700000000.0004000) can0 076#00",               // 7 fraction digits
+      "(1700000000.00a400) can0 076#00",                // a letter in the fraction
+      "(17000a0000.000400) can0 076#00",                // a letter in the seconds
+      "(.000400) can0 076#00",                          // no seconds
+      "(1700000000.000400) abcdefghijklmno 076#00",     // 15-character interface
+      "(1700000000.000400) abcdefghijklmnop 076#00",    // 16 characters
+      "(1700000000.000400)  can0 076#00",               // two blanks
+      "(1700000000.000400) can0 800#00",                // id over 7FF
+      "(1700000000.000400) can0 7G0#00",                // not hex
+      "(1700000000.000400) can0 12345678#00",           // extended
+      "(1700000000.000400) can0 076#0011223344556677",  // 8 bytes
+      "(1700000000.000400) can0 076#001122334455667788",  // 9 bytes
+      "(1700000000.000400) can0 076#001",               // odd digits
+      "(1700000000.000400) can0 076#00G1",              // bad digit
+      "(1700000000.000400) can0 076#00.11",             // separator
+      "(1700000000.000400) can0 076#R",                 // remote
+      "(1700000000.000400) can0 076#00 R",              // direction flag
+      "(1700000000.000400) can0 076#00\r",              // CRLF
+  };
+  for (const std::string& line : lines) {
+    // Enough lines after it that the reader has a full window ahead of this one.
+    std::istringstream in(line + "\n" + std::string(200, '#') + "\n");
+    CandumpReader reader(in);
+    CandumpRecord got;
+    const CandumpReader::Status st = reader.next(got);
+    CandumpRecord want;
+    ParseError why;
+    const std::string general = line + " ";
+    const LineKind kind = parse_candump_line(general, want, why);
+    if (kind == LineKind::frame) {
+      ASSERT_EQ(st, CandumpReader::Status::frame) << line;
+      EXPECT_EQ(got.frame.t_ns, want.frame.t_ns) << line;
+      EXPECT_EQ(got.frame.frame, want.frame.frame) << line;
+      EXPECT_EQ(got.iface, want.iface) << line;
+      EXPECT_EQ(got.direction, want.direction) << line;
+      CandumpRecord alone;
+      ASSERT_EQ(parse_candump_line(line, alone, why), LineKind::frame) << line;
+      EXPECT_EQ(alone.frame.t_ns, want.frame.t_ns) << line;
+      EXPECT_EQ(alone.frame.frame, want.frame.frame) << line;
+      EXPECT_EQ(alone.iface, want.iface) << line;
+      EXPECT_EQ(alone.iface.data(), line.data() + (want.iface.data() - general.data())) << line;
+    } else {
+      ASSERT_EQ(st, CandumpReader::Status::malformed) << line;
+      EXPECT_EQ(reader.error().fault, why.fault) << line;
+      EXPECT_EQ(reader.error().column, why.column) << line;
+    }
+  }
+}
+
 TEST(CandumpReader, OpeningADirectoryNamesItAndTheReason) {
   try {
     CandumpReader::open("/tmp");

@@ -90,6 +90,18 @@ def main():
           "unknown id printed with its reason")
     check(by_t[1699999999.1251]["iface"] == "can1", "interface name kept")
 
+    # Golden text, JSON and summary over the real log (the sample drive: every message, the
+    # license pages, unknown ids): the output is byte for byte what it was when checked in.
+    r = run([exe, sample])
+    check(r.stdout == read(os.path.join(golden, "sample_drive.txt")), "text output differs from golden/sample_drive.txt")
+    check(r.stderr == read(os.path.join(golden, "sample_drive.stderr")),
+          "summary differs from golden/sample_drive.stderr:\n" + r.stderr)
+    r = run([exe, "--json", "--no-summary", sample])
+    check(r.stdout == read(os.path.join(golden, "sample_drive.jsonl")), "JSON output differs from golden/sample_drive.jsonl")
+    r = run([exe, "--summary-only", sample])
+    check(r.stdout == "" and r.stderr == read(os.path.join(golden, "sample_drive.stderr")),
+          "--summary-only differs from golden/sample_drive.stderr")
+
     # stdin gives the same output as a file.
     r2 = run([exe, "-"], stdin=read(small))
     check(r2.stdout == read(os.path.join(golden, "small.txt")), "reading stdin differs from reading the file")

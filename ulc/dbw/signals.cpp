@@ -99,14 +99,39 @@ constexpr std::array<Lister, sizeof...(I)> make_listers(std::index_sequence<I...
 /// One lister per message, kListers[i] for kDescriptors[i].
 constexpr auto kListers = make_listers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
 
-}  // namespace
-
-const MessageSpec* find_spec(std::uint32_t can_id) {
-  const MessageDescriptor* d = find_descriptor(can_id);
-  return d == nullptr ? nullptr : pacifica::kMessages[static_cast<std::size_t>(d - kDescriptors.data())];
+/// The frame rules of a message alone: its status, no signals.
+template <const MessageSpec& S>
+void check_message(const CanFrame& frame, FrameSignals& out) {
+  std::uint64_t p = 0;
+  std::int64_t mode = kAnyMode;
+  out.status = detail::open_frame<S>(frame, p, mode);
 }
 
-void decode_signals(const CanFrame& frame, FrameSignals& out) {
+template <std::size_t... I>
+constexpr std::array<Lister, sizeof...(I)> make_checkers(std::index_sequence<I...>) {
+  return {{&check_message<*pacifica::kMessages[I]>...}};
+}
+constexpr auto kCheckers = make_checkers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
+
+constexpr std::uint32_t kMaxStandardId = 0x7FF;  ///< 11-bit identifiers
+
+/// kDescriptors index + 1 of every standard id, 0 where no message has it: one load per lookup.
+constexpr auto kIndexById = [] {
+  std::array<std::uint8_t, std::size_t{kMaxStandardId} + 1> t{};
+  for (std::size_t i = 0; i < kDescriptors.size(); ++i) t[kDescriptors[i].id] = static_cast<std::uint8_t>(i + 1);
+  return t;
+}();
+
+constexpr bool standard_ids_only() {
+  for (const MessageDescriptor& d : kDescriptors) {
+    if (d.id > kMaxStandardId) return false;
+  }
+  return kDescriptors.size() < 255;
+}
+static_assert(standard_ids_only(), "kIndexById covers every message id");
+
+/// decode_signals with `run` (kListers or kCheckers) for the message's own work.
+void decode_with(const CanFrame& frame, FrameSignals& out, const std::array<Lister, kDescriptors.size()>& run) {
   out.descriptor = nullptr;
   out.spec = nullptr;
   out.status = DecodeStatus{};
@@ -125,8 +150,19 @@ void decode_signals(const CanFrame& frame, FrameSignals& out) {
     return;
   }
   out.descriptor = out.spec->descriptor;
-  kListers[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
+  run[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
 }
+
+}  // namespace
+
+const MessageSpec* find_spec(std::uint32_t can_id) {
+  if (can_id >= kIndexById.size() || kIndexById[can_id] == 0) return nullptr;
+  return pacifica::kMessages[kIndexById[can_id] - 1];
+}
+
+void decode_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out, kListers); }
+
+void check_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out, kCheckers); }
 
 FrameSignals decode_signals(const CanFrame& frame) {
   FrameSignals out;
