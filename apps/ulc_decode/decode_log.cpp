@@ -1,5 +1,6 @@
 #include "apps/ulc_decode/decode_log.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
@@ -8,20 +9,83 @@
 #include <string>
 #include <string_view>
 
+#include "ulc/dbw/pacifica.hpp"
+
 namespace ulc::apps {
 
 namespace {
 
+/// "00" "01" .. "99": two decimal digits per lookup.
+constexpr std::array<char, 200> kDigitPairs = [] {
+  std::array<char, 200> t{};
+  for (std::size_t i = 0; i < 100; ++i) {
+    t[2 * i] = static_cast<char>('0' + i / 10);
+    t[2 * i + 1] = static_cast<char>('0' + i % 10);
+  }
+  return t;
+}();
+
+/// The number of decimal digits of v (1..20).
+inline int decimal_length(std::uint64_t v) {
+  int n = 1;
+  for (std::uint64_t p = 10; v >= p; p *= 10) {
+    ++n;
+    if (n == 20) break;  // 10^19 <= v: the next power would overflow
+  }
+  return n;
+}
+
+/// Writes the n = decimal_length(v) digits of v at d, two per step from the end.
+inline void put_digits(std::uint64_t v, char* d, int n) {
+  char* p = d + n;
+  while (v >= 100) {
+    const std::uint64_t r = v % 100;
+    v /= 100;
+    p -= 2;
+    std::memcpy(p, &kDigitPairs[2 * r], 2);
+  }
+  if (v >= 10) {
+    std::memcpy(p - 2, &kDigitPairs[2 * v], 2);
+  } else {
+    p[-1] = static_cast<char>('0' + v);
+  }
+}
+
 /// Writes |v| in decimal; returns the number of digits written into d (at most 20).
 inline int digits_of(std::uint64_t v, char (&d)[20]) {
-  char tmp[20];
-  int n = 0;
-  do {
-    tmp[n++] = static_cast<char>('0' + v % 10);
-    v /= 10;
-  } while (v != 0);
-  for (int i = 0; i < n; ++i) d[i] = tmp[n - 1 - i];
+  const int n = decimal_length(v);
+  put_digits(v, d, n);
   return n;
+}
+
+constexpr std::array<std::uint64_t, 20> kPow10 = [] {
+  std::array<std::uint64_t, 20> t{};
+  std::uint64_t p = 1;
+  for (auto& x : t) {
+    x = p;
+    p *= 10;
+  }
+  return t;
+}();
+
+/// put_decimal for 0.001 <= v / 10^k < 100000, where the fixed form is never longer than the
+/// scientific one: the integer part, then the k fraction digits without their trailing zeros.
+char* put_fixed_decimal(char* p, std::uint64_t v, int k) {
+  const std::uint64_t ip = v / kPow10[static_cast<std::size_t>(k)];
+  std::uint64_t fp = v % kPow10[static_cast<std::size_t>(k)];
+  const int il = decimal_length(ip);
+  put_digits(ip, p, il);
+  p += il;
+  if (fp == 0) return p;
+  while (fp % 10 == 0) {  // trailing zeros of the fraction are not printed
+    fp /= 10;
+    --k;
+  }
+  *p++ = '.';
+  const int fl = decimal_length(fp);
+  for (int i = fl; i < k; ++i) *p++ = '0';
+  put_digits(fp, p, fl);
+  return p + fl;
 }
 
 /// The exact decimal scaled / 10^k in the form std::to_chars(double) writes for the double
@@ -34,6 +98,13 @@ char* put_decimal(char* p, std::int64_t scaled, int k) {
   }
   const bool neg = scaled < 0;
   const std::uint64_t v = neg ? 0 - static_cast<std::uint64_t>(scaled) : static_cast<std::uint64_t>(scaled);
+  if (k >= 0 && k < 17) {
+    const std::uint64_t unit = kPow10[static_cast<std::size_t>(k)];
+    if (v / unit < 100000 && (k < 3 || v >= kPow10[static_cast<std::size_t>(k - 3)])) {
+      if (neg) *p++ = '-';
+      return put_fixed_decimal(p, v, k);
+    }
+  }
   char d[20];
   const int nd = digits_of(v, d);
   int ns = nd;  // significant digits: trailing zeros dropped
@@ -72,252 +143,283 @@ char* put_decimal(char* p, std::int64_t scaled, int k) {
   return p;
 }
 
-/// Appends to a fixed buffer; drops what does not fit (the buffer is sized so nothing does).
-class Line {
- public:
-  explicit Line(char (&buf)[kMaxLine]) : buf_(buf) {}
+// Lines are written through a bare cursor (p = put(p, ...)) that stays in a register. Room is
+// checked once per piece (the header, one signal, one flag, the reason) against kPieceRoom,
+// the most any piece can take (checked below from the message descriptions), instead of at
+// every byte; a line that would pass kMaxLine ends at the last piece that fits (none does).
+constexpr std::size_t kPieceRoom = 192;
 
-  void put(char c) {
-    if (n_ + 1 < kMaxLine) buf_[n_++] = c;
-  }
-  void put(const char* s, std::size_t len) {
-    if (n_ + len < kMaxLine) {
-      std::memcpy(buf_ + n_, s, len);
-      n_ += len;
-    }
-  }
-  void put(std::string_view s) { put(s.data(), s.size()); }
-  void put(const char* s) { put(std::string_view(s)); }
-  /// The shortest round-trip form of a signal's value (what std::to_chars(double) writes),
-  /// made from the raw integer when the field's scale is decimal.
-  void number(const dbw::Signal& x) {
-    if (n_ + 32 >= kMaxLine) return;
-    char* const begin = buf_ + n_;
-    char* end = nullptr;
-    if (const dbw::FieldSpec* f = x.field; f != nullptr && !(x.special && f->special == dbw::Special::kNoLimit)) {
-      if (f->kind != dbw::FieldKind::kValue) {
-        end = put_decimal(begin, x.raw, 0);
-      } else if (f->decimal_digits >= 0) {
-        end = put_decimal(begin, x.raw * f->decimal_mult, f->decimal_digits);
-      }
-    }
-    if (end == nullptr) end = std::to_chars(begin, begin + 32, x.value).ptr;
-    n_ += static_cast<std::size_t>(end - begin);
-  }
-  /// The exact shortest form when it is short (at most 10 characters: 0.0078125, 25598.4375,
-  /// -0.1998848), otherwise 6 significant digits (a pedal fraction at 1/65535 per LSB, whose
-  /// shortest form is short only at k/5, where 6 digits give the same text).
-  void readable(const dbw::Signal& x) {
-    if (n_ + 32 >= kMaxLine) return;
-    const std::size_t at = n_;
-    const dbw::FieldSpec* f = x.field;
-    const bool decimal = f != nullptr && (f->kind != dbw::FieldKind::kValue || f->decimal_digits >= 0) &&
-                         !(x.special && f->special == dbw::Special::kNoLimit);
-    if (decimal || x.special) {
-      number(x);
-      if (n_ - at <= 10) return;
-      n_ = at;
-    }
-    char* const begin = buf_ + n_;
-    n_ += static_cast<std::size_t>(std::to_chars(begin, begin + 32, x.value, std::chars_format::general, 6).ptr - begin);
-  }
-  void uint(std::uint64_t v) {
-    char d[20];
-    put(d, static_cast<std::size_t>(digits_of(v, d)));
-  }
-  void hex(std::uint64_t v, int digits) {
-    static constexpr char kDigits[] = "0123456789ABCDEF";
-    for (int i = digits - 1; i >= 0; --i) put(kDigits[(v >> (4 * i)) & 0xF]);
-  }
-  /// Seconds with microseconds, as candump writes them; exact from the integer nanoseconds.
-  void seconds(std::int64_t t_ns) {
-    uint(static_cast<std::uint64_t>(t_ns / 1'000'000'000));
-    const auto us = static_cast<std::uint64_t>((t_ns % 1'000'000'000) / 1000);
-    char tmp[7];
-    tmp[0] = '.';
-    std::uint64_t u = us;
-    for (int i = 6; i >= 1; --i) {
-      tmp[i] = static_cast<char>('0' + u % 10);
-      u /= 10;
-    }
-    put(tmp, 7);
-  }
-  void json_string(std::string_view s) {
-    put('"');
-    for (char c : s) {
-      if (c == '"' || c == '\\') {
-        put('\\');
-        put(c);
-      } else if (static_cast<unsigned char>(c) < 0x20) {
-        put("\\u00");
-        hex(static_cast<unsigned char>(c), 2);
-      } else {
-        put(c);
-      }
-    }
-    put('"');
-  }
-  void pad_to(std::size_t column) {
-    while (n_ < column) put(' ');
-  }
-  std::size_t finish() {
-    buf_[n_] = '\0';
-    return n_;
-  }
-  std::size_t size() const { return n_; }
+constexpr std::size_t cstr_length(const char* s) {
+  std::size_t n = 0;
+  while (s[n] != '\0') ++n;
+  return n;
+}
 
- private:
-  char (&buf_)[kMaxLine];
-  std::size_t n_ = 0;
-};
+/// The longest text one signal of `m` can print: "  NAME=value unit (note)", an enum label, or
+/// a run of characters "  VIN00..16=\"\xNN..\"".
+constexpr std::size_t longest_piece(const dbw::MessageSpec& m) {
+  std::size_t most = 0;
+  for (const dbw::FieldSpec& f : m) {
+    std::size_t value = 32;  // a number
+    for (std::uint8_t i = 0; i < f.value_count; ++i) value = std::max(value, cstr_length(f.values[i].name));
+    const std::size_t note = f.special_note != nullptr ? cstr_length(f.special_note) + 3 : 0;
+    const std::size_t chars = f.kind == dbw::FieldKind::kChar ? 2 * f.name_len + 4 + 4 * dbw::kMaxSignals + 1 : 0;
+    most = std::max({most, 2 + std::size_t{f.name_len} + 1 + value + 1 + f.unit_len + note, chars});
+  }
+  return most;
+}
 
-void put_id(Line& l, const CanFrame& f) { l.hex(f.id, f.extended || f.error ? 8 : 3); }
+constexpr bool pieces_fit() {
+  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
+    if (longest_piece(*m) > kPieceRoom || cstr_length(m->descriptor->name) > 40) return false;
+  }
+  return true;
+}
+static_assert(pieces_fit(), "kPieceRoom holds the longest signal of every message");
 
-/// "short length (4 of 8 bytes)", "undefined value in CMD_TYPE", ...
-void put_reason(Line& l, const dbw::FrameSignals& s, const CanFrame& f) {
-  l.put(dbw::to_string(s.status.error));
+/// Copies len bytes (at most kPieceRoom) to p; short ones, names and units, as two overlapping
+/// word copies instead of a call.
+inline char* put(char* p, const char* s, std::size_t len) {
+  if (len >= 8 && len <= 16) {
+    std::memcpy(p, s, 8);
+    std::memcpy(p + len - 8, s + len - 8, 8);
+  } else if (len >= 4 && len < 8) {
+    std::memcpy(p, s, 4);
+    std::memcpy(p + len - 4, s + len - 4, 4);
+  } else if (len > 0 && len < 4) {
+    p[0] = s[0];
+    p[len / 2] = s[len / 2];
+    p[len - 1] = s[len - 1];
+  } else if (len != 0) {
+    std::memcpy(p, s, len);
+  }
+  return p + len;
+}
+inline char* put(char* p, std::string_view s) { return put(p, s.data(), s.size()); }
+/// A string of unknown length, at most `room` bytes of it.
+inline char* put_cstr(char* p, const char* s, std::size_t room = kPieceRoom) {
+  return put(p, s, std::min(std::strlen(s), room));
+}
+
+inline char* put_uint(char* p, std::uint64_t v) {
+  const int n = decimal_length(v);
+  put_digits(v, p, n);
+  return p + n;
+}
+
+inline char* put_hex(char* p, std::uint64_t v, int digits) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  for (int i = digits - 1; i >= 0; --i) *p++ = kDigits[(v >> (4 * i)) & 0xF];
+  return p;
+}
+
+/// Seconds with microseconds, as candump writes them; exact from the integer nanoseconds.
+inline char* put_seconds(char* p, std::int64_t t_ns) {
+  p = put_uint(p, static_cast<std::uint64_t>(t_ns / 1'000'000'000));
+  const auto us = static_cast<std::uint64_t>((t_ns % 1'000'000'000) / 1000);
+  *p = '.';
+  std::memcpy(p + 1, &kDigitPairs[2 * (us / 10000)], 2);
+  std::memcpy(p + 3, &kDigitPairs[2 * (us / 100 % 100)], 2);
+  std::memcpy(p + 5, &kDigitPairs[2 * (us % 100)], 2);
+  return p + 7;
+}
+
+/// The shortest round-trip form of a signal's value (what std::to_chars(double) writes),
+/// made from the raw integer when the field's scale is decimal.
+char* put_number(char* p, const dbw::Signal& x) {
+  if (const dbw::FieldSpec* f = x.field; f != nullptr && !(x.special && f->special == dbw::Special::kNoLimit)) {
+    if (f->kind != dbw::FieldKind::kValue) return put_decimal(p, x.raw, 0);
+    if (f->decimal_digits >= 0) return put_decimal(p, x.raw * f->decimal_mult, f->decimal_digits);
+  }
+  return std::to_chars(p, p + 32, x.value).ptr;
+}
+
+/// The exact shortest form when it is short (at most 10 characters: 0.0078125, 25598.4375,
+/// -0.1998848), otherwise 6 significant digits (a pedal fraction at 1/65535 per LSB, whose
+/// shortest form is short only at k/5, where 6 digits give the same text).
+char* put_readable(char* p, const dbw::Signal& x) {
+  const dbw::FieldSpec* f = x.field;
+  const bool decimal = f != nullptr && (f->kind != dbw::FieldKind::kValue || f->decimal_digits >= 0) &&
+                       !(x.special && f->special == dbw::Special::kNoLimit);
+  if (decimal || x.special) {
+    char* const end = put_number(p, x);
+    if (end - p <= 10) return end;
+  }
+  return std::to_chars(p, p + 32, x.value, std::chars_format::general, 6).ptr;
+}
+
+inline char* put_json_string(char* p, std::string_view s) {
+  *p++ = '"';
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      *p++ = '\\';
+      *p++ = c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      p = put(p, "\\u00", 4);
+      p = put_hex(p, static_cast<unsigned char>(c), 2);
+    } else {
+      *p++ = c;
+    }
+  }
+  *p++ = '"';
+  return p;
+}
+
+inline char* put_id(char* p, const CanFrame& f) { return put_hex(p, f.id, f.extended || f.error ? 8 : 3); }
+
+/// "short length (4 of 8 bytes)", "undefined value in CMD_TYPE", ... (at most kPieceRoom).
+char* put_reason(char* p, const dbw::FrameSignals& s, const CanFrame& f) {
+  p = put_cstr(p, dbw::to_string(s.status.error), 64);
   switch (s.status.error) {
     case dbw::DecodeError::kShortLength:
-      l.put(" (");
-      l.uint(f.len);
-      l.put(" of ");
-      l.uint(s.descriptor->length);
-      l.put(" bytes)");
+      p = put(p, " (", 2);
+      p = put_uint(p, f.len);
+      p = put(p, " of ", 4);
+      p = put_uint(p, s.descriptor->length);
+      p = put(p, " bytes)", 7);
       break;
     case dbw::DecodeError::kUndefinedValue:
     case dbw::DecodeError::kUnknownMux:
-      l.put(" in ");
-      l.put(s.status.field);
+      p = put(p, " in ", 4);
+      p = put_cstr(p, s.status.field, 64);
       break;
     case dbw::DecodeError::kReservedBitsSet:
-      l.put(" (");
-      l.put(s.status.field);
-      l.put(": 0x");
-      l.hex(s.status.reserved_bits, 16);
-      l.put(")");
+      p = put(p, " (", 2);
+      p = put_cstr(p, s.status.field, 64);
+      p = put(p, ": 0x", 4);
+      p = put_hex(p, s.status.reserved_bits, 16);
+      p = put(p, ")", 1);
       break;
     default: break;
   }
+  return p;
 }
+
+/// The header both forms share the room of: time, interface (<= 15), id, name; < kPieceRoom.
+static_assert(20 + 1 + 15 + 1 + 8 + 1 + 40 + 3 < kPieceRoom, "the header fits one piece");
 
 }  // namespace
 
 std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
-  Line l(buf);
+  char* p = buf;
+  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;  // a piece may start before limit
   const CanFrame& f = record.frame.frame;
-  l.seconds(record.frame.t_ns);
-  l.put(' ');
-  l.put(record.iface);
-  l.put(' ');
-  put_id(l, f);
-  l.put(' ');
-  const std::size_t name_at = l.size();
-  l.put(s.descriptor != nullptr ? s.descriptor->name : "?");
-  l.pad_to(name_at + 19);  // the longest name, WheelPositionReport
+  p = put_seconds(p, record.frame.t_ns);
+  *p++ = ' ';
+  p = put(p, record.iface.substr(0, 15));
+  *p++ = ' ';
+  p = put_id(p, f);
+  *p++ = ' ';
+  char* const name_at = p;
+  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, 40) : put(p, "?", 1);
+  if (p < name_at + 19) {  // names padded to the longest, WheelPositionReport
+    std::memset(p, ' ', static_cast<std::size_t>(name_at + 19 - p));
+    p = name_at + 19;
+  }
   if (!s.status.ok()) {
-    l.put(" ! ");
-    put_reason(l, s, f);
-    return l.finish();
+    p = put(p, " ! ", 3);
+    p = put_reason(p, s, f);
+    *p = '\0';
+    return static_cast<std::size_t>(p - buf);
   }
   // Values first ("NAME=value unit", two spaces apart); flags that are set collected in
   // brackets; runs of characters as one string.
   const dbw::Signal* first_value = s.begin();
   while (first_value != s.end() && first_value->flag) ++first_value;
-  for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
+  for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
     if (x->flag) continue;
-    l.put(x == first_value ? " " : "  ", x == first_value ? 1 : 2);
+    p = put(p, "  ", x == first_value ? 1 : 2);
     if (x->kind == dbw::FieldKind::kChar) {
       const dbw::Signal* last = x;
       while (last + 1 != s.end() && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
-      l.put(x->name, x->field->name_len);
+      p = put(p, x->name, x->field->name_len);
       if (last != x) {
-        l.put("..", 2);
-        l.put(last->name + std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ"));
+        p = put(p, "..", 2);
+        const std::size_t prefix = std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+        p = put(p, last->name + prefix, last->field->name_len - prefix);
       }
-      l.put("=\"", 2);
+      p = put(p, "=\"", 2);
       for (const dbw::Signal* c = x; c <= last; ++c) {
         if (c->raw >= 0x20 && c->raw < 0x7F) {
-          l.put(static_cast<char>(c->raw));
+          *p++ = static_cast<char>(c->raw);
         } else {
-          l.put("\\x", 2);
-          l.hex(static_cast<std::uint64_t>(c->raw), 2);
+          p = put(p, "\\x", 2);
+          p = put_hex(p, static_cast<std::uint64_t>(c->raw), 2);
         }
       }
-      l.put('"');
+      *p++ = '"';
       x = last;
       continue;
     }
-    l.put(x->name, x->field->name_len);
-    l.put('=');
+    p = put(p, x->name, x->field->name_len);
+    *p++ = '=';
     if (x->label != nullptr) {
-      l.put(x->label);
+      p = put_cstr(p, x->label, 64);
       continue;
     }
     if (x->special && x->field->special == dbw::Special::kInvalid) {
-      l.put(x->note);
+      p = put_cstr(p, x->note, 64);
       continue;
     }
-    l.readable(*x);
+    p = put_readable(p, *x);
     if (x->kind == dbw::FieldKind::kValue && x->field->unit_len != 0) {
-      l.put(' ');
-      l.put(x->field->unit, x->field->unit_len);
+      *p++ = ' ';
+      p = put(p, x->field->unit, x->field->unit_len);
     }
     if (x->note != nullptr) {
-      l.put(" (", 2);
-      l.put(x->note);
-      l.put(')');
+      p = put(p, " (", 2);
+      p = put_cstr(p, x->note, 64);
+      *p++ = ')';
     }
   }
   bool any_flag = false;
   for (const dbw::Signal& x : s) {
-    if (!x.flag || x.raw == 0) continue;
-    l.put(any_flag ? " " : "  [", any_flag ? 1 : 3);
-    l.put(x.name, x.field->name_len);
+    if (!x.flag || x.raw == 0 || p >= limit) continue;
+    p = put(p, any_flag ? " " : "  [", any_flag ? 1 : 3);
+    p = put(p, x.name, x.field->name_len);
     any_flag = true;
   }
-  if (any_flag) l.put(']');
-  if (s.status.reserved_set()) {
-    l.put("  reserved bits 0x");
-    l.hex(s.status.reserved_bits, 16);
+  if (any_flag) *p++ = ']';
+  if (s.status.reserved_set() && p < limit) {
+    p = put(p, "  reserved bits 0x", 18);
+    p = put_hex(p, s.status.reserved_bits, 16);
   }
-  return l.finish();
+  *p = '\0';
+  return static_cast<std::size_t>(p - buf);
 }
 
 std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
-  Line l(buf);
+  char* p = buf;
+  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;
   const CanFrame& f = record.frame.frame;
-  l.put("{\"t\": ");
-  l.seconds(record.frame.t_ns);
-  l.put(", \"iface\": ");
-  l.json_string(record.iface);
-  l.put(", \"id\": ");
-  l.uint(f.id);
-  l.put(", \"name\": ");
-  if (s.descriptor != nullptr) {
-    l.json_string(s.descriptor->name);
-  } else {
-    l.put("null");
-  }
+  p = put(p, "{\"t\": ", 6);
+  p = put_seconds(p, record.frame.t_ns);
+  p = put(p, ", \"iface\": ", 11);
+  p = put_json_string(p, record.iface.substr(0, 15));
+  p = put(p, ", \"id\": ", 8);
+  p = put_uint(p, f.id);
+  p = put(p, ", \"name\": ", 10);
+  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, 40)) : put(p, "null", 4);
   if (!s.status.ok()) {
-    char reason[kMaxLine];
-    Line r(reason);
-    put_reason(r, s, f);
-    const std::size_t n = r.finish();
-    l.put(", \"error\": ");
-    l.json_string(std::string_view(reason, n));
-    l.put('}');
-    return l.finish();
+    char reason[kPieceRoom];
+    const auto n = static_cast<std::size_t>(put_reason(reason, s, f) - reason);
+    p = put(p, ", \"error\": ", 11);
+    p = put_json_string(p, std::string_view(reason, n).substr(0, (kMaxLine - 1 - static_cast<std::size_t>(p - buf) - 2) / 6));
+    p = put(p, "}", 1);
+    *p = '\0';
+    return static_cast<std::size_t>(p - buf);
   }
-  l.put(", \"signals\": {");
-  for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
-    if (x != s.begin()) l.put(", ");
-    l.put('"');
-    l.put(x->name, x->field->name_len);
-    l.put("\": ", 3);
-    l.number(*x);
+  p = put(p, ", \"signals\": {", 14);
+  for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
+    if (x != s.begin()) p = put(p, ", ", 2);
+    *p++ = '"';
+    p = put(p, x->name, x->field->name_len);
+    p = put(p, "\": ", 3);
+    p = put_number(p, *x);
   }
-  l.put("}}");
-  return l.finish();
+  p = put(p, "}}", 2);
+  *p = '\0';
+  return static_cast<std::size_t>(p - buf);
 }
 
 namespace {
