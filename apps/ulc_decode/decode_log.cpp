@@ -25,14 +25,21 @@ constexpr std::array<char, 200> kDigitPairs = [] {
   return t;
 }();
 
-/// The number of decimal digits of v (1..20).
-inline int decimal_length(std::uint64_t v) {
-  int n = 1;
-  for (std::uint64_t p = 10; v >= p; p *= 10) {
-    ++n;
-    if (n == 20) break;  // 10^19 <= v: the next power would overflow
+constexpr std::array<std::uint64_t, 20> kPow10 = [] {
+  std::array<std::uint64_t, 20> t{};
+  std::uint64_t p = 1;
+  for (auto& x : t) {
+    x = p;
+    p *= 10;
   }
-  return n;
+  return t;
+}();
+
+/// The number of decimal digits of v (1..20), from its bit length (1233 / 4096 ~ log10 2).
+inline int decimal_length(std::uint64_t v) {
+  const std::uint64_t w = v | 1;  // the same length; 0 has one digit
+  const int t = ((64 - __builtin_clzll(w)) * 1233) >> 12;  // the length, or one more
+  return t + (w >= kPow10[static_cast<std::size_t>(t)] ? 1 : 0);
 }
 
 /// Writes the n = decimal_length(v) digits of v at d, two per step from the end.
@@ -57,16 +64,6 @@ inline int digits_of(std::uint64_t v, char (&d)[20]) {
   put_digits(v, d, n);
   return n;
 }
-
-constexpr std::array<std::uint64_t, 20> kPow10 = [] {
-  std::array<std::uint64_t, 20> t{};
-  std::uint64_t p = 1;
-  for (auto& x : t) {
-    x = p;
-    p *= 10;
-  }
-  return t;
-}();
 
 /// put_decimal for 0.001 <= v / 10^k < 100000, where the fixed form is never longer than the
 /// scientific one: the integer part, then the k fraction digits without their trailing zeros.
@@ -224,6 +221,88 @@ inline char* put_seconds(char* p, std::int64_t t_ns) {
   return p + 7;
 }
 
+}  // namespace
+
+char* put_general6(char* p, std::int64_t n, std::int64_t den) {
+  if (n == 0) {
+    *p = '0';
+    return p + 1;
+  }
+  constexpr std::uint64_t kExact = std::uint64_t{1} << 53;  // n and den convert to double exactly
+  const std::uint64_t big = n < 0 ? 0 - static_cast<std::uint64_t>(n) : static_cast<std::uint64_t>(n);
+  if (den <= 0 || big >= kExact || static_cast<std::uint64_t>(den) >= kExact) return nullptr;
+  const auto d0 = static_cast<std::uint64_t>(den);
+  // q = round(|n| / den * 10^(5 - e)) with 10^5 <= q < 10^6: e is the decimal exponent.
+  int e = decimal_length(big) - decimal_length(d0);
+  std::uint64_t q = 0;
+  std::uint64_t r = 0;
+  std::uint64_t d = 0;
+  for (int tries = 0;; ++tries) {
+    const int s = 5 - e;
+    if (s < -19 || s > 19 || tries == 3) return nullptr;
+    const std::uint64_t scale = kPow10[static_cast<std::size_t>(s < 0 ? -s : s)];
+    std::uint64_t num = big;
+    d = d0;
+    if (s >= 0) {
+      if (big > (std::uint64_t{1} << 62) / scale) return nullptr;
+      num = big * scale;
+    } else {
+      if (d0 > (std::uint64_t{1} << 62) / scale) return nullptr;
+      d = d0 * scale;
+    }
+    q = num / d;
+    r = num % d;
+    if (q >= 1'000'000) {
+      ++e;
+    } else if (q < 100'000) {
+      --e;
+    } else {
+      break;
+    }
+  }
+  // Round to nearest. The double to_chars sees is within 3 ulp of |n| / den: 3.4e-10 of a
+  // unit of q. Nearer than that to a tie (2r = d) the double's side is unknown: give up.
+  const std::uint64_t two_r = 2 * r;
+  const std::uint64_t off = two_r > d ? two_r - d : d - two_r;
+  if (off <= (d >> 28)) return nullptr;
+  if (two_r > d && ++q == 1'000'000) {
+    q = 100'000;
+    ++e;
+  }
+  char digits[6];
+  put_digits(q, digits, 6);
+  int nd = 6;
+  while (nd > 1 && digits[nd - 1] == '0') --nd;
+  if (n < 0) *p++ = '-';
+  if (e < -4 || e >= 6) {  // %g: scientific below 1e-4 and from 1e6 (precision 6)
+    *p++ = digits[0];
+    if (nd > 1) {
+      *p++ = '.';
+      p = put(p, digits + 1, static_cast<std::size_t>(nd - 1));
+    }
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    const int ae = e < 0 ? -e : e;
+    if (ae >= 100) *p++ = static_cast<char>('0' + ae / 100);
+    std::memcpy(p, &kDigitPairs[2 * static_cast<std::size_t>(ae % 100)], 2);
+    return p + 2;
+  }
+  if (e >= 0) {
+    p = put(p, digits, static_cast<std::size_t>(e + 1));
+    if (nd > e + 1) {
+      *p++ = '.';
+      p = put(p, digits + e + 1, static_cast<std::size_t>(nd - e - 1));
+    }
+    return p;
+  }
+  *p++ = '0';
+  *p++ = '.';
+  for (int i = 0; i < -e - 1; ++i) *p++ = '0';
+  return put(p, digits, static_cast<std::size_t>(nd));
+}
+
+namespace {
+
 /// The shortest round-trip form of a signal's value (what std::to_chars(double) writes),
 /// made from the raw integer when the field's scale is decimal.
 char* put_number(char* p, const dbw::Signal& x) {
@@ -244,6 +323,10 @@ char* put_readable(char* p, const dbw::Signal& x) {
   if (decimal || x.special) {
     char* const end = put_number(p, x);
     if (end - p <= 10) return end;
+  }
+  if (f != nullptr && !x.special) {  // the value is raw * num / den exactly: no double needed
+    const bool scaled = f->kind == dbw::FieldKind::kValue;
+    if (char* const end = put_general6(p, scaled ? x.raw * f->scale.num : x.raw, scaled ? f->scale.den : 1)) return end;
   }
   return std::to_chars(p, p + 32, x.value, std::chars_format::general, 6).ptr;
 }

@@ -76,4 +76,11 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
 std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
                         char (&buf)[kMaxLine]);
 
+/// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)
+/// does (what the text form prints for a pedal fraction), from the integers alone, and returns
+/// the end; nullptr (nothing written) when it cannot be sure of the same text: a value within
+/// the double's error of a rounding tie, |n| or den at or over 2^53, or den <= 0. Writes at
+/// most 13 characters.
+char* put_general6(char* p, std::int64_t n, std::int64_t den);
+
 }  // namespace ulc::apps

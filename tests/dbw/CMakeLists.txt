@@ -34,3 +34,9 @@ add_test(NAME dbw.ulc_decode_cli
           --make-sample $<TARGET_FILE:make_sample_drive>
           --source-dir ${PROJECT_SOURCE_DIR})
 set_tests_properties(dbw.ulc_decode_cli PROPERTIES LABELS "dbw;python" TIMEOUT 120)
+
+# ulc_decode's number printing against std::to_chars.
+ulc_add_test(NAME test_decode_format
+  SOURCES test_decode_format.cpp
+  LIBS ulc_decode_lib
+  LABELS dbw)
