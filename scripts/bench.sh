@@ -42,7 +42,7 @@ if ! python3 -c "import cantools, can" 2>/dev/null; then
   echo "bench.sh: python3 lacks cantools or python-can; run scripts/setup.sh" >&2
   exit 1
 fi
-for tool in /usr/bin/time strace; do
+for tool in /usr/bin/time strace valgrind; do
   command -v "$tool" >/dev/null || { echo "bench.sh: $tool is missing; run scripts/setup.sh" >&2; exit 1; }
 done
 
@@ -184,6 +184,22 @@ timed decode_text_peer "$BUILD/apps/ulc_decode" --no-summary "$W/log_peer.log"
 timed peer_cantools python3 bench/peers/decode_peer.py "$W/log_peer.log"
 timed peer_cantools_json python3 bench/peers/decode_peer.py --json "$W/log_peer.log"
 timed peer_python_can python3 bench/peers/decode_peer.py --reader python-can "$W/log_peer.log"
+# Instructions per frame (callgrind), which a loaded machine does not blur: the peers' slice
+# minus a one-frame log (the start-up), per frame.
+head -n 1 "$W/log_peer.log" > "$W/log_one.log"
+note_cmd decode_callgrind "valgrind --tool=callgrind $BUILD/apps/ulc_decode {--no-summary | --json --no-summary | --summary-only} \$TMP/log_peer.log, and the same on its first line alone"
+echo "bench.sh: decode_callgrind" >&2
+for mode in text json summary; do
+  case $mode in
+    text) args=(--no-summary) ;;
+    json) args=(--json --no-summary) ;;
+    summary) args=(--summary-only) ;;
+  esac
+  for log in log_peer log_one; do
+    valgrind --tool=callgrind --callgrind-out-file=/dev/null "$BUILD/apps/ulc_decode" "${args[@]}" "$W/$log.log" \
+      2>&1 >/dev/null | sed -n 's/.*Collected : //p' > "$W/callgrind_${mode}_$log.txt"
+  done
+done
 
 # --- ulc_node over a long drive that keeps driving: 10, 30, 60 simulated minutes -------------
 if [ "$quick" = 1 ]; then drive_minutes=(1 2); else drive_minutes=(10 30 60); fi

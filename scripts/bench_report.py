@@ -386,6 +386,17 @@ for key, what, ref in [("peer_cantools", "cantools, text", ulc_peer_rate),
                  "ulc_decode is %sx faster" % num(ref / p["frames_per_s"]) if ref and p["frames_per_s"] > 0 else "-"])
 w(table(["decoder", "frames", "CPU", "frames/s", "max RSS", "ratio"], rows))
 
+w("Instructions per frame (callgrind, the peers' slice less a one-frame log's start-up): the"
+  " figure a loaded machine does not change, to compare builds by.\n")
+w(header("decode_callgrind"))
+rows = []
+for mode, what in [("text", "`ulc_decode` text"), ("json", "`ulc_decode --json`"),
+                   ("summary", "`ulc_decode --summary-only`")]:
+    whole = int(open(path("callgrind_%s_log_peer.txt" % mode)).read().split()[0].replace(",", ""))
+    start = int(open(path("callgrind_%s_log_one.txt" % mode)).read().split()[0].replace(",", ""))
+    rows.append([what, num(npeer), num(whole - start), num((whole - start) / max(npeer - 1, 1))])
+w(table(["decoder", "frames", "instructions", "instructions per frame"], rows))
+
 w("### Codec (bench/dbw)\n")
 w(header("dbw"))
 dec = [b for n, b in dbw.items() if n.startswith("BM_Decode<")]

@@ -17,7 +17,7 @@ APT_PACKAGES=(
   can-utils                        # candump, canplayer, log2asc (docs/deployment.md, record test)
   liblcm-java                      # lcm.jar: the Java LCM types for lcm-spy (built with a JDK)
   python3-pip python3-venv
-  strace time                      # scripts/bench.sh: syscall counts and max RSS
+  strace time valgrind             # scripts/bench.sh: syscall counts, max RSS, instructions per frame
   pybind11-dev python3-dev         # the ulc Python package (python/)
   clang libclang-rt-14-dev         # libFuzzer harnesses (fuzz preset, scripts/fuzz.sh)
   gcovr                            # coverage report and floors (scripts/coverage.sh)

@@ -193,6 +193,12 @@ inline char* put(char* p, const char* s, std::size_t len) {
   return p + len;
 }
 inline char* put(char* p, std::string_view s) { return put(p, s.data(), s.size()); }
+/// A literal, its length known when compiling.
+template <std::size_t N>
+inline char* put_lit(char* p, const char (&s)[N]) {
+  std::memcpy(p, s, N - 1);
+  return p + N - 1;
+}
 /// A string of unknown length, at most `room` bytes of it.
 inline char* put_cstr(char* p, const char* s, std::size_t room = kPieceRoom) {
   return put(p, s, std::min(std::strlen(s), room));
@@ -338,7 +344,7 @@ inline char* put_json_string(char* p, std::string_view s) {
       *p++ = '\\';
       *p++ = c;
     } else if (static_cast<unsigned char>(c) < 0x20) {
-      p = put(p, "\\u00", 4);
+      p = put_lit(p, "\\u00");
       p = put_hex(p, static_cast<unsigned char>(c), 2);
     } else {
       *p++ = c;
@@ -355,23 +361,23 @@ char* put_reason(char* p, const dbw::FrameSignals& s, const CanFrame& f) {
   p = put_cstr(p, dbw::to_string(s.status.error), 64);
   switch (s.status.error) {
     case dbw::DecodeError::kShortLength:
-      p = put(p, " (", 2);
+      p = put_lit(p, " (");
       p = put_uint(p, f.len);
-      p = put(p, " of ", 4);
+      p = put_lit(p, " of ");
       p = put_uint(p, s.descriptor->length);
-      p = put(p, " bytes)", 7);
+      p = put_lit(p, " bytes)");
       break;
     case dbw::DecodeError::kUndefinedValue:
     case dbw::DecodeError::kUnknownMux:
-      p = put(p, " in ", 4);
+      p = put_lit(p, " in ");
       p = put_cstr(p, s.status.field, 64);
       break;
     case dbw::DecodeError::kReservedBitsSet:
-      p = put(p, " (", 2);
+      p = put_lit(p, " (");
       p = put_cstr(p, s.status.field, 64);
-      p = put(p, ": 0x", 4);
+      p = put_lit(p, ": 0x");
       p = put_hex(p, s.status.reserved_bits, 16);
-      p = put(p, ")", 1);
+      p = put_lit(p, ")");
       break;
     default: break;
   }
@@ -394,13 +400,13 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   p = put_id(p, f);
   *p++ = ' ';
   char* const name_at = p;
-  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, 40) : put(p, "?", 1);
+  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, 40) : put_lit(p, "?");
   if (p < name_at + 19) {  // names padded to the longest, WheelPositionReport
     std::memset(p, ' ', static_cast<std::size_t>(name_at + 19 - p));
     p = name_at + 19;
   }
   if (!s.status.ok()) {
-    p = put(p, " ! ", 3);
+    p = put_lit(p, " ! ");
     p = put_reason(p, s, f);
     *p = '\0';
     return static_cast<std::size_t>(p - buf);
@@ -411,22 +417,22 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   while (first_value != s.end() && first_value->flag) ++first_value;
   for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
     if (x->flag) continue;
-    p = put(p, "  ", x == first_value ? 1 : 2);
+    p = x == first_value ? put_lit(p, " ") : put_lit(p, "  ");
     if (x->kind == dbw::FieldKind::kChar) {
       const dbw::Signal* last = x;
       while (last + 1 != s.end() && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
       p = put(p, x->name, x->field->name_len);
       if (last != x) {
-        p = put(p, "..", 2);
+        p = put_lit(p, "..");
         const std::size_t prefix = std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
         p = put(p, last->name + prefix, last->field->name_len - prefix);
       }
-      p = put(p, "=\"", 2);
+      p = put_lit(p, "=\"");
       for (const dbw::Signal* c = x; c <= last; ++c) {
         if (c->raw >= 0x20 && c->raw < 0x7F) {
           *p++ = static_cast<char>(c->raw);
         } else {
-          p = put(p, "\\x", 2);
+          p = put_lit(p, "\\x");
           p = put_hex(p, static_cast<std::uint64_t>(c->raw), 2);
         }
       }
@@ -450,7 +456,7 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
       p = put(p, x->field->unit, x->field->unit_len);
     }
     if (x->note != nullptr) {
-      p = put(p, " (", 2);
+      p = put_lit(p, " (");
       p = put_cstr(p, x->note, 64);
       *p++ = ')';
     }
@@ -458,13 +464,13 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   bool any_flag = false;
   for (const dbw::Signal& x : s) {
     if (!x.flag || x.raw == 0 || p >= limit) continue;
-    p = put(p, any_flag ? " " : "  [", any_flag ? 1 : 3);
+    p = any_flag ? put_lit(p, " ") : put_lit(p, "  [");
     p = put(p, x.name, x.field->name_len);
     any_flag = true;
   }
   if (any_flag) *p++ = ']';
   if (s.status.reserved_set() && p < limit) {
-    p = put(p, "  reserved bits 0x", 18);
+    p = put_lit(p, "  reserved bits 0x");
     p = put_hex(p, s.status.reserved_bits, 16);
   }
   *p = '\0';
@@ -475,32 +481,32 @@ std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSig
   char* p = buf;
   const char* const limit = buf + kMaxLine - 1 - kPieceRoom;
   const CanFrame& f = record.frame.frame;
-  p = put(p, "{\"t\": ", 6);
+  p = put_lit(p, "{\"t\": ");
   p = put_seconds(p, record.frame.t_ns);
-  p = put(p, ", \"iface\": ", 11);
+  p = put_lit(p, ", \"iface\": ");
   p = put_json_string(p, record.iface.substr(0, 15));
-  p = put(p, ", \"id\": ", 8);
+  p = put_lit(p, ", \"id\": ");
   p = put_uint(p, f.id);
-  p = put(p, ", \"name\": ", 10);
-  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, 40)) : put(p, "null", 4);
+  p = put_lit(p, ", \"name\": ");
+  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, 40)) : put_lit(p, "null");
   if (!s.status.ok()) {
     char reason[kPieceRoom];
     const auto n = static_cast<std::size_t>(put_reason(reason, s, f) - reason);
-    p = put(p, ", \"error\": ", 11);
+    p = put_lit(p, ", \"error\": ");
     p = put_json_string(p, std::string_view(reason, n).substr(0, (kMaxLine - 1 - static_cast<std::size_t>(p - buf) - 2) / 6));
-    p = put(p, "}", 1);
+    p = put_lit(p, "}");
     *p = '\0';
     return static_cast<std::size_t>(p - buf);
   }
-  p = put(p, ", \"signals\": {", 14);
+  p = put_lit(p, ", \"signals\": {");
   for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
-    if (x != s.begin()) p = put(p, ", ", 2);
+    if (x != s.begin()) p = put_lit(p, ", ");
     *p++ = '"';
     p = put(p, x->name, x->field->name_len);
-    p = put(p, "\": ", 3);
+    p = put_lit(p, "\": ");
     p = put_number(p, *x);
   }
-  p = put(p, "}}", 2);
+  p = put_lit(p, "}}");
   *p = '\0';
   return static_cast<std::size_t>(p - buf);
 }
@@ -624,57 +630,59 @@ std::string escaped(std::string_view s) {
   return out;
 }
 
-void print_summary(const DecodeLogSummary& s, std::FILE* err) {
-  std::fprintf(err, "ulc_decode: %llu frames from %llu lines (%llu decoded, %llu undecodable; %llu lines ignored, %llu malformed)\n",
+bool print_summary(const DecodeLogSummary& s, std::FILE* err) {
+  bool ok = true;  // every write checked: a summary that cannot be written is reported
+  ok = std::fprintf(err, "ulc_decode: %llu frames from %llu lines (%llu decoded, %llu undecodable; %llu lines ignored, %llu malformed)\n",
                static_cast<unsigned long long>(s.frames), static_cast<unsigned long long>(s.lines),
                static_cast<unsigned long long>(s.decoded), static_cast<unsigned long long>(s.frames - s.decoded),
-               static_cast<unsigned long long>(s.ignored_lines), static_cast<unsigned long long>(s.malformed_lines));
-  std::fprintf(err, "  %-8s %-20s %8s %12s\n", "id", "message", "frames", "undecodable");
+               static_cast<unsigned long long>(s.ignored_lines), static_cast<unsigned long long>(s.malformed_lines)) >= 0 && ok;
+  ok = std::fprintf(err, "  %-8s %-20s %8s %12s\n", "id", "message", "frames", "undecodable") >= 0 && ok;
   for (std::size_t i = 0; i < dbw::kDescriptors.size(); ++i) {
     if (s.frames_per_message[i] == 0) continue;
-    std::fprintf(err, "  %03X      %-20s %8llu %12llu\n", static_cast<unsigned>(dbw::kDescriptors[i].id),
+    ok = std::fprintf(err, "  %03X      %-20s %8llu %12llu\n", static_cast<unsigned>(dbw::kDescriptors[i].id),
                  dbw::kDescriptors[i].name, static_cast<unsigned long long>(s.frames_per_message[i]),
-                 static_cast<unsigned long long>(s.undecodable_per_message[i]));
+                 static_cast<unsigned long long>(s.undecodable_per_message[i])) >= 0 && ok;
   }
   for (const auto& [key, count] : s.unknown_ids) {
     const bool extended = (key >> 32) & 1u;
     const bool error = (key >> 33) & 1u;
     const auto id = static_cast<unsigned>(key & 0xFFFFFFFFu);
     const char* what = error ? "(error frame)" : extended ? "(extended, unknown)" : "(unknown)";
-    std::fprintf(err, extended || error ? "  %08X %-20s %8llu %12llu\n" : "  %03X      %-20s %8llu %12llu\n", id, what,
-                 static_cast<unsigned long long>(count), static_cast<unsigned long long>(count));
+    ok = std::fprintf(err, extended || error ? "  %08X %-20s %8llu %12llu\n" : "  %03X      %-20s %8llu %12llu\n", id, what,
+                 static_cast<unsigned long long>(count), static_cast<unsigned long long>(count)) >= 0 && ok;
   }
   bool any = false;
   for (std::size_t r = 1; r < kDecodeErrorCount; ++r) {
     if (s.rejected_by_reason[r] == 0) continue;
-    std::fprintf(err, "%s%s %llu", any ? ", " : "  undecodable: ", dbw::to_string(static_cast<dbw::DecodeError>(r)),
-                 static_cast<unsigned long long>(s.rejected_by_reason[r]));
+    ok = std::fprintf(err, "%s%s %llu", any ? ", " : "  undecodable: ", dbw::to_string(static_cast<dbw::DecodeError>(r)),
+                 static_cast<unsigned long long>(s.rejected_by_reason[r])) >= 0 && ok;
     any = true;
   }
-  if (any) std::fprintf(err, "\n");
+  if (any) ok = std::fprintf(err, "\n") >= 0 && ok;
   if (s.reserved_bits_frames != 0) {
-    std::fprintf(err, "  reserved bits set in %llu decoded frames (accepted, see docs/protocol.md)\n",
-                 static_cast<unsigned long long>(s.reserved_bits_frames));
+    ok = std::fprintf(err, "  reserved bits set in %llu decoded frames (accepted, see docs/protocol.md)\n",
+                 static_cast<unsigned long long>(s.reserved_bits_frames)) >= 0 && ok;
   }
   const dbw::LicenseAssembler& a = s.license;
   if (a.pages_seen != 0) {
-    std::fprintf(err, "  license:");
+    ok = std::fprintf(err, "  license:") >= 0 && ok;
     if (dbw::vin_complete(a)) {
-      std::fprintf(err, " VIN %s", escaped(dbw::vin(a)).c_str());
+      ok = std::fprintf(err, " VIN %s", escaped(dbw::vin(a)).c_str()) >= 0 && ok;
     } else {
-      std::fprintf(err, " VIN incomplete");
+      ok = std::fprintf(err, " VIN incomplete") >= 0 && ok;
     }
     if (dbw::date_complete(a)) {
-      std::fprintf(err, ", build date %s", escaped(dbw::build_date(a)).c_str());
+      ok = std::fprintf(err, ", build date %s", escaped(dbw::build_date(a)).c_str()) >= 0 && ok;
     } else {
-      std::fprintf(err, ", build date incomplete");
+      ok = std::fprintf(err, ", build date incomplete") >= 0 && ok;
     }
     if (dbw::mac_complete(a)) {
-      std::fprintf(err, ", MAC %02X:%02X:%02X:%02X:%02X:%02X\n", a.mac[0], a.mac[1], a.mac[2], a.mac[3], a.mac[4], a.mac[5]);
+      ok = std::fprintf(err, ", MAC %02X:%02X:%02X:%02X:%02X:%02X\n", a.mac[0], a.mac[1], a.mac[2], a.mac[3], a.mac[4], a.mac[5]) >= 0 && ok;
     } else {
-      std::fprintf(err, ", MAC incomplete\n");
+      ok = std::fprintf(err, ", MAC incomplete\n") >= 0 && ok;
     }
   }
+  return std::fflush(err) == 0 && ok;
 }
 
 }  // namespace ulc::apps

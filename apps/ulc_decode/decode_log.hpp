@@ -61,9 +61,10 @@ struct DecodeLogSummary {
 /// to `out` (write_failed, write_errno): output that cannot be written is not silently lost.
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err);
 
-/// Writes the summary of a run to `err`. VIN and build-date bytes that are not printable ASCII
-/// are shown as \xNN, so no byte from the bus reaches the terminal raw.
-void print_summary(const DecodeLogSummary& summary, std::FILE* err);
+/// Writes the summary of a run to `err` and flushes it; false when any write failed. VIN and
+/// build-date bytes that are not printable ASCII are shown as \xNN, so no byte from the bus
+/// reaches the terminal raw.
+[[nodiscard]] bool print_summary(const DecodeLogSummary& summary, std::FILE* err);
 
 /// `s` with every byte outside printable ASCII, and the backslash, written as \xNN.
 std::string escaped(std::string_view s);

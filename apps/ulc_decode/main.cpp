@@ -6,7 +6,8 @@
 //
 // Exit status: 0 when every line was read and every output written; 1 when a line was
 // malformed or reading failed; 2 when the log cannot be opened; 3 when the output cannot be
-// written (stdout full or closed: the message names it and the OS reason); CLI11's codes
+// written (stdout full or closed: the message names it and the OS reason; or the summary on
+// stderr); CLI11's codes
 // (above 100) for a bad command line. Frames that do not decode (unknown id, short, ...) are
 // data, not failures: they are printed with their reason and counted in the summary.
 
@@ -32,7 +33,7 @@ int main(int argc, char** argv) {
       "Frames that do not decode are printed with the reason; malformed log lines are reported\n"
       "on stderr with their line number; a summary of frames per message goes to stderr at the end.\n"
       "Exit status: 0 ok, 1 malformed line or read error, 2 log cannot be opened,\n"
-      "3 output cannot be written, above 100 bad command line."};
+      "3 output (or the summary on stderr) cannot be written, above 100 bad command line."};
   app.name("ulc_decode");
   app.set_version_flag("--version", ulc::apps::version_text("ulc_decode"));
   std::string path = "-";
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     const std::string text = ulc::apps::dbc_text(ulc::dbw::pacifica::kPlatform);
     errno = 0;
     if (std::fwrite(text.data(), 1, text.size(), stdout) != text.size() || std::fflush(stdout) != 0) {
-      std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n", errno != 0 ? std::strerror(errno) : "write error");
+      (void)std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n", errno != 0 ? std::strerror(errno) : "write error");
       return 3;
     }
     return 0;
@@ -78,12 +79,12 @@ int main(int argc, char** argv) {
       ulc::can_io::CandumpReader reader = ulc::can_io::CandumpReader::open(path);
       summary = ulc::apps::decode_log(reader, format, stdout, stderr);
     } catch (const std::exception& e) {
-      std::fprintf(stderr, "ulc_decode: %s\n", e.what());
+      (void)std::fprintf(stderr, "ulc_decode: %s\n", e.what());
       return 2;
     }
   }
   if (summary.frames == 0 && summary.ignored_lines != 0) {
-    std::fprintf(stderr,
+    (void)std::fprintf(stderr,
                  "ulc_decode: no frame among %llu lines; expected candump -L lines such as "
                  "\"(1699999999.123456) can0 065#0011223344556677\" or candump lines such as "
                  "\"  can0  065   [8]  00 11 22 33 44 55 66 77\"\n",
@@ -95,10 +96,10 @@ int main(int argc, char** argv) {
     summary.write_errno = errno;
   }
   if (summary.write_failed) {
-    std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n",
+    (void)std::fprintf(stderr, "ulc_decode: cannot write to stdout: %s\n",
                  summary.write_errno != 0 ? std::strerror(summary.write_errno) : "write error");
   }
-  if (!no_summary) ulc::apps::print_summary(summary, stderr);
+  if (!no_summary && !ulc::apps::print_summary(summary, stderr)) return 3;  // stderr closed or full
   if (summary.write_failed) return 3;
   return summary.malformed_lines != 0 || summary.read_failed ? 1 : 0;
 }

@@ -156,6 +156,10 @@ def main():
     with open("/dev/full", "w") as full:
         r = subprocess.run([exe, "--json", "--no-summary", sample], stdout=full, stderr=subprocess.PIPE, text=True)
     check(r.returncode == 3 and "cannot write to stdout" in r.stderr, "JSON to /dev/full: exit %d" % r.returncode)
+    # A summary that cannot be written (stderr full) is a failed output too, exit 3.
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([exe, "--summary-only", sample], stdout=subprocess.PIPE, stderr=full, text=True)
+    check(r.returncode == 3, "summary to /dev/full: exit %d (want 3)" % r.returncode)
     # A directory is refused at open, naming it and the reason.
     r = run([exe, golden])
     check(r.returncode == 2 and ("'%s'" % golden) in r.stderr and "Is a directory" in r.stderr,
