@@ -9,7 +9,6 @@
 #include <string>
 #include <string_view>
 
-#include "ulc/dbw/pacifica.hpp"
 
 namespace ulc::apps {
 
@@ -97,7 +96,7 @@ char* put_decimal(char* p, std::int64_t scaled, int k) {
   const std::uint64_t v = neg ? 0 - static_cast<std::uint64_t>(scaled) : static_cast<std::uint64_t>(scaled);
   if (k >= 0 && k < 17) {
     const std::uint64_t unit = kPow10[static_cast<std::size_t>(k)];
-    if (v / unit < 100000 && (k < 3 || v >= kPow10[static_cast<std::size_t>(k - 3)])) {
+    if (v / unit < 100000 && (k < 3 || v >= kPow10[static_cast<std::size_t>(k) - 3])) {
       if (neg) *p++ = '-';
       return put_fixed_decimal(p, v, k);
     }
@@ -141,38 +140,18 @@ char* put_decimal(char* p, std::int64_t scaled, int k) {
 }
 
 // Lines are written through a bare cursor (p = put(p, ...)) that stays in a register. Room is
-// checked once per piece (the header, one signal, one flag, the reason) against kPieceRoom,
-// the most any piece can take (checked below from the message descriptions), instead of at
-// every byte; a line that would pass kMaxLine ends at the last piece that fits (none does).
+// checked once per piece (the header, one signal, one flag, the reason) against kPieceRoom
+// instead of at every byte: every piece is bounded by construction (names at most kMaxName
+// characters, units kMaxUnit, labels and notes kMaxWord, numbers 32: "  NAME=value unit (note)"
+// is 2 + 40 + 1 + 64 + 1 + 16 + 2 + 64 + 1 = 191), and a line that would pass kMaxLine ends at
+// the last piece that fits. No name, unit, label or note of the protocol comes near the bounds.
 constexpr std::size_t kPieceRoom = 192;
+constexpr std::size_t kMaxName = 40;
+constexpr std::size_t kMaxUnit = 16;
+constexpr std::size_t kMaxWord = 64;
+static_assert(2 + kMaxName + 1 + kMaxWord + 1 + kMaxUnit + 2 + kMaxWord + 1 <= kPieceRoom, "a signal fits a piece");
+static_assert(2 + 2 * kMaxName + 4 + 4 * dbw::kMaxSignals + 1 <= kPieceRoom, "a run of characters fits a piece");
 
-constexpr std::size_t cstr_length(const char* s) {
-  std::size_t n = 0;
-  while (s[n] != '\0') ++n;
-  return n;
-}
-
-/// The longest text one signal of `m` can print: "  NAME=value unit (note)", an enum label, or
-/// a run of characters "  VIN00..16=\"\xNN..\"".
-constexpr std::size_t longest_piece(const dbw::MessageSpec& m) {
-  std::size_t most = 0;
-  for (const dbw::FieldSpec& f : m) {
-    std::size_t value = 32;  // a number
-    for (std::uint8_t i = 0; i < f.value_count; ++i) value = std::max(value, cstr_length(f.values[i].name));
-    const std::size_t note = f.special_note != nullptr ? cstr_length(f.special_note) + 3 : 0;
-    const std::size_t chars = f.kind == dbw::FieldKind::kChar ? 2 * f.name_len + 4 + 4 * dbw::kMaxSignals + 1 : 0;
-    most = std::max({most, 2 + std::size_t{f.name_len} + 1 + value + 1 + f.unit_len + note, chars});
-  }
-  return most;
-}
-
-constexpr bool pieces_fit() {
-  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
-    if (longest_piece(*m) > kPieceRoom || cstr_length(m->descriptor->name) > 40) return false;
-  }
-  return true;
-}
-static_assert(pieces_fit(), "kPieceRoom holds the longest signal of every message");
 
 /// Copies len bytes (at most kPieceRoom) to p; short ones, names and units, as two overlapping
 /// word copies instead of a call.
@@ -284,7 +263,7 @@ char* put_general6(char* p, std::int64_t n, std::int64_t den) {
     *p++ = digits[0];
     if (nd > 1) {
       *p++ = '.';
-      p = put(p, digits + 1, static_cast<std::size_t>(nd - 1));
+      p = put(p, digits + 1, static_cast<std::size_t>(nd) - 1);
     }
     *p++ = 'e';
     *p++ = e < 0 ? '-' : '+';
@@ -294,10 +273,10 @@ char* put_general6(char* p, std::int64_t n, std::int64_t den) {
     return p + 2;
   }
   if (e >= 0) {
-    p = put(p, digits, static_cast<std::size_t>(e + 1));
+    p = put(p, digits, static_cast<std::size_t>(e) + 1);
     if (nd > e + 1) {
       *p++ = '.';
-      p = put(p, digits + e + 1, static_cast<std::size_t>(nd - e - 1));
+      p = put(p, digits + e + 1, static_cast<std::size_t>(nd) - static_cast<std::size_t>(e) - 1);
     }
     return p;
   }
@@ -385,7 +364,7 @@ char* put_reason(char* p, const dbw::FrameSignals& s, const CanFrame& f) {
 }
 
 /// The header both forms share the room of: time, interface (<= 15), id, name; < kPieceRoom.
-static_assert(20 + 1 + 15 + 1 + 8 + 1 + 40 + 3 < kPieceRoom, "the header fits one piece");
+static_assert(20 + 1 + 15 + 1 + 8 + 1 + kMaxName + 3 < kPieceRoom, "the header fits one piece");
 
 }  // namespace
 
@@ -400,7 +379,7 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   p = put_id(p, f);
   *p++ = ' ';
   char* const name_at = p;
-  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, 40) : put_lit(p, "?");
+  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, kMaxName) : put_lit(p, "?");
   if (p < name_at + 19) {  // names padded to the longest, WheelPositionReport
     std::memset(p, ' ', static_cast<std::size_t>(name_at + 19 - p));
     p = name_at + 19;
@@ -421,11 +400,11 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
     if (x->kind == dbw::FieldKind::kChar) {
       const dbw::Signal* last = x;
       while (last + 1 != s.end() && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
-      p = put(p, x->name, x->field->name_len);
+      p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
       if (last != x) {
         p = put_lit(p, "..");
         const std::size_t prefix = std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
-        p = put(p, last->name + prefix, last->field->name_len - prefix);
+        p = put(p, last->name + prefix, std::min<std::size_t>(last->field->name_len - prefix, kMaxName));
       }
       p = put_lit(p, "=\"");
       for (const dbw::Signal* c = x; c <= last; ++c) {
@@ -440,24 +419,24 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
       x = last;
       continue;
     }
-    p = put(p, x->name, x->field->name_len);
+    p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
     *p++ = '=';
     if (x->label != nullptr) {
-      p = put_cstr(p, x->label, 64);
+      p = put_cstr(p, x->label, kMaxWord);
       continue;
     }
     if (x->special && x->field->special == dbw::Special::kInvalid) {
-      p = put_cstr(p, x->note, 64);
+      p = put_cstr(p, x->note, kMaxWord);
       continue;
     }
     p = put_readable(p, *x);
     if (x->kind == dbw::FieldKind::kValue && x->field->unit_len != 0) {
       *p++ = ' ';
-      p = put(p, x->field->unit, x->field->unit_len);
+      p = put(p, x->field->unit, std::min<std::size_t>(x->field->unit_len, kMaxUnit));
     }
     if (x->note != nullptr) {
       p = put_lit(p, " (");
-      p = put_cstr(p, x->note, 64);
+      p = put_cstr(p, x->note, kMaxWord);
       *p++ = ')';
     }
   }
@@ -465,7 +444,7 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   for (const dbw::Signal& x : s) {
     if (!x.flag || x.raw == 0 || p >= limit) continue;
     p = any_flag ? put_lit(p, " ") : put_lit(p, "  [");
-    p = put(p, x.name, x.field->name_len);
+    p = put(p, x.name, std::min<std::size_t>(x.field->name_len, kMaxName));
     any_flag = true;
   }
   if (any_flag) *p++ = ']';
@@ -488,7 +467,7 @@ std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSig
   p = put_lit(p, ", \"id\": ");
   p = put_uint(p, f.id);
   p = put_lit(p, ", \"name\": ");
-  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, 40)) : put_lit(p, "null");
+  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, kMaxName)) : put_lit(p, "null");
   if (!s.status.ok()) {
     char reason[kPieceRoom];
     const auto n = static_cast<std::size_t>(put_reason(reason, s, f) - reason);
@@ -502,7 +481,7 @@ std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSig
   for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
     if (x != s.begin()) p = put_lit(p, ", ");
     *p++ = '"';
-    p = put(p, x->name, x->field->name_len);
+    p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
     p = put_lit(p, "\": ");
     p = put_number(p, *x);
   }

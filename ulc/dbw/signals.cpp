@@ -116,9 +116,11 @@ constexpr auto kCheckers = make_checkers(std::make_index_sequence<std::size(paci
 constexpr std::uint32_t kMaxStandardId = 0x7FF;  ///< 11-bit identifiers
 
 /// kDescriptors index + 1 of every standard id, 0 where no message has it: one load per lookup.
+constexpr std::size_t kStandardIds = std::size_t{kMaxStandardId} + 1;
 constexpr auto kIndexById = [] {
-  std::array<std::uint8_t, std::size_t{kMaxStandardId} + 1> t{};
-  for (std::size_t i = 0; i < kDescriptors.size(); ++i) t[kDescriptors[i].id] = static_cast<std::uint8_t>(i + 1);
+  std::array<std::uint8_t, kStandardIds> t{};
+  std::uint8_t index = 0;
+  for (const MessageDescriptor& d : kDescriptors) t[d.id] = ++index;
   return t;
 }();
 
