@@ -61,9 +61,10 @@ struct DecodeLogSummary {
 /// to `out` (write_failed, write_errno): output that cannot be written is not silently lost.
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err);
 
-/// Writes the summary of a run to `err`. VIN and build-date bytes that are not printable ASCII
-/// are shown as \xNN, so no byte from the bus reaches the terminal raw.
-void print_summary(const DecodeLogSummary& summary, std::FILE* err);
+/// Writes the summary of a run to `err` and flushes it; false when any write failed. VIN and
+/// build-date bytes that are not printable ASCII are shown as \xNN, so no byte from the bus
+/// reaches the terminal raw.
+[[nodiscard]] bool print_summary(const DecodeLogSummary& summary, std::FILE* err);
 
 /// `s` with every byte outside printable ASCII, and the backslash, written as \xNN.
 std::string escaped(std::string_view s);
@@ -75,5 +76,12 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
                         char (&buf)[kMaxLine]);
 std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
                         char (&buf)[kMaxLine]);
+
+/// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)
+/// does (what the text form prints for a pedal fraction), from the integers alone, and returns
+/// the end; nullptr (nothing written) when it cannot be sure of the same text: a value within
+/// the double's error of a rounding tie, |n| or den at or over 2^53, or den <= 0. Writes at
+/// most 13 characters.
+char* put_general6(char* p, std::int64_t n, std::int64_t den);
 
 }  // namespace ulc::apps

@@ -91,6 +91,18 @@ def main():
           "unknown id printed with its reason")
     check(by_t[1699999999.1251]["iface"] == "can1", "interface name kept")
 
+    # Golden text, JSON and summary over the real log (the sample drive: every message, the
+    # license pages, unknown ids): the output is byte for byte what it was when checked in.
+    r = run([exe, sample])
+    check(r.stdout == read(os.path.join(golden, "sample_drive.txt")), "text output differs from golden/sample_drive.txt")
+    check(r.stderr == read(os.path.join(golden, "sample_drive.stderr")),
+          "summary differs from golden/sample_drive.stderr:\n" + r.stderr)
+    r = run([exe, "--json", "--no-summary", sample])
+    check(r.stdout == read(os.path.join(golden, "sample_drive.jsonl")), "JSON output differs from golden/sample_drive.jsonl")
+    r = run([exe, "--summary-only", sample])
+    check(r.stdout == "" and r.stderr == read(os.path.join(golden, "sample_drive.stderr")),
+          "--summary-only differs from golden/sample_drive.stderr")
+
     # stdin gives the same output as a file.
     r2 = run([exe, "-"], stdin=read(small))
     check(r2.stdout == read(os.path.join(golden, "small.txt")), "reading stdin differs from reading the file")
@@ -171,6 +183,10 @@ def main():
     with open("/dev/full", "w") as full:
         r = subprocess.run([exe, "--json", "--no-summary", sample], stdout=full, stderr=subprocess.PIPE, text=True)
     check(r.returncode == 3 and "cannot write to stdout" in r.stderr, "JSON to /dev/full: exit %d" % r.returncode)
+    # A summary that cannot be written (stderr full) is a failed output too, exit 3.
+    with open("/dev/full", "w") as full:
+        r = subprocess.run([exe, "--summary-only", sample], stdout=subprocess.PIPE, stderr=full, text=True)
+    check(r.returncode == 3, "summary to /dev/full: exit %d (want 3)" % r.returncode)
     # A directory is refused at open, naming it and the reason.
     r = run([exe, golden])
     check(r.returncode == 2 and ("'%s'" % golden) in r.stderr and "Is a directory" in r.stderr,
