@@ -192,6 +192,64 @@ TEST(GradeEstimator, TheStaticBandStaysOutOfAKnownSlope) {
   EXPECT_EQ(g.grade_accel_mps2(), flat);
 }
 
+// A car standing in gear with the brake at brake_nm and creep 350 N-m (no lag), then rolling at
+// speed_mps with the brake released: returns the estimate after the breakaway.
+GradeEstimator::Result break_away(GradeEstimator& g, double brake_nm, double speed_mps) {
+  for (int i = 0; i < 10; ++i) g.update(standing_with(350.0, brake_nm), kDt);
+  GradeEstimator::Input rolling = moving_at(0.01, 0.0, 350.0);  // STATNRY clear, |v| in the noise
+  rolling.brake_torque_nm = brake_nm;
+  GradeEstimator::Result r = g.update(rolling, kDt);
+  EXPECT_FALSE(r.breakaway);
+  rolling.speed_mps = speed_mps;
+  return g.update(rolling, kDt);
+}
+
+TEST(GradeEstimator, RollingForwardOffTheBrakeBoundsTheSlopeByTheBandsLowerEdge) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.0;
+  GradeEstimator g(v, p);
+  // Down a hill, the car rolls forward with 900 N-m of brake still on against 350 N-m of creep:
+  // g sin(theta) <= (350 - 900) / 0.365 / 2242 - 0.012 g = -0.78978 m/s^2, known from then.
+  const double lo = ((350.0 - 900.0) / v.wheel_radius_m - v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
+  EXPECT_NEAR(lo, -0.78978, 1e-5);
+  const GradeEstimator::Result r = break_away(g, 900.0, 0.04);
+  EXPECT_TRUE(r.breakaway);
+  EXPECT_TRUE(r.known);
+  EXPECT_NEAR(r.grade_accel_mps2, lo, 1e-12);
+}
+
+TEST(GradeEstimator, RollingBackOffTheBrakeBoundsTheSlopeByTheBandsUpperEdge) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.0;
+  GradeEstimator g(v, p);
+  // Up a hill, the car rolls back with 500 N-m of brake: g sin(theta) >= (350 + 500) / 0.365 /
+  // 2242 + 0.012 g = 1.15638 m/s^2.
+  const double hi = ((350.0 + 500.0) / v.wheel_radius_m + v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
+  EXPECT_NEAR(hi, 1.15638, 1e-5);
+  const GradeEstimator::Result r = break_away(g, 500.0, -0.04);
+  EXPECT_TRUE(r.breakaway);
+  EXPECT_TRUE(r.known);
+  EXPECT_NEAR(r.grade_accel_mps2, hi, 1e-12);
+}
+
+TEST(GradeEstimator, ABreakawayThatAgreesWithTheEstimateLeavesTheSlopeUnknown) {
+  const params::VehicleParams v = test::pacifica();
+  params::SpeedControlParams p;
+  p.powertrain_lag_s = 0.0;
+  GradeEstimator g(v, p);
+  // Standing with 100 N-m of brake against 350 N-m of creep, the static band already lifted the
+  // estimate to its lower edge (350 - 100) / 0.365 / 2242 - 0.012 g = 0.18782 m/s^2; rolling
+  // forward says g sin(theta) <= that edge, which it already is: nothing new, still unknown.
+  const double lo = ((350.0 - 100.0) / v.wheel_radius_m - v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
+  EXPECT_NEAR(lo, 0.18782, 1e-5);
+  const GradeEstimator::Result r = break_away(g, 100.0, 0.04);
+  EXPECT_FALSE(r.breakaway);
+  EXPECT_FALSE(r.known);
+  EXPECT_NEAR(r.grade_accel_mps2, lo, 1e-12);
+}
+
 TEST(GradeEstimator, ComparesTheMeasuredAccelerationWithTheLaggedAxleTorque) {
   const params::VehicleParams v = test::pacifica();
   params::SpeedControlParams p;

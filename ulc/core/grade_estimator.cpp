@@ -11,6 +11,7 @@ namespace {
 constexpr double kReleasedNm = 50.0;      // brake torque that counts as released
 constexpr double kStandingRateMps3 = 10.0;
 constexpr double kSettledNm = 150.0;  // how fast the static band moves the estimate
+constexpr double kBreakawayMps = 0.03;  // |v| that tells the direction of a breakaway (noise x6)
 }  // namespace
 
 ResistanceModel::ResistanceModel(const params::VehicleParams& v,
@@ -45,6 +46,8 @@ void GradeEstimator::reset() noexcept {
   for (Band& b : bands_) b = Band{};
   band_next_ = 0;
   standing_steps_ = 0;
+  breakaway_ = Band{};
+  breakaway_pending_ = false;
 }
 
 GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexcept {
@@ -93,10 +96,25 @@ GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexce
   // steps ago is used, and only while the car has stood ever since: STATNRY shows a breakaway
   // up to a report period late, and a band from a moving car would be wrong.
   const bool standing = in.in_gear && in.stationary;
-  standing_steps_ = standing && dt > 0.0 ? std::min(standing_steps_ + 1, kBandDelay + 1) : 0;
   const double drive_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_;
   const double friction_n = brake_torque_nm / wheel_radius_m_ + model_.roll_force_n;
   const Band band{(drive_n - friction_n) / model_.mass_kg, (drive_n + friction_n) / model_.mass_kg};
+  // Breakaway (header): the bound of the band the car broke away from.
+  if (standing_steps_ > kBandDelay && !standing && dt > 0.0) {
+    breakaway_ = bands_[(band_next_ + kBandDelay - 1) % kBandDelay];  // the step before
+    breakaway_pending_ = true;
+  }
+  if (standing) breakaway_pending_ = false;
+  if (breakaway_pending_ && moving_s_ < grade_filter_s_ && std::fabs(speed_mps) >= kBreakawayMps) {
+    const double bound = speed_mps > 0.0 ? std::min(grade_mps2_, breakaway_.lo) : std::max(grade_mps2_, breakaway_.hi);
+    if (bound != grade_mps2_) {
+      grade_mps2_ = bound;  // clamped to max_grade below
+      moving_s_ = grade_filter_s_;
+      r.breakaway = true;
+    }
+    breakaway_pending_ = false;
+  }
+  standing_steps_ = standing && dt > 0.0 ? std::min(standing_steps_ + 1, kBandDelay + 1) : 0;
   if (standing_steps_ > kBandDelay && moving_s_ < grade_filter_s_) {
     const Band& old = bands_[band_next_];  // kBandDelay steps ago
     const double inside = clamp_to(grade_mps2_, old.lo, old.hi).value;

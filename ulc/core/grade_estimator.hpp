@@ -20,8 +20,19 @@
 // While the slope is not yet known (below), the estimate moves into that band at up to
 // 6 m/s^3, using the band of the step before (STATNRY may show a breakaway a period late): on
 // a hill launch it rises with the drive torque until the car moves.
-// Known: the residual has been filtered while moving for grade_filter_s since reset(); the
-// launch then holds only what the estimated slope needs (speed_controller.hpp).
+// Breakaway: with the slope not yet known, when a car that stood in gear for kBandDelay steps
+// starts to roll (STATNRY clears), static friction was at its limit, so the slope is past the
+// edge of the band [lo, hi] of the step before that the car broke away from:
+//   rolls forward  (v >= +0.03 m/s): the drive won,  g sin(theta) <= lo:  est = min(est, lo)
+//   rolls backward (v <= -0.03 m/s): the slope won,  g sin(theta) >= hi:  est = max(est, hi)
+// (the direction is read once |v| clears the wheel speeds' noise). Only the bound is taken, not
+// the edge itself: the modelled drive torque at a breakaway is rising fast, and its error (the
+// assumed lag, the mass) would read a flat road as a hill. When the bound moves the estimate,
+// the slope is known from then: a launch out of park down a hill, or rolling back up one,
+// learns it in a step instead of grade_filter_s.
+// Known: the residual has been filtered while moving for grade_filter_s since reset(), or a
+// breakaway set it; the launch then holds only what the estimated slope needs
+// (speed_controller.hpp). The estimate is kept through stops; reset() (with the car) clears it.
 
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
@@ -54,7 +65,8 @@ class GradeEstimator {
     double grade_accel_mps2 = 0.0;  ///< g sin(theta), nose-up positive
     bool clamped = false;           ///< at +-g max_grade
     bool known = false;  ///< the residual has been filtered while moving for grade_filter_s since
-                         ///< reset(): the estimate holds the slope, not its initial 0
+                         ///< reset(), or a breakaway put it on the band's edge
+    bool breakaway = false;  ///< a breakaway's bound moved the estimate this step
   };
 
   struct Input {
@@ -95,6 +107,8 @@ class GradeEstimator {
   Band bands_[kBandDelay];
   int band_next_ = 0;
   int standing_steps_ = 0;
+  Band breakaway_;                  // the band the car broke away from
+  bool breakaway_pending_ = false;  // ... its direction not yet clear of the noise
 };
 
 }  // namespace ulc::core
