@@ -1,4 +1,5 @@
 #include "apps/ulc_decode/dbc.hpp"
+#include "apps/ulc_decode/shortest_text.hpp"
 
 #include <charconv>
 #include <cstdint>
@@ -8,18 +9,8 @@ namespace ulc::apps {
 
 namespace {
 
-/// The shortest form that reads back as the same double (Python's repr, which cantools reads).
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, static_cast<std::size_t>(r.ptr - buf));
-}
-
-std::string integer(std::int64_t v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, static_cast<std::size_t>(r.ptr - buf));
-}
+std::string number(double v) { return shortest_text(v); }
+std::string integer(std::int64_t v) { return shortest_text(v); }
 
 void signal_line(std::string& out, const dbw::MessageSpec& m, const dbw::FieldSpec& f, bool is_mux) {
   out += " SG_ ";

@@ -1,4 +1,5 @@
 #include "apps/ulc_decode/field_tables.hpp"
+#include "apps/ulc_decode/shortest_text.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -10,18 +11,8 @@ namespace ulc::apps {
 
 namespace {
 
-/// The shortest form that reads back as the same double.
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, static_cast<std::size_t>(r.ptr - buf));
-}
-
-std::string integer(std::int64_t v) {
-  char buf[24];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, static_cast<std::size_t>(r.ptr - buf));
-}
+std::string number(double v) { return shortest_text(v); }
+std::string integer(std::int64_t v) { return shortest_text(v); }
 
 /// 0x0NN, 0xNN: `digits` upper-case hex digits.
 std::string hex(std::int64_t v, int digits) {

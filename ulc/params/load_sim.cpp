@@ -14,7 +14,7 @@ bool is_vin_char(char c) {
 }
 
 std::string vin(Section& s, const std::string& key) {
-  const std::string v = s.text(key);
+  std::string v = s.text(key);
   if (v.size() != 17) {
     throw ParamError(s.where(key) + " = '" + v + "' must have 17 characters, has " +
                      std::to_string(v.size()));
@@ -29,7 +29,7 @@ std::string vin(Section& s, const std::string& key) {
 }
 
 std::string build_date(Section& s, const std::string& key) {
-  const std::string v = s.text(key);
+  std::string v = s.text(key);
   if (v.size() != 10) {
     throw ParamError(s.where(key) + " = '" + v + "' must have 10 characters (YYYY-MM-DD), has " +
                      std::to_string(v.size()));
