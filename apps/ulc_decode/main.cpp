@@ -27,7 +27,8 @@
 #include "can_io/candump.hpp"
 #include "ulc/dbw/pacifica.hpp"
 
-int main(int argc, char** argv) {
+// A function try block: nothing the set-up throws (CLI11, allocation) escapes main.
+int main(int argc, char** argv) try {
   CLI::App app{
       "Decodes a candump log (the `candump -L` form, e.g. \"(1699999999.123456) can0 065#0011223344556677\",\n"
       "or what plain `candump can0` / `candump -ta can0` print, e.g. \"  can0  065   [8]  00 11 22 33 44 55 66 77\")\n"
@@ -90,7 +91,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   static char out_buffer[1 << 16];
-  std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
+  // A refused buffer leaves stdout's own, which is slower but writes the same bytes.
+  (void)std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
 
   const ulc::apps::OutputFormat format = summary_only ? ulc::apps::OutputFormat::kNone
                                          : json       ? ulc::apps::OutputFormat::kJson
@@ -127,4 +129,7 @@ int main(int argc, char** argv) {
   if (!no_summary && !ulc::apps::print_summary(summary, stderr)) return 3;  // stderr closed or full
   if (summary.write_failed) return 3;
   return summary.malformed_lines != 0 || summary.read_failed ? 1 : 0;
+} catch (const std::exception& e) {
+  (void)std::fprintf(stderr, "ulc_decode: %s\n", e.what());
+  return 2;
 }

@@ -24,6 +24,9 @@ const char* gear_name(dbw::Gear g) {
 
 void reserve(std::string& s) { s.reserve(kTextCapacity); }
 
+/// LCM's `boolean` is an int8_t in C++: 1 for true, 0 for false.
+constexpr std::int8_t lcm_bool(bool b) { return b ? 1 : 0; }
+
 }  // namespace
 
 TelemetryBuilder::TelemetryBuilder() {
@@ -62,12 +65,12 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   c.cmd_frames = in.command.count;
   c.lin_vel_mps = in.command.msg.lin_vel_mps;
   c.yaw_cmd = in.command.msg.yaw_cmd;
-  c.curv = in.command.msg.curv;
-  c.park = in.command.msg.park;
-  c.shift = in.command.msg.shift;
-  c.steer = in.command.msg.steer;
-  c.pedals = in.command.msg.pedals;
-  c.clear = in.command.msg.clear;
+  c.curv = lcm_bool(in.command.msg.curv);
+  c.park = lcm_bool(in.command.msg.park);
+  c.shift = lcm_bool(in.command.msg.shift);
+  c.steer = lcm_bool(in.command.msg.steer);
+  c.pedals = lcm_bool(in.command.msg.pedals);
+  c.clear = lcm_bool(in.command.msg.clear);
   c.cfg_age_s = in.config.age_s;
   c.cfg_frames = in.config.count;
   c.cfg_lin_accel_mps2 = in.config.msg.lin_accel_mps2;
@@ -115,13 +118,13 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   ms.wheel_speed_rl_radps = in.wheel_speed.msg.rl_radps;
   ms.wheel_speed_rr_radps = in.wheel_speed.msg.rr_radps;
   ms.gear = gear_name(dg.measurements.gear);
-  ms.steering_enabled = in.steering.msg.en;
-  ms.brake_enabled = in.brake.msg.enabled;
-  ms.throttle_enabled = in.throttle.msg.enabled;
-  ms.steering_override = in.steering.msg.override;
-  ms.brake_override = in.brake.msg.override;
-  ms.throttle_override = in.throttle.msg.override;
-  ms.gear_override = in.gear.msg.override;
+  ms.steering_enabled = lcm_bool(in.steering.msg.en);
+  ms.brake_enabled = lcm_bool(in.brake.msg.enabled);
+  ms.throttle_enabled = lcm_bool(in.throttle.msg.enabled);
+  ms.steering_override = lcm_bool(in.steering.msg.override);
+  ms.brake_override = lcm_bool(in.brake.msg.override);
+  ms.throttle_override = lcm_bool(in.throttle.msg.override);
+  ms.gear_override = lcm_bool(in.gear.msg.override);
   ms.steering_report_age_s = in.steering.age_s;
   ms.wheel_speed_age_s = in.wheel_speed.age_s;
   ms.brake_info_age_s = in.brake_info.age_s;
@@ -132,13 +135,13 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
 
   auto& sc = m.speed_control;
   sc.lon_state = core::to_string(dg.speed.state);
-  sc.braking = dg.speed.braking;
-  sc.coasting = dg.speed.coasting;
+  sc.braking = lcm_bool(dg.speed.braking);
+  sc.coasting = lcm_bool(dg.speed.coasting);
   sc.speed_error_mps = dg.speed.speed_error_mps;
   sc.accel_feedback_mps2 = dg.speed.feedback_mps2;
   sc.integrator_mps2 = dg.speed.integrator_mps2;
   sc.grade_accel_mps2 = dg.grade.grade_accel_mps2;
-  sc.grade_known = dg.grade.known;
+  sc.grade_known = lcm_bool(dg.grade.known);
   sc.accel_trim_up_mps2 = dg.speed.accel_trim_up_mps2;
   sc.accel_trim_down_mps2 = dg.speed.accel_trim_down_mps2;
   sc.wheel_force_n = dg.speed.wheel_force_n;
@@ -146,23 +149,23 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   sc.drive_torque_max_nm = dg.speed.drive_torque_max_nm;
 
   auto& o = m.outputs;
-  o.steering_sent = out.send_steering;
-  o.steering_en = out.steering.en;
+  o.steering_sent = lcm_bool(out.send_steering);
+  o.steering_en = lcm_bool(out.steering.en);
   o.steering_scmd_deg = out.steering.scmd;
   o.steering_svel_degps = out.steering.svel_degps;
-  o.steering_clear = out.steering.clear;
+  o.steering_clear = lcm_bool(out.steering.clear);
   o.steering_count = out.steering.count;
-  o.brake_sent = out.send_brake;
-  o.brake_en = out.brake.en;
+  o.brake_sent = lcm_bool(out.send_brake);
+  o.brake_en = lcm_bool(out.brake.en);
   o.brake_torque_nm = out.brake.pcmd;
-  o.brake_clear = out.brake.clear;
+  o.brake_clear = lcm_bool(out.brake.clear);
   o.brake_count = out.brake.count;
-  o.throttle_sent = out.send_throttle;
-  o.throttle_en = out.throttle.en;
+  o.throttle_sent = lcm_bool(out.send_throttle);
+  o.throttle_en = lcm_bool(out.throttle.en);
   o.throttle_fraction = out.throttle.pcmd;
-  o.throttle_clear = out.throttle.clear;
+  o.throttle_clear = lcm_bool(out.throttle.clear);
   o.throttle_count = out.throttle.count;
-  o.gear_sent = out.send_gear;
+  o.gear_sent = lcm_bool(out.send_gear);
   o.gear_cmd = gear_name(out.gear.gcmd);
 
   const dbw::UlcReport& rep = out.report;
@@ -173,30 +176,30 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   rp.accel_meas_mps2 = rep.accel_meas_mps2;
   rp.max_ang_deg = rep.max_ang_deg;
   rp.max_rate_degps = rep.max_rate_degps;
-  rp.tmout = rep.tmout;
-  rp.pedals = rep.pedals;
-  rp.mode = rep.mode;
-  rp.override = rep.override;
-  rp.steer = rep.steer;
-  rp.curv = rep.curv;
-  rp.pre_st = rep.pre_st;
-  rp.pre_pd = rep.pre_pd;
+  rp.tmout = lcm_bool(rep.tmout);
+  rp.pedals = lcm_bool(rep.pedals);
+  rp.mode = lcm_bool(rep.mode);
+  rp.override = lcm_bool(rep.override);
+  rp.steer = lcm_bool(rep.steer);
+  rp.curv = lcm_bool(rep.curv);
+  rp.pre_st = lcm_bool(rep.pre_st);
+  rp.pre_pd = lcm_bool(rep.pre_pd);
 
   auto& md = m.modes;
-  md.steering_active = dg.supervisor.steering.active;
+  md.steering_active = lcm_bool(dg.supervisor.steering.active);
   md.steering_reason = core::to_string(dg.supervisor.steering.reason);
-  md.pedals_active = dg.supervisor.pedals.active;
+  md.pedals_active = lcm_bool(dg.supervisor.pedals.active);
   md.pedals_reason = core::to_string(dg.supervisor.pedals.reason);
-  md.shift_active = dg.supervisor.shift.active;
+  md.shift_active = lcm_bool(dg.supervisor.shift.active);
   md.shift_reason = core::to_string(dg.supervisor.shift.reason);
   md.tracking = core::to_string(dg.reference.mode);
   md.loose_reason = core::to_string(dg.reference.loose_reason);
-  md.command_timed_out = !dg.supervisor.command_fresh;
-  md.config_timed_out = !dg.supervisor.config_fresh;
-  md.override_latched = dg.supervisor.override_latched;
-  md.clear_forwarded = dg.supervisor.clear_forward;
-  md.steering_preempted = dg.supervisor.steering_preempted;
-  md.pedals_preempted = dg.supervisor.pedals_preempted;
+  md.command_timed_out = lcm_bool(!dg.supervisor.command_fresh);
+  md.config_timed_out = lcm_bool(!dg.supervisor.config_fresh);
+  md.override_latched = lcm_bool(dg.supervisor.override_latched);
+  md.clear_forwarded = lcm_bool(dg.supervisor.clear_forward);
+  md.steering_preempted = lcm_bool(dg.supervisor.steering_preempted);
+  md.pedals_preempted = lcm_bool(dg.supervisor.pedals_preempted);
   md.gear_target = gear_name(dg.gear.pending);
 
   auto& d = m.diagnostics;
@@ -204,7 +207,7 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   d.dt_s = dg.time.dt_s;
   d.time_step = core::to_string(dg.time.step);
   for (std::size_t i = 0; i < core::kLimitCount; ++i) {
-    d.limit_acted[i] = dg.limits.acted[i];
+    d.limit_acted[i] = lcm_bool(dg.limits.acted[i]);
     d.limit_cycles[i] = static_cast<std::int64_t>(k.limits[i]);
   }
   d.command_timeouts = k.command_timeouts;

@@ -93,6 +93,7 @@ core::Outputs TwistController::step(const core::Inputs& in, std::int64_t now_ns)
 
   // Speed loop and stop rule.
   const double mr = vehicle_.mass_kg * vehicle_.wheel_radius_m;
+  // cppcheck-suppress duplicateAssignExpression ; one clamp bounds both, as in Dataspeed's node
   double accel_max = p_.accel_limit_mps2;
   double decel_max = p_.accel_limit_mps2;
   const bool config_fresh = in.config.age_s >= 0.0 && in.config.age_s <= p_.config_timeout_s;

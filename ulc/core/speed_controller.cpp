@@ -65,18 +65,15 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
     } else {
       s_.state = LonState::kDriving;
     }
-  } else if (s_.state == LonState::kDriving && stop_wanted && stopped) {
-    s_.state = LonState::kHolding;
+  } else if (stop_wanted && ((s_.state == LonState::kDriving && stopped) ||
+                              s_.state == LonState::kLaunching)) {
+    s_.state = LonState::kHolding;  // a stop reached, or a launch called off
     s_.hold_s = 0.0;
     s_.hold_full = false;
   } else if (s_.state == LonState::kHolding && in.target_mps != 0.0) {
     s_.state = LonState::kLaunching;
     s_.launch_hold_nm = s_.brake_nm;
     s_.launch_brake_nm = s_.brake_nm;
-  } else if (s_.state == LonState::kLaunching && stop_wanted) {
-    s_.state = LonState::kHolding;
-    s_.hold_s = 0.0;
-    s_.hold_full = false;
   } else if (s_.state == LonState::kLaunching && s_.launch_hold_nm <= 0.0) {
     s_.state = LonState::kDriving;
   }

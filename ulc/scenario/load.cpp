@@ -335,7 +335,7 @@ std::string resolve_scenario_path(const std::string& name_or_file, const std::st
   if (std::filesystem::is_regular_file(name_or_file)) {
     return name_or_file;
   }
-  const std::string path = (std::filesystem::path(dir) / (name_or_file + ".yaml")).string();
+  std::string path = (std::filesystem::path(dir) / (name_or_file + ".yaml")).string();
   if (std::filesystem::is_regular_file(path)) {
     return path;
   }
