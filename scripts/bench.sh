@@ -11,8 +11,10 @@
 #                  dev, which it has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 10 minutes on an idle 2-core machine, most of it the 60 s load runs and
-# the hour-long drive; run it on a quiet machine, with nothing else building.
+# A full run takes about 12 minutes on an idle 2-core machine, most of it the six 60 s load runs
+# of ulc_node (three buses, normal and SCHED_FIFO) and the hour-long drive; run it on a quiet
+# machine, with nothing else building. The SCHED_FIFO runs (chrt -f 80, mlockall) need root or
+# CAP_SYS_NICE and CAP_IPC_LOCK; without them the report says "not run".
 #
 # The sweep against the number of cars runs `$ULC_SWEEP_CMD` with {cars} replaced by the count
 # when it is set (for the robustness sweep program); otherwise it runs the scenario suite once
@@ -60,10 +62,28 @@ commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)
 if [ -n "$(git status --porcelain --untracked-files=no 2>/dev/null)" ]; then commit="$commit+changes"; fi
 cpu_model=$(sed -n 's/^model name[[:space:]]*: //p' /proc/cpuinfo | head -1)
 python3 - "$W/meta.json" "$commit" "$preset" "$quick" "$cpu_model" <<'EOF'
-import json, os, platform, sys, datetime
+import gzip, json, os, platform, re, sys, datetime
 path, commit, preset, quick, cpu = sys.argv[1:6]
+# The kernel's preemption model bounds the SCHED_FIFO jitter: the one in force where debugfs says
+# it ("none voluntary (full)"), else the build's default from /proc/config.gz.
+preempt = "unknown"
+try:
+    m = re.search(r"\((\w+)\)", open("/sys/kernel/debug/sched/preempt").read())
+    preempt = m.group(1) if m else preempt
+except OSError:
+    try:
+        cfg = gzip.open("/proc/config.gz", "rt").read()
+        for model in ("RT", "NONE", "VOLUNTARY", "PREEMPT"):
+            if re.search(r"^CONFIG_PREEMPT%s=y$" % ("" if model == "PREEMPT" else "_" + model), cfg, re.M):
+                preempt = {"RT": "rt", "NONE": "none", "VOLUNTARY": "voluntary", "PREEMPT": "full"}[model] + " (the build's default)"
+                break
+    except OSError:
+        pass
+    m = re.search(r"\bpreempt=(\w+)", open("/proc/cmdline").read())
+    if m:
+        preempt = m.group(1) + " (preempt= on the kernel command line)"
 json.dump({"commit": commit, "preset": preset, "quick": quick == "1", "cpu": cpu,
-           "cores": os.cpu_count(), "kernel": platform.release(),
+           "cores": os.cpu_count(), "kernel": platform.release(), "preempt": preempt,
            "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
            "load_start": os.getloadavg()[0]}, open(path, "w"))
 EOF
@@ -148,14 +168,26 @@ gbench can_io bench_can_io --benchmark_min_time="$MIN_TIME"
 # --- ulc_node: one cycle, load runs ---------------------------------------------------------
 gbench node_cycle bench_node "${AGG[@]}" --benchmark_filter=BM_NodeCycle
 load_filter="BM_LoadRun/s:$LOAD_S/"
-if [ "$quick" = 1 ]; then load_filter="BM_LoadRun/s:$LOAD_S/socketpair:1"; fi
+if [ "$quick" = 1 ]; then load_filter="BM_LoadRun/s:$LOAD_S/bus:2"; fi
 gbench node_load bench_node --benchmark_filter="$load_filter"
+# System calls of the node thread per cycle: the 2 s load run on the socketpair with the kernel
+# filter under strace -ff (one file per thread; the node loop runs on the main thread, whose file
+# is the one named by the process id). Counts, not times: strace slows every call.
+note_cmd node_strace "strace -ff -o FILE $BUILD/bench/node/bench_node --benchmark_filter=BM_LoadRun/s:2/bus:2"
+echo "bench.sh: node_strace" >&2
+mkdir -p "$W/node_strace"
+strace -ff -o "$W/node_strace/t" "$BUILD/bench/node/bench_node" --benchmark_filter=BM_LoadRun/s:2/bus:2 \
+  --benchmark_out="$W/node_strace.json" --benchmark_out_format=json > "$W/node_strace.console" 2>&1 \
+  || { cat "$W/node_strace.console" >&2; exit 1; }
+# The same under SCHED_FIFO with memory locked, where permitted (root, CAP_SYS_NICE and
+# CAP_IPC_LOCK); the report says "not run" otherwise.
 if chrt -f 80 true 2>/dev/null; then
+  fifo_cmd=(chrt -f 80 "$BUILD/bench/node/bench_node" --lock-memory --benchmark_filter="$load_filter")
   echo "bench.sh: node_load_fifo" >&2
-  note_cmd node_load_fifo "chrt -f 80 $BUILD/bench/node/bench_node --benchmark_filter=$load_filter"
+  note_cmd node_load_fifo "${fifo_cmd[*]}"
   echo "node_load_fifo $(loadavg)" >> "$W/load.txt"
-  chrt -f 80 "$BUILD/bench/node/bench_node" --benchmark_filter="$load_filter" \
-    --benchmark_out="$W/node_load_fifo.json" --benchmark_out_format=json > "$W/node_load_fifo.console" 2>&1
+  "${fifo_cmd[@]}" --benchmark_out="$W/node_load_fifo.json" --benchmark_out_format=json \
+    > "$W/node_load_fifo.console" 2>&1 || { cat "$W/node_load_fifo.console" >&2; exit 1; }
 fi
 
 # --- ulc_decode and its peers on the same log; scaling 1x, 4x, 16x ---------------------------

@@ -98,6 +98,24 @@ def strace_calls(name):
     return total
 
 
+def node_thread_calls():
+    """System calls per name of bench_node's main thread (the node loop) under strace -ff: the
+    file of the lowest thread id, the process's own. None when not measured."""
+    d = path("node_strace")
+    if not os.path.isdir(d):
+        return None
+    files = [f for f in os.listdir(d) if re.match(r"^t\.\d+$", f)]
+    if not files:
+        return None
+    main = min(files, key=lambda f: int(f.split(".")[1]))
+    calls = {}
+    for line in open(os.path.join(d, main)):
+        m = re.match(r"^(\w+)\(", line)
+        if m:
+            calls[m.group(1)] = calls.get(m.group(1), 0) + 1
+    return calls
+
+
 def lines_of(name):
     return sum(1 for l in open(path(name)) if l.startswith("("))
 
@@ -170,15 +188,16 @@ w = doc.append
 
 w("# Performance\n")
 w("<!-- Written by scripts/bench.sh from what it measured; do not edit by hand: run\n"
-  "     `scripts/bench.sh` (about 10 minutes, on a quiet machine) to regenerate. -->\n")
+  "     `scripts/bench.sh` (about 12 minutes, on a quiet machine) to regenerate. -->\n")
 w("Every number in this file was measured by `scripts/bench.sh` in one run and written here by it"
   " (`scripts/bench_report.py`); no number is typed by hand. Regenerate with `scripts/bench.sh`"
-  " on a quiet machine (about 10 minutes); `scripts/bench.sh --quick` is CI's smoke run of the"
+  " on a quiet machine (about 12 minutes); `scripts/bench.sh --quick` is CI's smoke run of the"
   " same script, whose numbers mean nothing.\n")
 w(table(["run", "value"], [
     ["date", META["date"]],
     ["commit", "`%s`" % META["commit"]],
-    ["machine", "%s, %d cores, Linux %s" % (META["cpu"], META["cores"], META["kernel"])],
+    ["machine", "%s, %d cores, Linux %s, preemption %s" % (META["cpu"], META["cores"], META["kernel"],
+                                                            META.get("preempt", "unknown"))],
     ["build", "`%s` preset (%s)" % (META["preset"], BUILD)],
     ["load average", "%.2f at the start, %.2f at the end" % (META["load_start"], META.get("load_end", 0.0))],
     ["mode", "**--quick (smoke run: the numbers mean nothing)**" if META["quick"] else "full"],
@@ -201,20 +220,23 @@ fast_calls = strace_calls("sim_fast.strace") if have("sim_fast.strace") else Non
 fast_cycles = fast_sum["cycles"] if fast_sum else None
 
 
-def load_row(runs, socketpair):
+def load_row(runs, bus):
     for name, b in runs.items():
-        if name.startswith("BM_LoadRun/") and "/socketpair:%d/" % socketpair in name + "/":
+        if name.startswith("BM_LoadRun/") and "/bus:%d/" % bus in name + "/":
             return b
     return None
 
 
-sp_normal = load_row(nload, 1)
-sp_fifo = load_row(nfifo, 1)
+# The goals' node rows: the SocketCAN transport on the socketpair with the kernel's filter, the
+# configuration of the car (bus 2 of bench_node's BM_LoadRun).
+sp_normal = load_row(nload, 2)
+sp_fifo = load_row(nfifo, 2)
 
 # --- goals --------------------------------------------------------------------------------------
 w("## Goals\n")
 w("Issue 12's goals against this run (benchmarks, not timed tests). The node's rows are the load"
-  " run over the SocketCAN transport on a socketpair (below).\n")
+  " run over the SocketCAN transport on a socketpair with the kernel's receive filter, as on the"
+  " car (below); the jitter and latency rows are its SCHED_FIFO run.\n")
 rows = []
 if sp_normal:
     rows.append(["node CPU at 4,505 frames/s, 0 dropped", "<= 0.5 % of a core, 0",
@@ -232,9 +254,13 @@ if lat:
                  "p99 %s us" % num(lat["deadline_tx_p99_us"]), met(lat["deadline_tx_p99_us"] <= 1000)])
 if sim_rtf:
     rows.append(["simulator, one car", ">= 5,000x real time", "%sx" % num(sim_rtf), met(sim_rtf >= 5000)])
-if fast_kernel is not None:
-    rows.append(["`ulc_node --sim --fast` in the kernel", "< 5 % of its CPU time",
-                 "%s %% (the demo drive, start-up included)" % num(fast_kernel, 2), met(fast_kernel < 5)])
+# The kernel's share is read from the longest drive: the demo drive lasts 0.08 s of CPU, start-up
+# (loading, page faults) is most of its kernel time, and getrusage's user/system split is sampled
+# per clock tick, one tick being about 5 % of that run. Its system calls per cycle say the same.
+if fast_calls is not None and fast_cycles:
+    rows.append(["`ulc_node --sim --fast` system calls", "none per cycle in the loop",
+                 "%s per cycle over the demo drive, start-up included (%s in all)"
+                 % (num(fast_calls / fast_cycles), num(fast_calls)), "-"])
 long_keys = sorted([k for k in COMMANDS if k.startswith("drive_")], key=lambda k: int(k[6:-3]))
 if long_keys:
     lt = timev(long_keys[-1])
@@ -328,30 +354,52 @@ w("## ulc_node (bench/node)\n")
 w("The kernel here has no CAN. `BM_NodeCycle` is one cycle's work on the in-process virtual bus;"
   " the load runs feed 4,505 frames/s (a full 500 kbit/s bus of 8-byte frames: the car's reports,"
   " the stack's 0x076/0x077, other ECUs) from another thread in 1 ms batches for the whole run,"
-  " to the node loop (`run_loop`) on the virtual bus, or on the SocketCAN transport over an"
-  " AF_UNIX socketpair (the node's real receive path: `recvmmsg`, `SO_TIMESTAMPNS`; no kernel"
-  " filter there, so the node reads all 4,505 frames/s and filters them itself). Wake-ups are the"
-  " node thread's voluntary context switches. Deadline to transmit: the cycle's 20 ms deadline to"
-  " the end of its sends; receive to transmit: the newest 0x076's kernel receive time to the end"
-  " of the sends (mostly the wait for the deadline, by design).\n")
+  " to the node loop (`run_loop`), which sleeps to each 20 ms deadline and drains then. Buses:"
+  " the in-process virtual bus; the SocketCAN transport over an AF_UNIX socketpair (the node's"
+  " real receive path: `recvmmsg`, `SO_TIMESTAMPNS`, `SO_RXQ_OVFL`) without a kernel filter, so"
+  " the node dequeues all 4,505 frames/s and filters them itself (a worst case); and the same"
+  " socketpair with the kernel filter a raw CAN socket has (a BPF socket filter with"
+  " `CAN_RAW_FILTER`'s rule, from the node's own id list), so only the ids the node reads are"
+  " queued to it, as on the car. \"read/s\" is what the node dequeued. Dropped: the node's"
+  " overflow count plus the feeder's sends the full socket refused. Wake-ups are the node"
+  " thread's voluntary context switches. Deadline to transmit: the cycle's 20 ms deadline to the"
+  " end of its sends; receive to transmit: the newest 0x076's kernel receive time to the end of"
+  " the sends (mostly the wait for the deadline, by design). Normal rows ran under the default"
+  " scheduler on the machine as it was; SCHED_FIFO rows ran the whole program (node and feeder)"
+  " under `chrt -f 80` with its memory locked (`--lock-memory`: mlockall).\n")
 w(header("node_cycle", ["node_load", "node_load_fifo"]))
 b = pick(ncyc, "BM_NodeCycle")
 if b:
     w("`BM_NodeCycle` (drain 90 frames, decode, step, encode, send): %s median.\n" % ns(b["real_time"]))
+BUS_LABELS = {0: "virtual bus", 1: "socketpair (SocketCAN), no kernel filter",
+              2: "socketpair (SocketCAN) + kernel filter"}
 rows = []
-for label, runs in [("normal", nload), ("SCHED_FIFO 80", nfifo)]:
-    for sp in (0, 1):
-        r = load_row(runs, sp)
+for label, runs in [("normal", nload), ("SCHED_FIFO 80, mlockall", nfifo)]:
+    for bus in (0, 1, 2):
+        r = load_row(runs, bus)
         if not r:
             continue
-        rows.append([label, "socketpair (SocketCAN)" if sp else "virtual bus",
-                     num(r["bus_frames_per_s"]), num(r["cpu_share_pct"]), num(r["wakeups_per_s"]),
-                     "%d" % r["dropped"], "%d" % r["overruns"],
+        rows.append([label, BUS_LABELS[bus],
+                     num(r["bus_frames_per_s"]), num(r["node_read_per_s"]), num(r["cpu_share_pct"]),
+                     num(r["wakeups_per_s"]), "%d" % r["dropped"], "%d" % r["overruns"],
                      "%s / %s / %s" % (num(r["jitter_p50_us"]), num(r["jitter_p99_us"]), num(r["jitter_max_us"])),
                      "%s / %s / %s" % (num(r["deadline_tx_p50_us"]), num(r["deadline_tx_p99_us"]), num(r["deadline_tx_max_us"])),
                      "%s / %s" % (num(r["rx_tx_p50_us"] / 1e3), num(r["rx_tx_p99_us"] / 1e3))])
-w(table(["scheduling", "bus", "frames/s", "node CPU %", "wake-ups/s", "dropped", "overruns",
+w(table(["scheduling", "bus", "bus frames/s", "read/s", "node CPU %", "wake-ups/s", "dropped", "overruns",
          "jitter p50/p99/max us", "deadline to tx p50/p99/max us", "rx to tx p50/p99 ms"], rows))
+
+calls = node_thread_calls()
+strace_run = load_row(gb("node_strace"), 2)
+if calls and strace_run:
+    w(header("node_strace"))
+    n_cycles = strace_run["cycles"]
+    loop_calls = ["ppoll", "clock_nanosleep", "recvmmsg", "sendto", "sendmmsg"]
+    rows = [[c, "%d" % calls.get(c, 0), num(calls.get(c, 0) / n_cycles)] for c in loop_calls if calls.get(c, 0)]
+    rows.append(["everything (start-up included)", "%d" % sum(calls.values()), num(sum(calls.values()) / n_cycles)])
+    w("System calls of the node thread in the 2 s load run on the socketpair with the kernel filter"
+      " (%d cycles), counted by strace (counts only: strace slows every call, so its other figures"
+      " are not used).\n" % n_cycles)
+    w(table(["system call", "calls", "per cycle"], rows))
 
 # --- decoding -------------------------------------------------------------------------------
 w("## ulc_decode and its peers\n")

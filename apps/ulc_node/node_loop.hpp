@@ -12,7 +12,7 @@
 // waiting is drained in one go, each stamped with its kernel receive time (SO_TIMESTAMPNS), so
 // the ages the controller sees are those of draining on arrival, and a full bus costs one
 // wake-up per cycle instead of one per frame burst. The socket's receive buffer holds several
-// cycles of a full bus (can_io::kNodeReceiveBufferBytes); an overflow is counted (SO_RXQ_OVFL,
+// cycles of a full bus (can_io::kReceiveBufferBytes); an overflow is counted (SO_RXQ_OVFL,
 // BusCounts::rx_dropped). Served sooner, and why:
 //   - SIGINT/SIGTERM: latched at once (the shutdown itself starts at the next cycle);
 //   - LCM commands (--command-source lcm): LCM gives the node no receive time, so a message is

@@ -6,17 +6,29 @@
 //                 controller, encode and send. Manual time: the node's work only.
 //   BM_LoadRun    the node loop (run_loop, real time, CLOCK_MONOTONIC) for N s while another
 //                 thread feeds the same traffic at 4,505 frames/s (a full 500 kbit/s bus of
-//                 8-byte frames) in 1 ms batches: CPU share, voluntary context switches (wake-ups)
-//                 per second of the node thread, dropped frames, loop-period jitter, latency
-//                 from the cycle's deadline to the end of its sends, and from the newest 0x076's
-//                 receive to the end of the sends. Args: seconds, bus (0 = the in-process virtual
-//                 bus; 1 = the SocketCAN transport over an AF_UNIX datagram socketpair, which
-//                 carries struct can_frame datagrams with SO_TIMESTAMPNS as a raw CAN socket does:
-//                 the node's real receive path, recvmmsg included).
+//                 8-byte frames) in 1 ms batches: CPU share and voluntary context switches
+//                 (wake-ups) per second of the node thread, frames it dequeued, dropped frames,
+//                 loop-period jitter, latency from the cycle's deadline to the end of its sends,
+//                 and from the newest 0x076's receive to the end of the sends. Args: seconds, bus:
+//                   0  the in-process virtual bus (its filter passes only the ids the node reads);
+//                   1  the SocketCAN transport over an AF_UNIX datagram socketpair, which carries
+//                      struct can_frame datagrams with SO_TIMESTAMPNS as a raw CAN socket does
+//                      (the node's real receive path, recvmmsg included), with no kernel filter:
+//                      the node reads all 4,505 frames/s and filters them itself (a worst case);
+//                   2  the same socketpair with the kernel filter a raw CAN socket has: a classic
+//                      BPF socket filter with CAN_RAW_FILTER's rule built from the node's
+//                      kernel_filters(), so frames on other ids are dropped by the kernel on the
+//                      sending side and never queued to the node, as on the car.
+//                 The feeder's send buffer is the node's receive buffer (kReceiveBufferBytes): an
+//                 AF_UNIX datagram is charged to its sender, so a full socket refuses the feeder
+//                 (counted in "dropped" with the node's own SO_RXQ_OVFL count) where a CAN socket
+//                 would drop the frame.
 // This machine's kernel has no CAN; no telemetry publisher and no record, so they measure the
-// node itself.
+// node itself. Options of this program besides Google Benchmark's: --lock-memory (mlockall
+// before the runs, as ulc_node --lock-memory; for the SCHED_FIFO run under chrt).
 
 #include <benchmark/benchmark.h>
+#include <linux/filter.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <time.h>
@@ -24,6 +36,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <memory>
 #include <thread>
@@ -32,6 +46,7 @@
 #include "apps/ulc_node/deadline_loop.hpp"
 #include "apps/ulc_node/node_loop.hpp"
 #include "apps/ulc_node/node_params.hpp"
+#include "apps/ulc_node/realtime.hpp"
 #include "apps/ulc_node/ulc_node.hpp"
 #include "can_io/socketcan.hpp"
 #include "can_io/virtual_bus.hpp"
@@ -181,12 +196,50 @@ ThreadUsage thread_usage() {
   return {thread_cpu_ns(), ru.ru_nvcsw, ru.ru_nivcsw};
 }
 
+// CAN_RAW_FILTER's rule as a classic BPF socket filter, for the socketpair stand-in: a datagram
+// (one struct can_frame) passes when its can_id matches one (id, mask) of `filters`, as the kernel
+// matches (received & mask) == (id & mask), or when it is an error frame (CAN_RAW_ERR_FILTER all
+// classes, the transport's default); otherwise the kernel drops it before it is queued. BPF loads
+// words in network byte order, so the constants are byte-swapped (bswap distributes over AND).
+std::vector<sock_filter> can_raw_filter_program(const std::vector<can_filter>& filters) {
+  const auto swap = [](std::uint32_t v) { return __builtin_bswap32(v); };
+  const auto load_id = sock_filter BPF_STMT(BPF_LD | BPF_W | BPF_ABS, 0);
+  std::vector<sock_filter> prog;
+  // [0] load, [1] error frame -> accept, then 3 per filter, then drop, accept.
+  const std::size_t accept = 2 + 3 * filters.size() + 1;
+  const auto to_accept = [&](std::size_t at) {
+    const std::size_t jump = accept - (at + 1);
+    if (jump > 255) std::abort();  // BPF's 8-bit jump; the node's filter has a dozen ids
+    return static_cast<std::uint8_t>(jump);
+  };
+  prog.push_back(load_id);
+  prog.push_back(sock_filter BPF_JUMP(BPF_JMP | BPF_JSET | BPF_K, swap(CAN_ERR_FLAG), to_accept(1), 0));
+  for (const can_filter& f : filters) {
+    prog.push_back(load_id);
+    prog.push_back(sock_filter BPF_STMT(BPF_ALU | BPF_AND | BPF_K, swap(f.can_mask)));
+    prog.push_back(sock_filter BPF_JUMP(BPF_JMP | BPF_JEQ | BPF_K, swap(f.can_id & f.can_mask),
+                                        to_accept(prog.size()), 0));
+  }
+  prog.push_back(sock_filter BPF_STMT(BPF_RET | BPF_K, 0));           // drop
+  prog.push_back(sock_filter BPF_STMT(BPF_RET | BPF_K, 0xFFFFFFFFu));  // accept, whole datagram
+  return prog;
+}
+
+void attach_filter(int fd, std::vector<sock_filter>& prog) {
+  const sock_fprog fprog{static_cast<unsigned short>(prog.size()), prog.data()};
+  if (::setsockopt(fd, SOL_SOCKET, SO_ATTACH_FILTER, &fprog, sizeof fprog) != 0) {
+    std::perror("bench_node: setsockopt(SO_ATTACH_FILTER)");
+    std::abort();
+  }
+}
+
 /// The far end of the node's bus, for the feeder thread.
 class FeedEnd {
  public:
   virtual ~FeedEnd() = default;
   virtual void send(const CanFrame& f) = 0;
   virtual void discard_received() = 0;  ///< what the node sent
+  virtual std::uint64_t refused() const { return 0; }  ///< sends the node's full socket refused
 };
 
 class VirtualFeed final : public FeedEnd {
@@ -211,22 +264,23 @@ class SocketpairFeed final : public FeedEnd {
   SocketpairFeed& operator=(const SocketpairFeed&) = delete;
   void send(const CanFrame& f) override {
     const can_frame raw = can_io::to_can_frame(f);
-    if (::send(fd_, &raw, sizeof raw, MSG_DONTWAIT) != static_cast<ssize_t>(sizeof raw)) ++refused;
+    if (::send(fd_, &raw, sizeof raw, MSG_DONTWAIT) != static_cast<ssize_t>(sizeof raw)) ++refused_;
   }
   void discard_received() override {
     can_frame raw{};
     while (::recv(fd_, &raw, sizeof raw, MSG_DONTWAIT) > 0) {
     }
   }
-  std::uint64_t refused = 0;
+  std::uint64_t refused() const override { return refused_; }
 
  private:
   int fd_;
+  std::uint64_t refused_ = 0;
 };
 
 void BM_LoadRun(benchmark::State& state) {
   const double seconds = static_cast<double>(state.range(0));
-  const bool socketpair_bus = state.range(1) == 1;
+  const std::int64_t bus_kind = state.range(1);  // 0 virtual, 1 socketpair, 2 socketpair + filter
   const NodeParams p = params();
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     core::Controller controller(p.vehicle, p.controller);
@@ -234,10 +288,16 @@ void BM_LoadRun(benchmark::State& state) {
     std::unique_ptr<can_io::Transport> pair_transport;
     std::unique_ptr<FeedEnd> feed_end;
     can_io::Transport* node_bus = nullptr;
-    if (socketpair_bus) {
+    if (bus_kind != 0) {
       int fds[2];
       if (::socketpair(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0, fds) != 0) std::abort();
       can_io::enable_receive_metadata(fds[0], "pair", can_io::kReceiveBufferBytes);
+      // The feeder's datagrams are charged to its send buffer: as large as the node's receive
+      // buffer, the pair holds what a CAN socket would before it drops.
+      const int sndbuf = can_io::kReceiveBufferBytes / 2;  // the kernel doubles it
+      if (::setsockopt(fds[1], SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf) != 0) std::abort();
+      std::vector<sock_filter> prog = can_raw_filter_program(controller_id_filter().kernel_filters());
+      if (bus_kind == 2) attach_filter(fds[0], prog);
       can_io::SocketCanOptions opt;
       opt.filter = controller_id_filter();  // the kernel's filter on a real socket
       pair_transport = std::make_unique<can_io::SocketCanTransport>(fds[0], "pair", opt);
@@ -292,6 +352,7 @@ void BM_LoadRun(benchmark::State& state) {
     feed.join();
 
     const BusCounts b = node.bus_counts();
+    const can_io::TransportCounters& tc = node_bus->counters();
     const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
     state.counters["cpu_share_pct"] = 100.0 * cpu_s / out.wall_s;
     state.counters["wakeups_per_s"] =
@@ -299,10 +360,15 @@ void BM_LoadRun(benchmark::State& state) {
     state.counters["preempted_per_s"] =
         static_cast<double>(u1.involuntary_switches - u0.involuntary_switches) / out.wall_s;
     state.counters["frames_rx"] = static_cast<double>(b.frames_received);
+    // Frames the node dequeued per second: what passed the kernel's filter (bus 2, and the
+    // virtual bus's), or every frame (bus 1, then filtered in user space: rx_filtered).
+    state.counters["node_read_per_s"] =
+        static_cast<double>(tc.rx_frames + tc.rx_filtered) / out.wall_s;
     // Frames on the bus per second (the virtual bus's filter passes only the ids the node reads,
     // as the kernel's would; over the socketpair the node reads them all and filters itself).
     state.counters["bus_frames_per_s"] = static_cast<double>(fed1 - fed0) / out.wall_s;
-    state.counters["dropped"] = static_cast<double>(b.rx_dropped);
+    state.counters["dropped"] = static_cast<double>(b.rx_dropped + feed_end->refused());
+    state.counters["cycles"] = static_cast<double>(out.timing.cycles);
     state.counters["overruns"] = static_cast<double>(out.timing.overruns);
     state.counters["jitter_p50_us"] = static_cast<double>(out.timing.period_jitter.p50_ns) / 1e3;
     state.counters["jitter_p99_us"] = static_cast<double>(out.timing.period_jitter.p99_ns) / 1e3;
@@ -316,20 +382,42 @@ void BM_LoadRun(benchmark::State& state) {
     state.counters["rx_tx_max_us"] = quantile_us(latency.latency_ns, 1.0);
   }
 }
-// Args: seconds, bus. 60 s for the numbers, 2 s for scripts/bench.sh --quick.
+// Args: seconds, bus (above). 60 s for the numbers, 2 s for scripts/bench.sh --quick.
 BENCHMARK(BM_LoadRun)
-    ->ArgsProduct({{60}, {0, 1}})
-    ->ArgNames({"s", "socketpair"})
+    ->ArgsProduct({{60}, {0, 1, 2}})
+    ->ArgNames({"s", "bus"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 BENCHMARK(BM_LoadRun)
-    ->ArgsProduct({{2}, {0, 1}})
-    ->ArgNames({"s", "socketpair"})
+    ->ArgsProduct({{2}, {0, 1, 2}})
+    ->ArgNames({"s", "bus"})
     ->Iterations(1)
     ->Unit(benchmark::kSecond)
     ->UseRealTime();
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  // --lock-memory (ours, taken out before Google Benchmark reads the rest).
+  int kept = 1;
+  bool lock = false;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--lock-memory") == 0) {
+      lock = true;
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  if (lock) {
+    const RealtimeResult r = lock_memory();
+    (void)std::fprintf(stderr, "bench_node: %s\n", r.message.c_str());
+    if (!r.applied) return 1;
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
