@@ -175,6 +175,7 @@ gbench node_load bench_node --benchmark_filter="$load_filter"
 # is the one named by the process id). Counts, not times: strace slows every call.
 note_cmd node_strace "strace -ff -o FILE $BUILD/bench/node/bench_node --benchmark_filter=BM_LoadRun/s:2/bus:2"
 echo "bench.sh: node_strace" >&2
+echo "node_strace $(loadavg)" >> "$W/load.txt"
 mkdir -p "$W/node_strace"
 strace -ff -o "$W/node_strace/t" "$BUILD/bench/node/bench_node" --benchmark_filter=BM_LoadRun/s:2/bus:2 \
   --benchmark_out="$W/node_strace.json" --benchmark_out_format=json > "$W/node_strace.console" 2>&1 \
