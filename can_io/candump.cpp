@@ -319,6 +319,60 @@ inline std::uint32_t eight_digits_value(std::uint64_t v) noexcept {
   return static_cast<std::uint32_t>(v);
 }
 
+/// Writes v's bytes to p, the lowest first (load8's inverse).
+inline void store8(std::uint8_t* p, std::uint64_t v) noexcept {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  v = __builtin_bswap64(v);
+#endif
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Byte-parallel tests on a word of eight characters (the first in the lowest byte): each sets
+// the high bit of the bytes it is true for and nothing else. No carry crosses a byte: the
+// arithmetic is on the low seven bits of each, and ~v clears bytes of 0x80 and over.
+constexpr std::uint64_t kHighBits = 0x8080808080808080U;
+constexpr std::uint64_t kLowSeven = 0x7F7F7F7F7F7F7F7FU;
+constexpr std::uint64_t kOnes = 0x0101010101010101U;
+
+/// The bytes with lo < b < hi (0 <= lo < hi <= 128).
+constexpr std::uint64_t bytes_between(std::uint64_t v, unsigned lo, unsigned hi) noexcept {
+  const std::uint64_t low = v & kLowSeven;
+  return (kOnes * (127 + hi) - low) & ~v & (low + kOnes * (127 - lo)) & kHighBits;
+}
+
+/// The bytes that are hex digits 0-9, A-F, a-f. Setting bit 5 turns A-F into a-f and nothing
+/// else into a-f (only 0x41-0x46 and 0x61-0x66 end up in 0x61-0x66).
+constexpr std::uint64_t hex_digit_bytes(std::uint64_t v) noexcept {
+  return bytes_between(v, '0' - 1, '9' + 1) | bytes_between(v | 0x2020202020202020U, 'a' - 1, 'f' + 1);
+}
+
+/// The index (0..7) of the first byte marked in m (m != 0).
+inline std::size_t first_marked(std::uint64_t m) noexcept { return static_cast<std::size_t>(__builtin_ctzll(m)) / 8; }
+
+/// The number of interface-name characters (printable ASCII other than the blank) at p before
+/// the first other byte, 16 when all of p[0..15] are such characters.
+inline std::size_t iface_length(const char* p) noexcept {
+  const auto stops = [](std::uint64_t v) { return ~bytes_between(v, ' ', 0x7F) & kHighBits; };
+  if (const std::uint64_t m = stops(load8(p)); m != 0) return first_marked(m);
+  if (const std::uint64_t m = stops(load8(p + 8)); m != 0) return 8 + first_marked(m);
+  return 16;
+}
+
+/// The eight hex digits of v (all hex digits; others give garbage) as four bytes, the first
+/// pair in the lowest byte: digit value = low nibble, plus 9 for the letters (bit 6 set).
+constexpr std::uint64_t hex_pairs(std::uint64_t v) noexcept {
+  const std::uint64_t n = (v & 0x0F0F0F0F0F0F0F0FU) + ((v & 0x4040404040404040U) >> 6) * 9;
+  // Each 16-bit lane holds (first digit, second digit): make it first << 4 | second.
+  std::uint64_t b = ((n & 0x00FF00FF00FF00FFU) << 4) | ((n >> 8) & 0x00FF00FF00FF00FFU);
+  b &= 0x00FF00FF00FF00FFU;
+  b = (b | (b >> 8)) & 0x0000FFFF0000FFFFU;
+  return (b | (b >> 16)) & 0x00000000FFFFFFFFU;
+}
+static_assert(hex_pairs(0x3736353433323130U) == 0x67452301U, "\"01234567\" is 01 23 45 67");
+static_assert(hex_pairs(0x6665646361464544U) == 0xEFCDFADEU, "\"DEFacdef\": DE FA CD EF, either case");
+static_assert(hex_digit_bytes(0x2F3A404760672F30U) == 0x0000000000000080U, "only '0' is a digit here");
+static_assert(hex_digit_bytes(0x6641463930616630U) == kHighBits, "0fa09FAf are all digits");
+
 /// How many bytes scan_canonical may read from its start.
 constexpr std::size_t kCanonicalScan = 64;
 
@@ -353,8 +407,8 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   q += 8;
   if (*q++ != ' ') return nullptr;
   const char* const if_begin = q;
-  while (q - if_begin <= static_cast<std::ptrdiff_t>(kMaxIfaceLen) && iface_char(*q)) ++q;
-  const auto if_len = static_cast<std::size_t>(q - if_begin);
+  const std::size_t if_len = iface_length(q);  // 16 when none of 16 bytes ends it
+  q += if_len;
   if (if_len == 0 || if_len > kMaxIfaceLen || *q++ != ' ') return nullptr;
   const int h0 = hex_value(q[0]);
   const int h1 = hex_value(q[1]);
@@ -363,15 +417,18 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   CanFrame f;
   f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
   q += 4;
-  std::uint8_t len = 0;
-  for (; len < kMaxDataLen; ++len, q += 2) {
-    const int hi = hex_value(q[0]);
-    if (hi < 0) break;
-    const int lo = hex_value(q[1]);
-    if (lo < 0) return nullptr;
-    f.data[len] = static_cast<std::uint8_t>((hi << 4) | lo);
-  }
-  if (*q != '\n') return nullptr;
+  // The data as two words of eight characters: the hex digits up to the first other byte, which
+  // must be the '\n' after an even number of them.
+  const std::uint64_t w0 = load8(q);
+  const std::uint64_t w1 = load8(q + 8);
+  const std::uint64_t other0 = ~hex_digit_bytes(w0) & kHighBits;
+  const std::uint64_t other1 = ~hex_digit_bytes(w1) & kHighBits;
+  const std::size_t hex_count = other0 != 0 ? first_marked(other0) : 8 + (other1 != 0 ? first_marked(other1) : 8);
+  if (hex_count % 2 != 0 || q[hex_count] != '\n') return nullptr;
+  const auto len = static_cast<std::uint8_t>(hex_count / 2);
+  const std::uint64_t bytes = hex_pairs(w0) | (hex_pairs(w1) << 32);
+  store8(f.data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
+  q += hex_count;
   f.len = len;
   out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
   out.frame.frame = f;

@@ -576,6 +576,19 @@ TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
       "(1700000000.000400) can0 076#R",                 // remote
       "(1700000000.000400) can0 076#00 R",              // direction flag
       "(1700000000.000400) can0 076#00\r",              // CRLF
+      // The data and the interface are tested eight bytes at a time: each neighbour of a digit
+      // range, and bytes that would look like digits with a bit changed.
+      "(1700000000.000400) can0 076#00112233445566",    // 7 bytes
+      "(1700000000.000400) can0 076#0011223344556G",    // a letter past F in the second word
+      "(1700000000.000400) can0 076#0/", "(1700000000.000400) can0 076#0:",
+      "(1700000000.000400) can0 076#0@", "(1700000000.000400) can0 076#0G",
+      "(1700000000.000400) can0 076#0`", "(1700000000.000400) can0 076#0g",
+      "(1700000000.000400) can0 076#0\x15",            // 0x15 | 0x20 is '5'
+      "(1700000000.000400) can0 076#0\xC1",            // 0xC1 & 0x7F is 'A'
+      "(1700000000.000400) can0 076#aAbBcCdDeEfF0919",  // every letter, both cases
+      "(1700000000.000400) ca\x1bn0 076#00",            // ESC in the interface
+      "(1700000000.000400) can\xC3\xA9 076#00",          // UTF-8 in the interface
+      "(1700000000.000400) a~ 076#00",                  // '~' is printable
   };
   for (const std::string& line : lines) {
     // Enough lines after it that the reader has a full window ahead of this one.
