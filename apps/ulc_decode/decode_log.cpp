@@ -9,6 +9,7 @@
 #include <string>
 #include <string_view>
 
+#include "ulc/dbw/pacifica.hpp"
 
 namespace ulc::apps {
 
@@ -195,15 +196,10 @@ inline char* put_hex(char* p, std::uint64_t v, int digits) {
   return p;
 }
 
-/// Seconds with microseconds, as candump writes them; exact from the integer nanoseconds.
-inline char* put_seconds(char* p, std::int64_t t_ns) {
-  p = put_uint(p, static_cast<std::uint64_t>(t_ns / 1'000'000'000));
-  const auto us = static_cast<std::uint64_t>((t_ns % 1'000'000'000) / 1000);
-  *p = '.';
-  std::memcpy(p + 1, &kDigitPairs[2 * (us / 10000)], 2);
-  std::memcpy(p + 3, &kDigitPairs[2 * (us / 100 % 100)], 2);
-  std::memcpy(p + 5, &kDigitPairs[2 * (us % 100)], 2);
-  return p + 7;
+/// The four digits of v < 10000, zero-padded.
+inline void put4(char* p, std::uint32_t v) {
+  std::memcpy(p, &kDigitPairs[2 * (v / 100)], 2);
+  std::memcpy(p + 2, &kDigitPairs[2 * (v % 100)], 2);
 }
 
 }  // namespace
@@ -335,6 +331,118 @@ inline char* put_json_string(char* p, std::string_view s) {
 
 inline char* put_id(char* p, const CanFrame& f) { return put_hex(p, f.id, f.extended || f.error ? 8 : 3); }
 
+// What every line of a message and every listing of a field prints the same way, made once
+// when compiling: the id and the padded name, "  NAME=" with its unit " km/h", the JSON
+// header and ", \"NAME\": ". A frame's line is then copies of these with its numbers between.
+// Each piece is copied whole (kPieceCopy bytes at once, as three 16-byte moves); the bytes
+// past its length land where the next piece goes, inside the kPieceRoom a piece has.
+constexpr std::size_t kPieceCopy = 48;
+using Piece = std::array<char, kPieceCopy + 16>;
+// A signal's copies: its name piece, a number (at most 32), then the unit piece whole.
+static_assert(2 + kMaxName + 1 + 32 + kPieceCopy <= kPieceRoom, "a signal's copies stay in its room");
+
+constexpr std::size_t kMaxFields = [] {
+  std::size_t n = 0;
+  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) n = std::max<std::size_t>(n, m->field_count);
+  return n;
+}();
+
+constexpr std::size_t text_length(const char* s) {
+  std::size_t n = 0;
+  while (s[n] != '\0') ++n;
+  return n;
+}
+
+/// Appends s to piece at n, returns the new length.
+constexpr std::size_t append(Piece& piece, std::size_t n, const char* s) {
+  for (std::size_t i = 0; s[i] != '\0'; ++i) piece[n++] = s[i];
+  return n;
+}
+
+/// No name needs JSON escaping; every piece is at most kPieceCopy long, and no name or unit is
+/// cut (names at most kMaxName, units kMaxUnit, as the line's room assumes).
+constexpr bool plain_names() {
+  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
+    if (24 + text_length(m->descriptor->name) > kPieceCopy) return false;
+    for (const dbw::FieldSpec& f : *m) {
+      if (text_length(f.name) > kMaxName || text_length(f.unit) > kMaxUnit) return false;
+      for (const char* c = f.name; *c != '\0'; ++c) {
+        if (*c == '"' || *c == '\\' || *c < 0x20) return false;
+      }
+    }
+  }
+  return true;
+}
+static_assert(plain_names(), "names are plain and short: their pieces are made without escaping");
+
+struct FieldText {
+  Piece text{};       ///< "  NAME=" (the first value of a line starts at [1])
+  Piece json{};       ///< ", \"NAME\": " (the first signal starts at [2])
+  Piece unit{};       ///< " UNIT" for a value with a unit, else empty
+  std::uint8_t text_len = 0;
+  std::uint8_t json_len = 0;
+  std::uint8_t unit_len = 0;
+};
+
+struct MessageText {
+  Piece text{};  ///< "076 UlcCmd              ": id, blank, name padded to 19 (WheelPositionReport)
+  Piece json{};  ///< ", \"id\": 118, \"name\": \"UlcCmd\""
+  std::uint8_t text_len = 0;
+  std::uint8_t json_len = 0;
+  std::array<FieldText, kMaxFields> fields{};
+};
+
+constexpr MessageText message_text(const dbw::MessageSpec& m) {
+  MessageText t;
+  const dbw::MessageDescriptor& d = *m.descriptor;
+  constexpr char kHex[] = "0123456789ABCDEF";
+  std::size_t n = 0;
+  for (int shift = 8; shift >= 0; shift -= 4) t.text[n++] = kHex[(d.id >> static_cast<unsigned>(shift)) & 0xFU];
+  t.text[n++] = ' ';
+  n = append(t.text, n, d.name);
+  while (n < 4 + 19) t.text[n++] = ' ';
+  t.text_len = static_cast<std::uint8_t>(n);
+  n = append(t.json, 0, ", \"id\": ");
+  char digits[10] = {};
+  std::size_t nd = 0;
+  for (std::uint32_t v = d.id; nd == 0 || v != 0; v /= 10) digits[nd++] = static_cast<char>('0' + v % 10);
+  while (nd > 0) t.json[n++] = digits[--nd];
+  n = append(t.json, n, ", \"name\": \"");
+  n = append(t.json, n, d.name);
+  t.json[n++] = '"';
+  t.json_len = static_cast<std::uint8_t>(n);
+  for (std::size_t i = 0; i < m.field_count; ++i) {
+    const dbw::FieldSpec& f = m.fields[i];
+    FieldText& ft = t.fields[i];
+    ft.text_len = static_cast<std::uint8_t>(append(ft.text, append(ft.text, append(ft.text, 0, "  "), f.name), "="));
+    ft.json_len = static_cast<std::uint8_t>(append(ft.json, append(ft.json, append(ft.json, 0, ", \""), f.name), "\": "));
+    if (f.kind == dbw::FieldKind::kValue && f.unit[0] != '\0') {
+      ft.unit_len = static_cast<std::uint8_t>(append(ft.unit, append(ft.unit, 0, " "), f.unit));
+    }
+  }
+  return t;
+}
+
+template <std::size_t... I>
+constexpr std::array<MessageText, sizeof...(I)> message_texts(std::index_sequence<I...>) {
+  return {{message_text(*dbw::pacifica::kMessages[I])...}};
+}
+/// kTexts[i] for kDescriptors[i].
+constexpr auto kTexts = message_texts(std::make_index_sequence<std::size(dbw::pacifica::kMessages)>{});
+
+/// Copies a piece whole; returns the end of its `len` characters.
+inline char* put_piece(char* p, const Piece& piece, std::size_t from, std::size_t len) {
+  std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2: within the piece's 64 bytes
+  return p + (len - from);
+}
+
+inline const MessageText& texts_of(const dbw::FrameSignals& s) {
+  return kTexts[static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data())];
+}
+inline const FieldText& text_of(const dbw::FrameSignals& s, const dbw::Signal& x) {
+  return texts_of(s).fields[static_cast<std::size_t>(x.field - s.spec->fields)];
+}
+
 /// "short length (4 of 8 bytes)", "undefined value in CMD_TYPE", ... (at most kPieceRoom).
 char* put_reason(char* p, const dbw::FrameSignals& s, const CanFrame& f) {
   p = put_cstr(p, dbw::to_string(s.status.error), 64);
@@ -368,86 +476,118 @@ static_assert(20 + 1 + 15 + 1 + 8 + 1 + kMaxName + 3 < kPieceRoom, "the header f
 
 }  // namespace
 
-std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
-  char* p = buf;
-  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;  // a piece may start before limit
-  const CanFrame& f = record.frame.frame;
-  p = put_seconds(p, record.frame.t_ns);
-  *p++ = ' ';
+namespace {
+
+/// A run of VIN or date characters as one string: "VIN00..16=\"1C4RC...\"" (at most kPieceRoom).
+/// Returns the last signal of the run.
+const dbw::Signal* put_chars(char*& p, const dbw::Signal* x, const dbw::Signal* end) {
+  const dbw::Signal* last = x;
+  while (last + 1 != end && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
+  p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
+  if (last != x) {
+    p = put_lit(p, "..");
+    const std::size_t prefix = std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
+    p = put(p, last->name + prefix, std::min<std::size_t>(last->field->name_len - prefix, kMaxName));
+  }
+  p = put_lit(p, "=\"");
+  for (const dbw::Signal* c = x; c <= last; ++c) {
+    if (c->raw >= 0x20 && c->raw < 0x7F) {
+      *p++ = static_cast<char>(c->raw);
+    } else {
+      p = put_lit(p, "\\x");
+      p = put_hex(p, static_cast<std::uint64_t>(c->raw), 2);
+    }
+  }
+  *p++ = '"';
+  return last;
+}
+
+/// "=value unit (note)" after a value's name: its label, its note alone ("invalid"), or the
+/// number with the field's unit piece and the note.
+char* put_value_text(char* p, const dbw::Signal& x, const FieldText& t) {
+  if (x.label != nullptr) return put_cstr(p, x.label, kMaxWord);
+  if (x.special && x.field->special == dbw::Special::kInvalid) return put_cstr(p, x.note, kMaxWord);
+  p = put_readable(p, x);
+  p = put_piece(p, t.unit, 0, t.unit_len);
+  if (x.note != nullptr) {
+    p = put_lit(p, " (");
+    p = put_cstr(p, x.note, kMaxWord);
+    *p++ = ')';
+  }
+  return p;
+}
+
+/// The interface, then the message's piece or, for an id no message has, the id and "?" padded
+/// alike.
+char* put_text_header(char* p, const can_io::CandumpRecord& record, const dbw::FrameSignals& s) {
   p = put(p, record.iface.substr(0, 15));
   *p++ = ' ';
-  p = put_id(p, f);
-  *p++ = ' ';
-  char* const name_at = p;
-  p = s.descriptor != nullptr ? put_cstr(p, s.descriptor->name, kMaxName) : put_lit(p, "?");
-  if (p < name_at + 19) {  // names padded to the longest, WheelPositionReport
-    std::memset(p, ' ', static_cast<std::size_t>(name_at + 19 - p));
-    p = name_at + 19;
+  if (s.descriptor != nullptr) {
+    const MessageText& m = texts_of(s);
+    return put_piece(p, m.text, 0, m.text_len);
   }
+  p = put_id(p, record.frame.frame);
+  *p++ = ' ';
+  *p++ = '?';
+  std::memset(p, ' ', 18);  // "?" padded to 19, as a message name
+  return p + 18;
+}
+
+}  // namespace
+
+char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
+  if (const std::int64_t sec = t_ns / 1'000'000'000; sec != second_) {
+    second_ = sec;
+    second_len_ = static_cast<std::size_t>(put_uint(second_text_.data(), static_cast<std::uint64_t>(sec)) - second_text_.data());
+  }
+  std::memcpy(p, second_text_.data(), 16);  // second_len_ <= 10
+  p += second_len_;
+  const auto us = static_cast<std::uint32_t>((t_ns % 1'000'000'000) / 1000);
+  *p = '.';
+  std::memcpy(p + 1, &kDigitPairs[2 * (us / 10000)], 2);
+  put4(p + 3, us % 10000);
+  return p + 7;
+}
+
+std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
+  char* p = put_time(buf, record.frame.t_ns);
+  *p++ = ' ';
+  p = put_text_header(p, record, s);
   if (!s.status.ok()) {
     p = put_lit(p, " ! ");
-    p = put_reason(p, s, f);
+    p = put_reason(p, s, record.frame.frame);
     *p = '\0';
     return static_cast<std::size_t>(p - buf);
   }
-  // Values first ("NAME=value unit", two spaces apart); flags that are set collected in
-  // brackets; runs of characters as one string.
-  const dbw::Signal* first_value = s.begin();
-  while (first_value != s.end() && first_value->flag) ++first_value;
-  for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
-    if (x->flag) continue;
-    p = x == first_value ? put_lit(p, " ") : put_lit(p, "  ");
+  // Values first ("NAME=value unit", two blanks apart, one before the first); the flags that
+  // are set kept aside and listed in brackets after them; a run of characters as one string.
+  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;  // a piece may start before limit
+  std::array<const FieldText*, dbw::kMaxSignals> flags;  // only [0, flag_count) is read
+  std::size_t flag_count = 0;
+  std::size_t from = 1;
+  for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
+    const FieldText& t = text_of(s, *x);
+    if (x->flag) {
+      if (x->raw != 0) flags[flag_count++] = &t;
+      continue;
+    }
+    if (p >= limit) continue;
     if (x->kind == dbw::FieldKind::kChar) {
-      const dbw::Signal* last = x;
-      while (last + 1 != s.end() && (last + 1)->kind == dbw::FieldKind::kChar) ++last;
-      p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
-      if (last != x) {
-        p = put_lit(p, "..");
-        const std::size_t prefix = std::strspn(last->name, "ABCDEFGHIJKLMNOPQRSTUVWXYZ");
-        p = put(p, last->name + prefix, std::min<std::size_t>(last->field->name_len - prefix, kMaxName));
-      }
-      p = put_lit(p, "=\"");
-      for (const dbw::Signal* c = x; c <= last; ++c) {
-        if (c->raw >= 0x20 && c->raw < 0x7F) {
-          *p++ = static_cast<char>(c->raw);
-        } else {
-          p = put_lit(p, "\\x");
-          p = put_hex(p, static_cast<std::uint64_t>(c->raw), 2);
-        }
-      }
-      *p++ = '"';
-      x = last;
-      continue;
+      p = put_lit(p, "  ") - from;
+      x = put_chars(p, x, s.end());
+    } else {
+      p = put_piece(p, t.text, from, t.text_len);
+      p = put_value_text(p, *x, t);
     }
-    p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
-    *p++ = '=';
-    if (x->label != nullptr) {
-      p = put_cstr(p, x->label, kMaxWord);
-      continue;
-    }
-    if (x->special && x->field->special == dbw::Special::kInvalid) {
-      p = put_cstr(p, x->note, kMaxWord);
-      continue;
-    }
-    p = put_readable(p, *x);
-    if (x->kind == dbw::FieldKind::kValue && x->field->unit_len != 0) {
-      *p++ = ' ';
-      p = put(p, x->field->unit, std::min<std::size_t>(x->field->unit_len, kMaxUnit));
-    }
-    if (x->note != nullptr) {
-      p = put_lit(p, " (");
-      p = put_cstr(p, x->note, kMaxWord);
-      *p++ = ')';
-    }
+    from = 0;
   }
-  bool any_flag = false;
-  for (const dbw::Signal& x : s) {
-    if (!x.flag || x.raw == 0 || p >= limit) continue;
-    p = any_flag ? put_lit(p, " ") : put_lit(p, "  [");
-    p = put(p, x.name, std::min<std::size_t>(x.field->name_len, kMaxName));
-    any_flag = true;
+  // "  [SHIFT STEER PEDALS]": each flag's text piece less its '=', after "  [" or a blank.
+  std::size_t listed = 0;
+  for (; listed < flag_count && p < limit; ++listed) {
+    const FieldText& t = *flags[listed];
+    p = listed == 0 ? put_piece(put_lit(p, "  ["), t.text, 2, t.text_len - 1u) : put_piece(p, t.text, 1, t.text_len - 1u);
   }
-  if (any_flag) *p++ = ']';
+  if (listed != 0) *p++ = ']';
   if (s.status.reserved_set() && p < limit) {
     p = put_lit(p, "  reserved bits 0x");
     p = put_hex(p, s.status.reserved_bits, 16);
@@ -456,18 +596,21 @@ std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSig
   return static_cast<std::size_t>(p - buf);
 }
 
-std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
+std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
   char* p = buf;
-  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;
   const CanFrame& f = record.frame.frame;
   p = put_lit(p, "{\"t\": ");
-  p = put_seconds(p, record.frame.t_ns);
+  p = put_time(p, record.frame.t_ns);
   p = put_lit(p, ", \"iface\": ");
   p = put_json_string(p, record.iface.substr(0, 15));
-  p = put_lit(p, ", \"id\": ");
-  p = put_uint(p, f.id);
-  p = put_lit(p, ", \"name\": ");
-  p = s.descriptor != nullptr ? put_json_string(p, std::string_view(s.descriptor->name).substr(0, kMaxName)) : put_lit(p, "null");
+  if (s.descriptor != nullptr) {
+    const MessageText& m = texts_of(s);
+    p = put_piece(p, m.json, 0, m.json_len);
+  } else {
+    p = put_lit(p, ", \"id\": ");
+    p = put_uint(p, f.id);
+    p = put_lit(p, ", \"name\": null");
+  }
   if (!s.status.ok()) {
     char reason[kPieceRoom];
     const auto n = static_cast<std::size_t>(put_reason(reason, s, f) - reason);
@@ -477,13 +620,14 @@ std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSig
     *p = '\0';
     return static_cast<std::size_t>(p - buf);
   }
+  const char* const limit = buf + kMaxLine - 1 - kPieceRoom;
   p = put_lit(p, ", \"signals\": {");
+  std::size_t from = 2;  // no ", " before the first
   for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
-    if (x != s.begin()) p = put_lit(p, ", ");
-    *p++ = '"';
-    p = put(p, x->name, std::min<std::size_t>(x->field->name_len, kMaxName));
-    p = put_lit(p, "\": ");
+    const FieldText& t = text_of(s, *x);
+    p = put_piece(p, t.json, from, t.json_len);
     p = put_number(p, *x);
+    from = 0;
   }
   p = put_lit(p, "}}");
   *p = '\0';
@@ -537,6 +681,7 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
   // Large: on the heap, once per run (the frame loop itself allocates nothing).
   const auto buffer = std::make_unique<OutputBuffer>(out);
   dbw::FrameSignals s;
+  LineFormatter formatter;
   for (;;) {
     const can_io::CandumpReader::Status st = reader.next(rec);
     if (st == can_io::CandumpReader::Status::end) break;
@@ -578,7 +723,7 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
     }
     if (format == OutputFormat::kNone) continue;
     char (&line)[kMaxLine] = *reinterpret_cast<char(*)[kMaxLine]>(buffer->line());
-    const std::size_t n = format == OutputFormat::kJson ? format_json(rec, s, line) : format_text(rec, s, line);
+    const std::size_t n = format == OutputFormat::kJson ? formatter.json(rec, s, line) : formatter.text(rec, s, line);
     line[n] = '\n';
     if (!buffer->commit(n + 1)) break;
   }

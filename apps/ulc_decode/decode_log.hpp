@@ -69,13 +69,24 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
 /// `s` with every byte outside printable ASCII, and the backslash, written as \xNN.
 std::string escaped(std::string_view s);
 
-/// Formats one decoded (or rejected) frame as ulc_decode prints it, without the trailing
-/// newline. Returns the length written into buf (at most kMaxLine - 1; NUL-terminated).
+/// Formats decoded (or rejected) frames as ulc_decode prints them, one line each without the
+/// trailing newline: text() and json() return the length written into buf (at most
+/// kMaxLine - 1; NUL-terminated). A log has thousands of lines a second: the text of the last
+/// second seen is kept, so the seconds are formatted once per second of log.
 inline constexpr std::size_t kMaxLine = 2048;
-std::size_t format_text(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
-                        char (&buf)[kMaxLine]);
-std::size_t format_json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals,
-                        char (&buf)[kMaxLine]);
+class LineFormatter {
+ public:
+  std::size_t text(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals, char (&buf)[kMaxLine]);
+  std::size_t json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals, char (&buf)[kMaxLine]);
+
+ private:
+  /// "1700000000.000400": the record's time in seconds, microseconds as candump writes them.
+  char* put_time(char* p, std::int64_t t_ns);
+
+  std::int64_t second_ = -1;             ///< the second second_text_ holds; -1: none yet
+  std::array<char, 32> second_text_{};   ///< its decimal digits (at most 10: t_ns < 2^63)
+  std::size_t second_len_ = 0;
+};
 
 /// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)
 /// does (what the text form prints for a pedal fraction), from the integers alone, and returns
