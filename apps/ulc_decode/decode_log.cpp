@@ -1,9 +1,12 @@
 #include "apps/ulc_decode/decode_log.hpp"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
 #include <charconv>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <string>
@@ -334,10 +337,10 @@ inline char* put_id(char* p, const CanFrame& f) { return put_hex(p, f.id, f.exte
 // What every line of a message and every listing of a field prints the same way, made once
 // when compiling: the id and the padded name, "  NAME=" with its unit " km/h", the JSON
 // header and ", \"NAME\": ". A frame's line is then copies of these with its numbers between.
-// Each piece is copied whole (kPieceCopy bytes at once, as three 16-byte moves); the bytes
-// past its length land where the next piece goes, inside the kPieceRoom a piece has.
-constexpr std::size_t kPieceCopy = 48;
-using Piece = std::array<char, kPieceCopy + 16>;
+// Each piece is copied whole (kPieceCopy bytes at once, as two 16-byte moves); the bytes past
+// its length land where the next piece goes, inside the kPieceRoom a piece has.
+constexpr std::size_t kPieceCopy = 32;
+using Piece = std::array<char, 64>;  // 64: a copy from [2] stays inside; the JSON header uses 48
 // A signal's copies: its name piece, a number (at most 32), then the unit piece whole.
 static_assert(2 + kMaxName + 1 + 32 + kPieceCopy <= kPieceRoom, "a signal's copies stay in its room");
 
@@ -363,9 +366,10 @@ constexpr std::size_t append(Piece& piece, std::size_t n, const char* s) {
 /// cut (names at most kMaxName, units kMaxUnit, as the line's room assumes).
 constexpr bool plain_names() {
   for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
-    if (24 + text_length(m->descriptor->name) > kPieceCopy) return false;
+    if (24 + text_length(m->descriptor->name) > 48 || 4 + 19 > kPieceCopy || 4 + text_length(m->descriptor->name) > kPieceCopy) return false;
     for (const dbw::FieldSpec& f : *m) {
       if (text_length(f.name) > kMaxName || text_length(f.unit) > kMaxUnit) return false;
+      if (6 + text_length(f.name) > kPieceCopy || 1 + text_length(f.unit) > kPieceCopy) return false;
       for (const char* c = f.name; *c != '\0'; ++c) {
         if (*c == '"' || *c == '\\' || *c < 0x20) return false;
       }
@@ -375,7 +379,7 @@ constexpr bool plain_names() {
 }
 static_assert(plain_names(), "names are plain and short: their pieces are made without escaping");
 
-struct FieldText {
+struct alignas(64) FieldText {  // 256 bytes: an index is a shift
   Piece text{};       ///< "  NAME=" (the first value of a line starts at [1])
   Piece json{};       ///< ", \"NAME\": " (the first signal starts at [2])
   Piece unit{};       ///< " UNIT" for a value with a unit, else empty
@@ -386,7 +390,7 @@ struct FieldText {
 
 struct MessageText {
   Piece text{};  ///< "076 UlcCmd              ": id, blank, name padded to 19 (WheelPositionReport)
-  Piece json{};  ///< ", \"id\": 118, \"name\": \"UlcCmd\""
+  Piece json{};  ///< ", \"id\": 118, \"name\": \"UlcCmd\"" (copied as 48 bytes)
   std::uint8_t text_len = 0;
   std::uint8_t json_len = 0;
   std::array<FieldText, kMaxFields> fields{};
@@ -432,15 +436,16 @@ constexpr auto kTexts = message_texts(std::make_index_sequence<std::size(dbw::pa
 
 /// Copies a piece whole; returns the end of its `len` characters.
 inline char* put_piece(char* p, const Piece& piece, std::size_t from, std::size_t len) {
-  std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2: within the piece's 64 bytes
+  std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2
   return p + (len - from);
 }
 
 inline const MessageText& texts_of(const dbw::FrameSignals& s) {
   return kTexts[static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data())];
 }
-inline const FieldText& text_of(const dbw::FrameSignals& s, const dbw::Signal& x) {
-  return texts_of(s).fields[static_cast<std::size_t>(x.field - s.spec->fields)];
+/// The pieces of signal x of a frame of m's message (spec: the message's description).
+inline const FieldText& text_of(const MessageText& m, const dbw::MessageSpec& spec, const dbw::Signal& x) {
+  return m.fields[static_cast<std::size_t>(x.field - spec.fields)];
 }
 
 /// "short length (4 of 8 bytes)", "undefined value in CMD_TYPE", ... (at most kPieceRoom).
@@ -565,8 +570,9 @@ std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const dbw::
   std::array<const FieldText*, dbw::kMaxSignals> flags;  // only [0, flag_count) is read
   std::size_t flag_count = 0;
   std::size_t from = 1;
+  const MessageText& m = texts_of(s);  // a frame that decodes has its message
   for (const dbw::Signal* x = s.begin(); x != s.end(); ++x) {
-    const FieldText& t = text_of(s, *x);
+    const FieldText& t = text_of(m, *s.spec, *x);
     if (x->flag) {
       if (x->raw != 0) flags[flag_count++] = &t;
       continue;
@@ -605,7 +611,8 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   p = put_json_string(p, record.iface.substr(0, 15));
   if (s.descriptor != nullptr) {
     const MessageText& m = texts_of(s);
-    p = put_piece(p, m.json, 0, m.json_len);
+    std::memcpy(p, m.json.data(), 48);
+    p += m.json_len;
   } else {
     p = put_lit(p, ", \"id\": ");
     p = put_uint(p, f.id);
@@ -623,8 +630,9 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   const char* const limit = buf + kMaxLine - 1 - kPieceRoom;
   p = put_lit(p, ", \"signals\": {");
   std::size_t from = 2;  // no ", " before the first
+  const MessageText& m = texts_of(s);  // a frame that decodes has its message
   for (const dbw::Signal* x = s.begin(); x != s.end() && p < limit; ++x) {
-    const FieldText& t = text_of(s, *x);
+    const FieldText& t = text_of(m, *s.spec, *x);
     p = put_piece(p, t.json, from, t.json_len);
     p = put_number(p, *x);
     from = 0;
@@ -636,8 +644,9 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
 
 namespace {
 
-/// Collects output lines and hands them to the stream in large blocks, so a frame costs one
-/// memcpy instead of a stdio call. Remembers the first failed write.
+/// Collects output lines and writes them in large blocks, one write(2) per 256 KiB, straight
+/// to the stream's descriptor (what stdio holds is flushed first; a stream without one, such as
+/// fmemopen's, gets fwrite). Remembers the first failed write and its errno.
 class OutputBuffer {
  public:
   explicit OutputBuffer(std::FILE* out) : out_(out) {}
@@ -652,12 +661,9 @@ class OutputBuffer {
     return used_ + kMaxLine + 1 <= data_.size() || flush();
   }
   bool flush() {
-    if (used_ != 0 && !failed_) {
-      errno = 0;
-      if (std::fwrite(data_.data(), 1, used_, out_) != used_ || std::ferror(out_) != 0) {
-        failed_ = true;
-        errno_ = errno;
-      }
+    if (used_ != 0 && !failed_ && !write_out()) {
+      failed_ = true;
+      errno_ = errno;
     }
     used_ = 0;
     return !failed_;
@@ -666,6 +672,21 @@ class OutputBuffer {
   int error() const { return errno_; }
 
  private:
+  /// Writes data_[0, used_); false with errno set (0 if the stream gave none) when it cannot.
+  bool write_out() {
+    errno = 0;
+    const int fd = ::fileno(out_);
+    if (fd < 0) return std::fwrite(data_.data(), 1, used_, out_) == used_ && std::ferror(out_) == 0;
+    if (std::fflush(out_) != 0) return false;
+    for (std::size_t done = 0; done < used_;) {
+      const ssize_t r = ::write(fd, data_.data() + done, used_ - done);
+      if (r < 0 && errno == EINTR) continue;
+      if (r <= 0) return false;
+      done += static_cast<std::size_t>(r);
+    }
+    return true;
+  }
+
   std::FILE* out_;
   std::array<char, std::size_t{256} * 1024> data_{};
   std::size_t used_ = 0;

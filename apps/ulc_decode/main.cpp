@@ -90,10 +90,6 @@ int main(int argc, char** argv) try {
     }
     return 0;
   }
-  static char out_buffer[1 << 16];
-  // A refused buffer leaves stdout's own, which is slower but writes the same bytes.
-  (void)std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
-
   const ulc::apps::OutputFormat format = summary_only ? ulc::apps::OutputFormat::kNone
                                          : json       ? ulc::apps::OutputFormat::kJson
                                                       : ulc::apps::OutputFormat::kText;
