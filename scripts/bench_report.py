@@ -252,9 +252,11 @@ t_peer, p_cantools = timev("decode_text_peer"), peer("peer_cantools")
 if t_text and t_json and t_sum and t_peer:
     r_text, r_json, r_sum = (n_1x / t["cpu"] for t in (t_text, t_json, t_sum))
     ratio = (lines_of("log_peer.log") / t_peer["cpu"]) / p_cantools["frames_per_s"]
+    ratio_json = r_json / peer("peer_cantools_json")["frames_per_s"]  # against cantools printing JSON
     rows.append(["`ulc_decode` text and JSON", ">= 6 M frames/s, >= 50x cantools",
-                 "%s M and %s M frames/s; %sx cantools" % (num(r_text / 1e6), num(r_json / 1e6), num(ratio)),
-                 met(min(r_text, r_json) >= 6e6 and ratio >= 50)])
+                 "%s M and %s M frames/s; %sx and %sx cantools" % (num(r_text / 1e6), num(r_json / 1e6),
+                                                                  num(ratio), num(ratio_json)),
+                 met(min(r_text, r_json) >= 6e6 and min(ratio, ratio_json) >= 50)])
     rows.append(["`ulc_decode --summary-only`", ">= 15 M frames/s", "%s M frames/s" % num(r_sum / 1e6),
                  met(r_sum >= 15e6)])
 w(table(["goal", "target", "measured", "met"], rows))

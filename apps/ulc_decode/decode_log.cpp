@@ -291,7 +291,13 @@ namespace {
 /// made from the raw integer when the field's scale is decimal.
 char* put_number(char* p, const dbw::Signal& x) {
   if (const dbw::FieldSpec* f = x.field; f != nullptr && !(x.special && f->special == dbw::Special::kNoLimit)) {
-    if (f->kind != dbw::FieldKind::kValue) return put_decimal(p, x.raw, 0);
+    if (f->kind != dbw::FieldKind::kValue) {
+      if (x.raw >= 0 && x.raw < 10) {  // flags, most counts and enums: one digit
+        *p = static_cast<char>('0' + x.raw);
+        return p + 1;
+      }
+      return put_decimal(p, x.raw, 0);
+    }
     if (f->decimal_digits >= 0) return put_decimal(p, x.raw * f->decimal_mult, f->decimal_digits);
   }
   return std::to_chars(p, p + 32, x.value).ptr;
@@ -554,6 +560,18 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   return p + 7;
 }
 
+char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
+  if (!iface_known_ || iface != std::string_view(iface_.data(), iface_len_)) {
+    iface_known_ = true;
+    iface_len_ = iface.size();
+    std::memcpy(iface_.data(), iface.data(), iface.size());
+    iface_json_len_ = static_cast<std::size_t>(put_json_string(iface_json_.data(), iface) - iface_json_.data());
+  }
+  std::memcpy(p, iface_json_.data(), 16);
+  if (iface_json_len_ > 16) std::memcpy(p + 16, iface_json_.data() + 16, iface_json_len_ - 16);
+  return p + iface_json_len_;
+}
+
 std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
   char* p = put_time(buf, record.frame.t_ns);
   *p++ = ' ';
@@ -608,7 +626,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   p = put_lit(p, "{\"t\": ");
   p = put_time(p, record.frame.t_ns);
   p = put_lit(p, ", \"iface\": ");
-  p = put_json_string(p, record.iface.substr(0, 15));
+  p = put_iface_json(p, record.iface.substr(0, 15));
   if (s.descriptor != nullptr) {
     const MessageText& m = texts_of(s);
     std::memcpy(p, m.json.data(), 48);

@@ -83,9 +83,17 @@ class LineFormatter {
   /// "1700000000.000400": the record's time in seconds, microseconds as candump writes them.
   char* put_time(char* p, std::int64_t t_ns);
 
+  /// "\"can0\"": the interface name (at most 15 characters) as a JSON string.
+  char* put_iface_json(char* p, std::string_view iface);
+
   std::int64_t second_ = -1;             ///< the second second_text_ holds; -1: none yet
   std::array<char, 32> second_text_{};   ///< its decimal digits (at most 10: t_ns < 2^63)
   std::size_t second_len_ = 0;
+  bool iface_known_ = false;             ///< iface_ and iface_json_ hold an interface
+  std::array<char, 16> iface_{};         ///< the interface iface_json_ holds
+  std::size_t iface_len_ = 0;
+  std::array<char, 96> iface_json_{};    ///< it quoted and escaped: at most 2 + 6 * 15 characters
+  std::size_t iface_json_len_ = 0;
 };
 
 /// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)

@@ -53,7 +53,7 @@ inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
   }
   const std::int64_t raw = f.raw(p);
   Signal& s = out.signals[out.count++];
-  s = Signal{};
+  // Every member set once (no zeroing first: a listing fills up to 16 of them per frame).
   s.name = f.name;
   s.raw = raw;
   s.field = &f;
@@ -66,6 +66,9 @@ inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
     s.unit = f.kind == FieldKind::kChar ? "char" : "";
   }
   s.flag = f.kind == FieldKind::kFlag;
+  s.special = false;
+  s.note = nullptr;
+  s.label = nullptr;
   if constexpr (f.special != Special::kNone) {
     if (raw == f.special_raw) {
       s.special = true;
