@@ -327,51 +327,77 @@ inline void store8(std::uint8_t* p, std::uint64_t v) noexcept {
   std::memcpy(p, &v, sizeof v);
 }
 
-// Byte-parallel tests on a word of eight characters (the first in the lowest byte): each sets
-// the high bit of the bytes it is true for and nothing else. No carry crosses a byte: the
-// arithmetic is on the low seven bits of each, and ~v clears bytes of 0x80 and over.
-constexpr std::uint64_t kHighBits = 0x8080808080808080U;
-constexpr std::uint64_t kLowSeven = 0x7F7F7F7F7F7F7F7FU;
-constexpr std::uint64_t kOnes = 0x0101010101010101U;
+// Sixteen characters at once (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM).
+// A comparison gives 0xFF in each byte where it holds; marks() reads those bytes as two words,
+// the first character in the lowest byte of the first word, as load8 does.
+using Bytes16 = std::uint8_t __attribute__((vector_size(16)));
 
-/// The bytes with lo < b < hi (0 <= lo < hi <= 128).
-constexpr std::uint64_t bytes_between(std::uint64_t v, unsigned lo, unsigned hi) noexcept {
-  const std::uint64_t low = v & kLowSeven;
-  return (kOnes * (127 + hi) - low) & ~v & (low + kOnes * (127 - lo)) & kHighBits;
+inline Bytes16 load16(const char* p) noexcept {
+  Bytes16 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
 }
 
-/// The bytes that are hex digits 0-9, A-F, a-f. Setting bit 5 turns A-F into a-f and nothing
-/// else into a-f (only 0x41-0x46 and 0x61-0x66 end up in 0x61-0x66).
-constexpr std::uint64_t hex_digit_bytes(std::uint64_t v) noexcept {
-  return bytes_between(v, '0' - 1, '9' + 1) | bytes_between(v | 0x2020202020202020U, 'a' - 1, 'f' + 1);
+template <class Mask>
+inline void marks(Mask m, std::uint64_t& first8, std::uint64_t& next8) noexcept {
+  static_assert(sizeof m == 16, "sixteen byte marks");
+  char bytes[16];
+  std::memcpy(bytes, &m, sizeof bytes);
+  first8 = load8(bytes);
+  next8 = load8(bytes + 8);
 }
 
-/// The index (0..7) of the first byte marked in m (m != 0).
-inline std::size_t first_marked(std::uint64_t m) noexcept { return static_cast<std::size_t>(__builtin_ctzll(m)) / 8; }
-
-/// The number of interface-name characters (printable ASCII other than the blank) at p before
-/// the first other byte, 16 when all of p[0..15] are such characters.
-inline std::size_t iface_length(const char* p) noexcept {
-  const auto stops = [](std::uint64_t v) { return ~bytes_between(v, ' ', 0x7F) & kHighBits; };
-  if (const std::uint64_t m = stops(load8(p)); m != 0) return first_marked(m);
-  if (const std::uint64_t m = stops(load8(p + 8)); m != 0) return 8 + first_marked(m);
+/// The number of leading characters (0..16) left unmarked by a mask's two words.
+inline std::size_t leading_unmarked(std::uint64_t first8, std::uint64_t next8) noexcept {
+  if (first8 != 0) return static_cast<std::size_t>(__builtin_ctzll(first8)) / 8;
+  if (next8 != 0) return 8 + static_cast<std::size_t>(__builtin_ctzll(next8)) / 8;
   return 16;
 }
 
-/// The eight hex digits of v (all hex digits; others give garbage) as four bytes, the first
-/// pair in the lowest byte: digit value = low nibble, plus 9 for the letters (bit 6 set).
-constexpr std::uint64_t hex_pairs(std::uint64_t v) noexcept {
-  const std::uint64_t n = (v & 0x0F0F0F0F0F0F0F0FU) + ((v & 0x4040404040404040U) >> 6) * 9;
-  // Each 16-bit lane holds (first digit, second digit): make it first << 4 | second.
-  std::uint64_t b = ((n & 0x00FF00FF00FF00FFU) << 4) | ((n >> 8) & 0x00FF00FF00FF00FFU);
-  b &= 0x00FF00FF00FF00FFU;
-  b = (b | (b >> 8)) & 0x0000FFFF0000FFFFU;
-  return (b | (b >> 16)) & 0x00000000FFFFFFFFU;
+/// The number of interface-name characters (printable ASCII other than the blank, as
+/// iface_char) at p before the first other byte; 16 when p[0..15] are all such characters.
+inline std::size_t iface_length(const char* p) noexcept {
+  const Bytes16 c = load16(p);
+  std::uint64_t first8 = 0;
+  std::uint64_t next8 = 0;
+  marks(c - '!' >= 0x7F - '!', first8, next8);  // below '!' or from 0x7F: not in a name
+  return leading_unmarked(first8, next8);
 }
-static_assert(hex_pairs(0x3736353433323130U) == 0x67452301U, "\"01234567\" is 01 23 45 67");
-static_assert(hex_pairs(0x6665646361464544U) == 0xEFCDFADEU, "\"DEFacdef\": DE FA CD EF, either case");
-static_assert(hex_digit_bytes(0x2F3A404760672F30U) == 0x0000000000000080U, "only '0' is a digit here");
-static_assert(hex_digit_bytes(0x6641463930616630U) == kHighBits, "0fa09FAf are all digits");
+
+/// Two words of eight hex-digit values each (one per byte, 0..15) as the eight bytes they spell,
+/// the first pair in the lowest byte: byte i = value[2i] << 4 | value[2i + 1].
+inline std::uint64_t pack_pairs(std::uint64_t first8, std::uint64_t next8) noexcept {
+  const auto pack4 = [](std::uint64_t n) {
+    std::uint64_t b = ((n & 0x00FF00FF00FF00FFU) << 4) | ((n >> 8) & 0x00FF00FF00FF00FFU);
+    b &= 0x00FF00FF00FF00FFU;
+    b = (b | (b >> 8)) & 0x0000FFFF0000FFFFU;
+    return (b | (b >> 16)) & 0x00000000FFFFFFFFU;
+  };
+  return pack4(first8) | (pack4(next8) << 32);
+}
+
+/// The data "DDDD..\n" at p: up to 16 hex digits (either case), then the '\n'. Writes the
+/// bytes (those past the length zero) and returns the digit count, or -1 when p does not hold
+/// an even count of digits followed by '\n'.
+inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept {
+  const Bytes16 c = load16(p);
+  const auto digit = (c - '0') < 10;
+  const auto letter = ((c | 0x20) - 'a') < 6;  // bit 5 set turns only A-F into a-f
+  std::uint64_t first8 = 0;
+  std::uint64_t next8 = 0;
+  marks(~(digit | letter), first8, next8);
+  const std::size_t count = leading_unmarked(first8, next8);
+  if (count % 2 != 0 || p[count] != '\n') return -1;
+  // A digit's value is its low four bits, plus 9 for a letter (0x41 'A' -> 1 + 9).
+  const Bytes16 value = (c & 0x0F) + ((c >> 6) & 1) * 9;
+  std::uint64_t v0 = 0;
+  std::uint64_t v1 = 0;
+  marks(value, v0, v1);
+  const std::uint64_t bytes = pack_pairs(v0, v1);
+  const std::size_t len = count / 2;
+  store8(data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
+  return static_cast<int>(count);
+}
 
 /// How many bytes scan_canonical may read from its start.
 constexpr std::size_t kCanonicalScan = 64;
@@ -417,18 +443,10 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   CanFrame f;
   f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
   q += 4;
-  // The data as two words of eight characters: the hex digits up to the first other byte, which
-  // must be the '\n' after an even number of them.
-  const std::uint64_t w0 = load8(q);
-  const std::uint64_t w1 = load8(q + 8);
-  const std::uint64_t other0 = ~hex_digit_bytes(w0) & kHighBits;
-  const std::uint64_t other1 = ~hex_digit_bytes(w1) & kHighBits;
-  const std::size_t hex_count = other0 != 0 ? first_marked(other0) : 8 + (other1 != 0 ? first_marked(other1) : 8);
-  if (hex_count % 2 != 0 || q[hex_count] != '\n') return nullptr;
-  const auto len = static_cast<std::uint8_t>(hex_count / 2);
-  const std::uint64_t bytes = hex_pairs(w0) | (hex_pairs(w1) << 32);
-  store8(f.data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
+  const int hex_count = parse_data(q, f.data);
+  if (hex_count < 0) return nullptr;
   q += hex_count;
+  const auto len = static_cast<std::uint8_t>(hex_count / 2);
   f.len = len;
   out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
   out.frame.frame = f;
