@@ -201,8 +201,8 @@ inline char* put_hex(char* p, std::uint64_t v, int digits) {
 
 /// The four digits of v < 10000, zero-padded.
 inline void put4(char* p, std::uint32_t v) {
-  std::memcpy(p, &kDigitPairs[2 * (v / 100)], 2);
-  std::memcpy(p + 2, &kDigitPairs[2 * (v % 100)], 2);
+  std::memcpy(p, &kDigitPairs[std::size_t{2} * (v / 100)], 2);
+  std::memcpy(p + 2, &kDigitPairs[std::size_t{2} * (v % 100)], 2);
 }
 
 }  // namespace
@@ -555,7 +555,7 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   p += second_len_;
   const auto us = static_cast<std::uint32_t>((t_ns % 1'000'000'000) / 1000);
   *p = '.';
-  std::memcpy(p + 1, &kDigitPairs[2 * (us / 10000)], 2);
+  std::memcpy(p + 1, &kDigitPairs[std::size_t{2} * (us / 10000)], 2);
   put4(p + 3, us % 10000);
   return p + 7;
 }
