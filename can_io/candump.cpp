@@ -319,6 +319,86 @@ inline std::uint32_t eight_digits_value(std::uint64_t v) noexcept {
   return static_cast<std::uint32_t>(v);
 }
 
+/// Writes v's bytes to p, the lowest first (load8's inverse).
+inline void store8(std::uint8_t* p, std::uint64_t v) noexcept {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  v = __builtin_bswap64(v);
+#endif
+  std::memcpy(p, &v, sizeof v);
+}
+
+// Sixteen characters at once (GCC/Clang vector extensions: SSE2 on x86-64, NEON on ARM).
+// A comparison gives 0xFF in each byte where it holds; marks() reads those bytes as two words,
+// the first character in the lowest byte of the first word, as load8 does.
+using Bytes16 = std::uint8_t __attribute__((vector_size(16)));
+
+inline Bytes16 load16(const char* p) noexcept {
+  Bytes16 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class Mask>
+inline void marks(Mask m, std::uint64_t& first8, std::uint64_t& next8) noexcept {
+  static_assert(sizeof m == 16, "sixteen byte marks");
+  char bytes[16];
+  std::memcpy(bytes, &m, sizeof bytes);
+  first8 = load8(bytes);
+  next8 = load8(bytes + 8);
+}
+
+/// The number of leading characters (0..16) left unmarked by a mask's two words.
+inline std::size_t leading_unmarked(std::uint64_t first8, std::uint64_t next8) noexcept {
+  if (first8 != 0) return static_cast<std::size_t>(__builtin_ctzll(first8)) / 8;
+  if (next8 != 0) return 8 + static_cast<std::size_t>(__builtin_ctzll(next8)) / 8;
+  return 16;
+}
+
+/// The number of interface-name characters (printable ASCII other than the blank, as
+/// iface_char) at p before the first other byte; 16 when p[0..15] are all such characters.
+inline std::size_t iface_length(const char* p) noexcept {
+  const Bytes16 c = load16(p);
+  std::uint64_t first8 = 0;
+  std::uint64_t next8 = 0;
+  marks(c - '!' >= 0x7F - '!', first8, next8);  // below '!' or from 0x7F: not in a name
+  return leading_unmarked(first8, next8);
+}
+
+/// Two words of eight hex-digit values each (one per byte, 0..15) as the eight bytes they spell,
+/// the first pair in the lowest byte: byte i = value[2i] << 4 | value[2i + 1].
+inline std::uint64_t pack_pairs(std::uint64_t first8, std::uint64_t next8) noexcept {
+  const auto pack4 = [](std::uint64_t n) {
+    std::uint64_t b = ((n & 0x00FF00FF00FF00FFU) << 4) | ((n >> 8) & 0x00FF00FF00FF00FFU);
+    b &= 0x00FF00FF00FF00FFU;
+    b = (b | (b >> 8)) & 0x0000FFFF0000FFFFU;
+    return (b | (b >> 16)) & 0x00000000FFFFFFFFU;
+  };
+  return pack4(first8) | (pack4(next8) << 32);
+}
+
+/// The data "DDDD..\n" at p: up to 16 hex digits (either case), then the '\n'. Writes the
+/// bytes (those past the length zero) and returns the digit count, or -1 when p does not hold
+/// an even count of digits followed by '\n'.
+inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept {
+  const Bytes16 c = load16(p);
+  const auto digit = (c - '0') < 10;
+  const auto letter = ((c | 0x20) - 'a') < 6;  // bit 5 set turns only A-F into a-f
+  std::uint64_t first8 = 0;
+  std::uint64_t next8 = 0;
+  marks(~(digit | letter), first8, next8);
+  const std::size_t count = leading_unmarked(first8, next8);
+  if (count % 2 != 0 || p[count] != '\n') return -1;
+  // A digit's value is its low four bits, plus 9 for a letter (0x41 'A' -> 1 + 9).
+  const Bytes16 value = (c & 0x0F) + ((c >> 6) & 1) * 9;
+  std::uint64_t v0 = 0;
+  std::uint64_t v1 = 0;
+  marks(value, v0, v1);
+  const std::uint64_t bytes = pack_pairs(v0, v1);
+  const std::size_t len = count / 2;
+  store8(data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
+  return static_cast<int>(count);
+}
+
 /// How many bytes scan_canonical may read from its start.
 constexpr std::size_t kCanonicalScan = 64;
 
@@ -353,8 +433,8 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   q += 8;
   if (*q++ != ' ') return nullptr;
   const char* const if_begin = q;
-  while (q - if_begin <= static_cast<std::ptrdiff_t>(kMaxIfaceLen) && iface_char(*q)) ++q;
-  const auto if_len = static_cast<std::size_t>(q - if_begin);
+  const std::size_t if_len = iface_length(q);  // 16 when none of 16 bytes ends it
+  q += if_len;
   if (if_len == 0 || if_len > kMaxIfaceLen || *q++ != ' ') return nullptr;
   const int h0 = hex_value(q[0]);
   const int h1 = hex_value(q[1]);
@@ -363,15 +443,10 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   CanFrame f;
   f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
   q += 4;
-  std::uint8_t len = 0;
-  for (; len < kMaxDataLen; ++len, q += 2) {
-    const int hi = hex_value(q[0]);
-    if (hi < 0) break;
-    const int lo = hex_value(q[1]);
-    if (lo < 0) return nullptr;
-    f.data[len] = static_cast<std::uint8_t>((hi << 4) | lo);
-  }
-  if (*q != '\n') return nullptr;
+  const int hex_count = parse_data(q, f.data);
+  if (hex_count < 0) return nullptr;
+  q += hex_count;
+  const auto len = static_cast<std::uint8_t>(hex_count / 2);
   f.len = len;
   out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
   out.frame.frame = f;
