@@ -13,7 +13,7 @@ bash scripts/test.sh coverage   # the README's test command: build, then every t
 out=build/coverage/coverage
 mkdir -p "$out"
 # Counted: the library (ulc/), can_io/ and apps/, not the tests, benchmarks or fuzz harnesses.
-gcovr --root . --object-directory build/coverage \
+gcovr -j 2 --root . --object-directory build/coverage \
   --filter 'ulc/' --filter 'can_io/' --filter 'apps/' \
   --exclude-throw-branches --exclude-unreachable-branches \
   --html-details "$out/index.html" --json-summary "$out/summary.json" --json-summary-pretty \

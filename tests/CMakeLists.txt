@@ -16,7 +16,7 @@ add_subdirectory(client)
 if(NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize|--coverage")
   add_test(NAME install.consumers
     COMMAND ${PROJECT_SOURCE_DIR}/scripts/test_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(install.consumers PROPERTIES LABELS "install" TIMEOUT 600)
+  set_tests_properties(install.consumers PROPERTIES LABELS "install" TIMEOUT 600 COST 40)
 endif()
 
 # Behaviour golden: every scenario's trace, scores and `ulc_node --sim --record` log, compared
@@ -24,4 +24,7 @@ endif()
 # regenerate it when behaviour changes on purpose: scripts/behaviour_golden.sh --update).
 add_test(NAME behaviour_golden
   COMMAND ${PROJECT_SOURCE_DIR}/scripts/behaviour_golden.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600)
+# COST (here and on the other long tests: the seconds they took in CI's coverage step): ctest -j
+# starts the longest tests first even on a fresh clone, which has no CTestCostData.txt yet, so
+# no long test starts last and ends the run alone on one core.
+set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600 COST 200)

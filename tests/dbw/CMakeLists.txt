@@ -18,7 +18,7 @@ add_test(NAME dbw.dbc_cross_check
           --frames 10000
           --ulc-decode $<TARGET_FILE:ulc_decode>
           --log ${PROJECT_SOURCE_DIR}/tests/data/sample_drive.log)
-set_tests_properties(dbw.dbc_cross_check PROPERTIES LABELS "dbw;python" TIMEOUT 600)
+set_tests_properties(dbw.dbc_cross_check PROPERTIES LABELS "dbw;python" TIMEOUT 600 COST 30)
 
 # The generator of tests/data/sample_drive.log (the demo's input); a test checks that the
 # committed log is exactly what it writes.

@@ -11,7 +11,7 @@ add_test(NAME scenario_suite_goal
   COMMAND ulc_scenarios --goal --goal-exceptions params/goal_exceptions.yaml --quiet
           --json ${PROJECT_BINARY_DIR}/scenario_results.json
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900)
+set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900 COST 240)
 
 # Every write of ulc_scenarios is checked (issue 10): exit 2 naming the file or stdout.
 add_test(NAME ulc_scenarios_unwritable_outputs
@@ -25,7 +25,7 @@ ulc_add_test(NAME test_scenario_sim SOURCES test_sim_program.cpp
 # The fault campaign (docs/reliability.md): every fault at speed and at rest, judged; fails when
 # any case fails. The table in docs/reliability.md comes from the same program (--markdown).
 add_test(NAME fault_campaign COMMAND ulc_fault_campaign)
-set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 600)
+set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 600 COST 45)
 
 # The robustness sweep's mode, on a small subset (the full sweep is a benchmark-style program,
 # docs/robustness.md): the empty and the full car on two launch-heavy scenarios must meet the
@@ -33,7 +33,7 @@ set_tests_properties(fault_campaign PROPERTIES LABELS "scenario;faults" TIMEOUT 
 add_test(NAME robustness_sweep_smoke
   COMMAND ulc_scenarios --cars tests/data/robustness_cars.yaml --goal --quiet speed_steps hill_start_hold
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(robustness_sweep_smoke PROPERTIES LABELS "scenario;suite" TIMEOUT 900)
+set_tests_properties(robustness_sweep_smoke PROPERTIES LABELS "scenario;suite" TIMEOUT 900 COST 40)
 
 # docs/results.md's documented command reproduces its tables exactly (on a copy of the file).
 add_test(NAME results_md_reproduces
