@@ -10,29 +10,12 @@ function(ulc_project_options target)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 endfunction()
 
-# GoogleTest's and GoogleMock's headers take ~3 s of CPU to parse in each of the ~60 test units
-# of a build: each test executable precompiles them once for its units (docs/reliability.md,
-# "CI and its budget"). One header per executable, not one shared by all: gcc refuses a
-# precompiled header built with other flags, and LCM's (-pthread, -fno-sanitize=vptr) differ.
-# Off by default under a compiler launcher such as ccache, which does not cache a unit that
-# uses a precompiled header (unless its sloppiness is set for it): there a cache hit costs less
-# than the header.
-if(CMAKE_CXX_COMPILER_LAUNCHER OR DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
-  set(ULC_TEST_PCH_DEFAULT OFF)
-else()
-  set(ULC_TEST_PCH_DEFAULT ON)
-endif()
-option(ULC_TEST_PCH "Precompile the GoogleTest headers once for every test executable" ${ULC_TEST_PCH_DEFAULT})
-
 # A gtest executable whose tests ctest discovers one by one.
 # Usage: ulc_add_test(NAME test_name SOURCES a.cpp b.cpp LIBS ulc::dbw [LABELS x])
 function(ulc_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   ulc_project_options(${T_NAME})
-  if(ULC_TEST_PCH)
-    target_precompile_headers(${T_NAME} PRIVATE <gtest/gtest.h> <gmock/gmock.h>)
-  endif()
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
     ULC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
