@@ -65,6 +65,8 @@ class FaultInjector {
   void firmware_ulc(TimeWindow window, bool reports = true);
   /// Removes every rule (counters stay).
   void clear();
+  /// True when no rule is set: the car's per-step fault queries can be skipped.
+  bool empty() const { return n_ == 0; }
 
   /// Applies the link faults to a frame crossing in `direction` at f.t_ns (its time may grow
   /// and its bytes change). Returns false when the frame is lost.

@@ -254,6 +254,11 @@ bool VirtualPacifica::vehicle_active() const {
 }
 
 void VirtualPacifica::sample_faults(std::int64_t t_ns) {
+  if (faults_.empty()) {  // the common case: no rule, no fault, no queries
+    module_faults_ = {};
+    gear_fltbus_ = misc_fltbus_ = false;
+    return;
+  }
   const Module modules[3] = {Module::kSteering, Module::kBrake, Module::kThrottle};
   for (std::size_t i = 0; i < 3; ++i) {
     FaultFlags& f = module_faults_[i];

@@ -178,10 +178,13 @@ class VirtualPacifica {
     return kThrottlePedalMin + (kThrottlePedalMax - kThrottlePedalMin) * fraction;
   }
 
+  /// A periodic report, sent at the steps t_ms = next_ms, next_ms + period_ms, ... (each
+  /// step advances t_ms by exactly 1, the first is 1): the phases spread the reports over the
+  /// milliseconds, with no division per report per step.
   struct Report {
     std::uint32_t id;
     std::int64_t period_ms;
-    std::int64_t phase_ms;
+    std::int64_t next_ms;
   };
 
   void step(FrameSink& out);

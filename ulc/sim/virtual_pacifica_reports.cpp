@@ -34,8 +34,9 @@ void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
   });
 
   const std::int64_t t_ms = t_ns / kStepNs;
-  for (const Report& r : reports_) {
-    if (t_ms % r.period_ms == r.phase_ms) {
+  for (Report& r : reports_) {
+    if (t_ms == r.next_ms) {
+      r.next_ms += r.period_ms;
       transmit(r.id, t_ns, out);
     }
   }
