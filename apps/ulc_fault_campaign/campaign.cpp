@@ -78,6 +78,8 @@ struct Cycle {
   bool both_pedals_pushing = false;
   dbw::UlcReport report;
   bool config_timed_out = false;
+  bool foreign_ulc_present = false;
+  std::uint32_t foreign_ulc_id = 0;
   bool lin_accel_defaulted = false;
   core::TimeStep time_step = core::TimeStep::kNominal;
   bool watchdog_fault = false;  ///< the car's latched watchdog fault (truth)
@@ -210,6 +212,12 @@ std::vector<FaultCase> all_cases() {
   add(make_case("foreign_throttle", "another sender commands 0x062 (EN, 10 %)",
        "type: foreign_throttle, pedal: 0.1", false, true, {}, {R::kPreempted}, Flag::kPrePd,
        Recovery::kFaultEnd));
+  // A second ULC on the bus: a module's firmware ULC answers 0x076 too and sends its own 0x078.
+  // Every axis is refused (and stays refused while it is there and timeouts.foreign_ulc_s after
+  // its last 0x078), whatever the stack asks.
+  add(make_case("firmware_ulc", "a module's firmware ULC sends 0x078 every 20 ms (a second ULC)",
+       "type: firmware_ulc", true, true, {R::kForeignUlc}, {R::kForeignUlc}, Flag::kForeignUlc,
+       Recovery::kForeignUlcGone));
   // The whole bus.
   add(make_case("cut_bus", "nothing crosses the bus", "type: cut_bus", true, true,
        {R::kCommandTimeout, R::kStaleSteeringReport},
@@ -294,6 +302,8 @@ CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup) {
         k.brake_en && k.throttle_en && out.brake.pcmd > 0.0 && out.throttle.pcmd > 0.0;
     k.report = out.report;
     k.config_timed_out = !out.diag.supervisor.config_fresh;
+    k.foreign_ulc_present = out.diag.supervisor.foreign_ulc_present;
+    k.foreign_ulc_id = out.diag.supervisor.foreign_ulc_id;
     k.lin_accel_defaulted = out.diag.limits[core::Limit::kLinAccelDefaulted];
     k.time_step = out.diag.time.step;
     k.watchdog_fault = car.truth().watchdog_fault;
@@ -327,6 +337,8 @@ CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup) {
 
   const std::int64_t fault_end_ns = c.jump != ClockJump::kNone ? fault_ns : fault_ns + ns(kFaultLengthS);
   const std::int64_t action_ns = c.recovery == Recovery::kClearAndOk ? ns(kRecoveryActionS)
+                                 : c.recovery == Recovery::kForeignUlcGone
+                                     ? fault_end_ns + ns(setup.controller.timeouts.foreign_ulc_s)
                                  : c.reports_again_after_s > 0.0
                                      ? fault_ns + ns(c.reports_again_after_s)
                                      : fault_end_ns;
@@ -411,10 +423,16 @@ CaseResult run_case(const FaultCase& c, bool at_speed, const Setup& setup) {
         case Flag::kOverride: flag_seen = flag_seen || rep.override; break;
         case Flag::kPreSt: flag_seen = flag_seen || rep.pre_st; break;
         case Flag::kPrePd: flag_seen = flag_seen || rep.pre_pd; break;
+        case Flag::kForeignUlc:
+          flag_seen = flag_seen || (cycles[i].foreign_ulc_present && cycles[i].foreign_ulc_id == dbw::id::kUlcReport);
+          break;
       }
       axis_bit_cleared = axis_bit_cleared || !(steering_axis ? rep.steer : rep.pedals);
     }
-    if (!flag_seen) fail(r.flags, std::string(axis) + ": the report's flag never set");
+    if (!flag_seen) {
+      fail(r.flags, std::string(axis) + (c.flag == Flag::kForeignUlc ? ": the foreign 0x078 never reported"
+                                                                     : ": the report's flag never set"));
+    }
     if (!axis_bit_cleared) fail(r.flags, std::string(axis) + ": STEER/PEDALS still 1 in 0x078");
     // Forbidden: EN=1 again before the recovery action.
     std::size_t i = i_rel;

@@ -13,11 +13,14 @@
 //             the fault became observable to the ULC (its start, or for a module timeout the
 //             module's own 100 ms watchdog later), and no axis it does not concern is released;
 //   reason    the reason the ULC gave when it released the axis is one the spec names for it;
-//   flags     the 0x078 report shows it (TMOUT, OVERRIDE, PRE_ST or PRE_PD, or STEER/PEDALS 0);
+//   flags     the 0x078 report shows it (TMOUT, OVERRIDE, PRE_ST or PRE_PD, or STEER/PEDALS 0;
+//             for another ULC on the bus, the diagnostics name its 0x078, which ulc_node
+//             prints as an error);
 //   forbidden no EN=1 on a released axis while the fault (or the latch it leaves) lasts, and
 //             never brake and throttle pushing together;
 //   recovery  the axis is active again within kRecoveryBoundS of what ends the fault by the
-//             spec (the fault's end, CLEAR, or OK), and not before it.
+//             spec (the fault's end, CLEAR, or OK; for another ULC, timeouts.foreign_ulc_s after
+//             its last 0x078), and not before it.
 // A fault the ULC must ride through is judged by "kept": no axis released, and the diagnostics
 // show it (config loss: the config timeout with the defaults in force; a clock jump: the time
 // anomaly, TimeStep kGap or kBackwards).
@@ -40,10 +43,12 @@ inline constexpr double kDurationS = 8.0;
 inline constexpr double kReleaseBoundS = 0.1 + 0.02;  ///< 100 ms + one 20 ms cycle
 inline constexpr double kRecoveryBoundS = 1.0;
 
-enum class Flag : std::uint8_t { kNone, kTmout, kOverride, kPreSt, kPrePd };
-/// What ends the fault by the spec: its end, or CLEAR with the OK button (a latch or a watchdog
-/// fault).
-enum class Recovery : std::uint8_t { kFaultEnd, kClearAndOk };
+/// kForeignUlc: diag.supervisor.foreign_ulc_present with foreign_ulc_id 0x078 (0x078 has no bit
+/// for it; ulc_node prints the error from these).
+enum class Flag : std::uint8_t { kNone, kTmout, kOverride, kPreSt, kPrePd, kForeignUlc };
+/// What ends the fault by the spec: its end, CLEAR with the OK button (a latch or a watchdog
+/// fault), or timeouts.foreign_ulc_s after its end (another ULC's last 0x078).
+enum class Recovery : std::uint8_t { kFaultEnd, kClearAndOk, kForeignUlcGone };
 enum class ClockJump : std::uint8_t { kNone, kForward, kBackward };
 
 struct FaultCase {
