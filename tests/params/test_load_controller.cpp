@@ -136,5 +136,97 @@ TEST(LoadController, MaxDtBelowPeriodIsRejected) {
   EXPECT_EQ(error_of(root), "test.yaml: controller.timing.max_dt_s = 0.01 is outside [0.02, 1] s");
 }
 
+/// The error of the shipped file with controller.defaults.lin_accel_table replaced by `table`.
+std::string lin_accel_table_error(const char* table) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"] = YAML::Load(table);
+  return error_of(root);
+}
+
+TEST(LoadController, LinAccelTableMustBeAListOfAtMostSixteenPairs) {
+  const std::string want =
+      "test.yaml: controller.defaults.lin_accel_table must be a list of 1 to 16 [speed_mps, accel_mps2] pairs";
+  EXPECT_EQ(lin_accel_table_error("1.5"), want);
+  EXPECT_EQ(lin_accel_table_error("{a: 1}"), want);
+  std::string seventeen = "[";
+  for (int i = 0; i < 17; ++i) seventeen += (i ? ", [" : "[") + std::to_string(i) + ", 1.0]";
+  EXPECT_EQ(lin_accel_table_error((seventeen + "]").c_str()), want);
+  std::string sixteen = "[";
+  for (int i = 0; i < 16; ++i) sixteen += (i ? ", [" : "[") + std::to_string(i) + ", 1.0]";
+  EXPECT_EQ(lin_accel_table_error((sixteen + "]").c_str()), "");
+}
+
+TEST(LoadController, LinAccelTableEntriesAreFiniteNumberPairs) {
+  const std::string want =
+      "test.yaml: controller.defaults.lin_accel_table[0] must be a pair [speed_mps, accel_mps2] of finite numbers";
+  EXPECT_EQ(lin_accel_table_error("[1.0]"), want);               // not a pair
+  EXPECT_EQ(lin_accel_table_error("[[0, 1, 2]]"), want);         // three
+  EXPECT_EQ(lin_accel_table_error("[[fast, 1.0]]"), want);       // speed not a number
+  EXPECT_EQ(lin_accel_table_error("[[0, quick]]"), want);        // accel not a number
+  EXPECT_EQ(lin_accel_table_error("[[.inf, 1.0]]"), want);       // speed not finite
+  EXPECT_EQ(lin_accel_table_error("[[0, .nan]]"), want);         // accel not finite
+}
+
+TEST(LoadController, LinAccelTableSpeedsLieInZeroToFortyFiveMetresPerSecond) {
+  EXPECT_EQ(lin_accel_table_error("[[-1, 1.0]]"),
+            "test.yaml: controller.defaults.lin_accel_table[0] speed = -1 is outside [0, 45] m/s");
+  EXPECT_EQ(lin_accel_table_error("[[0, 1.0], [46, 1.0]]"),
+            "test.yaml: controller.defaults.lin_accel_table[1] speed = 46 is outside [0, 45] m/s");
+  EXPECT_EQ(lin_accel_table_error("[[0, 1.0], [45, 1.0]]"), "");
+}
+
+TEST(LoadController, LinAccelTableEqualSpeedsAreNotIncreasing) {
+  EXPECT_EQ(lin_accel_table_error("[[0, 1.0], [5, 1.0], [5, 1.2]]"),
+            "test.yaml: controller.defaults.lin_accel_table[2] speed = 5 must be greater than the previous 5 m/s");
+}
+
+TEST(LoadController, LinAccelTableAccelBelowTheCommandableMinimumIsNamed) {
+  EXPECT_EQ(lin_accel_table_error("[[0, 0.2]]"),
+            "test.yaml: controller.defaults.lin_accel_table[0] accel = 0.2 is outside [0.3, 3] m/s^2");
+}
+
+TEST(LoadController, AShorterLinAccelTableLeavesNoStalePointsBehind) {
+  YAML::Node root = shipped();
+  root["controller"]["defaults"]["lin_accel_table"] = YAML::Load("[[0, 2.0], [8, 1.0]]");
+  const ControllerParams p = load_controller(root, "test.yaml");
+  ASSERT_EQ(p.defaults.lin_accel.size, 2u);
+  EXPECT_DOUBLE_EQ(p.defaults.lin_accel.speed_mps[1], 8.0);
+  EXPECT_DOUBLE_EQ(p.defaults.lin_accel.accel_mps2[0], 2.0);
+  for (std::size_t i = 2; i < LinAccelTable::kMaxPoints; ++i) {
+    EXPECT_EQ(p.defaults.lin_accel.speed_mps[i], 0.0) << i;
+    EXPECT_EQ(p.defaults.lin_accel.accel_mps2[i], 0.0) << i;
+  }
+}
+
+TEST(LoadController, TheControllerSectionMustBeAMapping) {
+  EXPECT_EQ(error_of(YAML::Load("controller: 3")), "test.yaml: controller must be a mapping of fields");
+  EXPECT_EQ(error_of(YAML::Load("other: {}")), "test.yaml: missing section controller");
+}
+
+TEST(LoadController, AReleaseCountThatIsNotWholeIsNamed) {
+  YAML::Node root = shipped();
+  root["controller"]["supervisor"]["release_cycles"] = 2.5;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.supervisor.release_cycles = '2.5' is not a whole number");
+  root["controller"]["supervisor"]["release_cycles"] = 0;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.supervisor.release_cycles = 0 is outside [1, 100]");
+}
+
+TEST(LoadController, ForeignReleaseLongerThanTheForeignCommandTimeoutIsRejected) {
+  YAML::Node root = shipped();
+  root["controller"]["timeouts"]["foreign_command_s"] = 0.1;
+  root["controller"]["timeouts"]["foreign_release_s"] = 0.2;
+  EXPECT_EQ(error_of(root), "test.yaml: controller.timeouts.foreign_release_s = 0.2 is outside [0.02, 0.1] s");
+}
+
+TEST(LoadController, AnUnknownFieldInAnySectionIsRejected) {
+  for (const char* section : {"timing", "timeouts", "defaults", "speed_reference", "tracking", "speed_control",
+                              "standstill", "shift", "steering", "supervisor"}) {
+    YAML::Node root = shipped();
+    root["controller"][section]["bogus_field"] = 1;
+    EXPECT_EQ(error_of(root), std::string("test.yaml: controller.") + section +
+                                  ".bogus_field is not a known field (misspelt?)");
+  }
+}
+
 }  // namespace
 }  // namespace ulc::params

@@ -119,5 +119,75 @@ TEST(LoadSim, NonBooleanFlagIsRejected) {
             "test.yaml: sim.modules.watchdog_fault_on_disengage = 'sometimes' is not true or false");
 }
 
+/// The error of the shipped file with sim.identity.KEY set to `value`.
+std::string identity_error(const char* key, const std::string& value) {
+  YAML::Node root = pacifica();
+  root["sim"]["identity"][key] = value;
+  return error_of(root);
+}
+
+TEST(LoadSim, VinCharactersOutsideIso3779AreNamed) {
+  // ISO 3779: 0-9 and A-Z without I, O, Q. The 11th character replaced by each bad one.
+  for (const char bad : {'I', 'Q', 'a', 'z', '/', ':', '@', '[', '-'}) {
+    std::string v = "2C4RC1BG0JR000001";
+    v[10] = bad;
+    EXPECT_EQ(identity_error("vin", v), "test.yaml: sim.identity.vin = '" + v + "' holds '" + std::string(1, bad) +
+                                            "'; a VIN uses 0-9 and A-Z without I, O, Q")
+        << bad;
+  }
+  // The edges of the allowed ranges are accepted.
+  EXPECT_EQ(identity_error("vin", "09AHJNPRZ09AHJNPZ"), "");
+}
+
+TEST(LoadSim, BuildDateMustBePrintableAscii) {
+  for (const char bad : {'\x1f', '\x7f', '\n'}) {
+    std::string v = "2018-11-20";
+    v[4] = bad;
+    EXPECT_EQ(identity_error("build_date", v),
+              "test.yaml: sim.identity.build_date = '" + v + "' must be printable ASCII")
+        << static_cast<int>(bad);
+  }
+  EXPECT_EQ(identity_error("build_date", " ~18-11-20"), "");  // 0x20 and 0x7E are printable
+}
+
+TEST(LoadSim, MacAcceptsEitherCaseOfHexDigits) {
+  YAML::Node root = pacifica();
+  root["sim"]["identity"]["mac"] = "0a:Bc:fF:09:e0:D1";
+  const SimParams p = load_sim(root, "test.yaml");
+  EXPECT_EQ(p.identity.mac, (std::array<std::uint8_t, 6>{{0x0A, 0xBC, 0xFF, 0x09, 0xE0, 0xD1}}));
+}
+
+TEST(LoadSim, MacWithANonHexDigitOrAWrongSeparatorIsRejected) {
+  for (const char* bad : {"G0:1B:21:3A:4C:5D", "0G:1B:21:3A:4C:5D", "00:1B:21:3A:4C:5g", "00-1B-21-3A-4C-5D",
+                          "00:1B:21:3A:4C:5D:", "00:1B:21:3A:4C5D0", "/0:1B:21:3A:4C:5D", ":0:1B:21:3A:4C:5D"}) {
+    EXPECT_EQ(identity_error("mac", bad), std::string("test.yaml: sim.identity.mac = '") + bad +
+                                              "' is not a MAC address like 00:1B:21:3A:4C:5D")
+        << bad;
+  }
+}
+
+TEST(LoadSim, FirmwareVersionFieldsAreSixteenBitWholeNumbers) {
+  YAML::Node root = pacifica();
+  root["sim"]["identity"]["firmware_build"] = 65536;
+  EXPECT_EQ(error_of(root), "test.yaml: sim.identity.firmware_build = 65536 is outside [0, 65535]");
+  root = pacifica();
+  root["sim"]["identity"]["firmware_major"] = -1;
+  EXPECT_EQ(error_of(root), "test.yaml: sim.identity.firmware_major = -1 is outside [0, 65535]");
+}
+
+TEST(LoadSim, IdentityTextFieldsMustBeStrings) {
+  YAML::Node root = pacifica();
+  root["sim"]["identity"]["vin"] = YAML::Load("[1, 2]");
+  EXPECT_EQ(error_of(root), "test.yaml: sim.identity.vin must be a string");
+}
+
+TEST(LoadSim, AnUnknownFieldInAnySectionIsRejected) {
+  for (const char* section : {"longitudinal", "lateral", "steering", "modules", "noise", "identity"}) {
+    YAML::Node root = pacifica();
+    root["sim"][section]["bogus_field"] = 1;
+    EXPECT_EQ(error_of(root), std::string("test.yaml: sim.") + section + ".bogus_field is not a known field (misspelt?)");
+  }
+}
+
 }  // namespace
 }  // namespace ulc::params
