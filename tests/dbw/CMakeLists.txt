@@ -1,7 +1,7 @@
 # Protocol library tests: spec examples, codec rules, license assembly, descriptors, signal list.
 ulc_add_test(NAME test_dbw_codec
   SOURCES test_codec_spec_examples.cpp test_codec_rules.cpp test_license_assembler.cpp test_descriptors.cpp
-          test_signals.cpp test_codec_every_field.cpp
+          test_signals.cpp test_codec_every_field.cpp test_codec_flags.cpp
   LIBS ulc::dbw
   LABELS dbw)
 

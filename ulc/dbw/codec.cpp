@@ -220,8 +220,8 @@ constexpr bool bindings_complete(std::index_sequence<I...>) {
 // ---------------------------------------------------------------------------------------------
 // Decoding
 
-template <class Msg, std::size_t F, class T>
-inline void read_field(T& dst, std::uint64_t p, Role role) {
+template <class Msg, std::size_t F, Role R, class T>
+inline void read_field(T& dst, std::uint64_t p) {
   constexpr const FieldSpec& f = Binding<Msg>::kSpec.fields[F];
   const std::int64_t raw = f.raw(p);
   if constexpr (std::is_same_v<T, double>) {
@@ -233,7 +233,11 @@ inline void read_field(T& dst, std::uint64_t p, Role role) {
       dst = raw == f.special_raw ? 0.0 : f.scale.value(raw);
     }
   } else if constexpr (std::is_same_v<T, bool>) {
-    dst = role == Role::kValid ? raw != f.special_raw : raw != 0;
+    if constexpr (R == Role::kValid) {
+      dst = raw != f.special_raw;
+    } else {
+      dst = raw != 0;
+    }
   } else {
     dst = static_cast<T>(raw);
   }
@@ -245,7 +249,7 @@ inline void read_in_mode(Msg& m, std::uint64_t p, std::int64_t mode, std::index_
   constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
   // The field of the frame's mode; none (the member keeps its default) when the mode has none.
   (void)((mode == Binding<Msg>::kSpec.fields[set.index[K]].mode
-              ? (read_field<Msg, set.index[K]>(m.*(b.member), p, b.role), true)
+              ? (read_field<Msg, set.index[K], b.role>(m.*(b.member), p), true)
               : false) ||
          ...);
 }
@@ -255,7 +259,7 @@ inline void read_member(Msg& m, std::uint64_t p, std::int64_t mode) {
   constexpr auto b = member_at<Msg, I>();
   constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
   if constexpr (set.count == 1 && Binding<Msg>::kSpec.fields[set.index[0]].mode == kAnyMode) {
-    read_field<Msg, set.index[0]>(m.*(b.member), p, b.role);
+    read_field<Msg, set.index[0], b.role>(m.*(b.member), p);
   } else {
     read_in_mode<Msg, I>(m, p, mode, std::make_index_sequence<set.count>{});
   }
