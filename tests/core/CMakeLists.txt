@@ -1,7 +1,7 @@
 # Unit tests per part, the controller's rules, and a closed loop against tests/core/plant.hpp.
 ulc_add_test(NAME test_core
   SOURCES test_limits.cpp test_speed_reference.cpp test_parts.cpp test_controller.cpp test_accel_limiter.cpp
-    test_closed_loop.cpp test_output_guard.cpp
+    test_closed_loop.cpp test_output_guard.cpp test_names.cpp
   LIBS ulc::core LABELS core)
 ulc_add_test(NAME test_core_properties SOURCES test_properties.cpp LIBS ulc::core LABELS core)
 # Its own executable: it replaces the global operator new and delete.
