@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <functional>
+#include <set>
+#include <string>
 
 #include "ulc/scenario/load.hpp"
 #include "ulc/scenario/score.hpp"
@@ -529,6 +531,95 @@ TEST(ScoreViolations, AccelerationExcessHasNoValueWhenNothingWasControlled) {
   f.run(3.0, [](Sample& s) { s.sent_pedals_en = false; });
   double v = 0.0;
   EXPECT_FALSE(metric_value(f.scorer.finish(), "lon_accel_excess_max_mps2", v));
+}
+
+TEST(ScoreMetrics, EachKindOfMetricReadsItsField) {
+  Scores s;
+  s.rollback_m = 0.25;
+  s.watchdog_faults = 3;
+  s.lat_accel_violations = 1;
+  s.yaw_accel_violations = 2;
+  s.lon_accel_violations = 4;
+  s.lon_accel_excess_max_mps2 = 0.5;
+  s.override_release = {ReleaseTime::State::kReleased, 0.06};
+  double v = -1.0;
+  ASSERT_TRUE(metric_value(s, "rollback_m", v));
+  EXPECT_DOUBLE_EQ(v, 0.25);
+  ASSERT_TRUE(metric_value(s, "watchdog_faults", v));
+  EXPECT_DOUBLE_EQ(v, 3.0);
+  ASSERT_TRUE(metric_value(s, "limit_violations", v));
+  EXPECT_DOUBLE_EQ(v, 7.0);
+  ASSERT_TRUE(metric_value(s, "lon_accel_excess_max_mps2", v));
+  EXPECT_DOUBLE_EQ(v, 0.5);
+  ASSERT_TRUE(metric_value(s, "override_release_time_s", v));
+  EXPECT_DOUBLE_EQ(v, 0.06);
+}
+
+TEST(ScoreMetrics, AReleaseThatDidNotHappenAndAnUnknownNameHaveNoValue) {
+  Scores s;
+  double v = 0.0;
+  for (const ReleaseTime::State st : {ReleaseTime::State::kNotApplicable, ReleaseTime::State::kNotTriggered,
+                                      ReleaseTime::State::kNever}) {
+    s.timeout_release = {st, 0.0};
+    EXPECT_FALSE(metric_value(s, "timeout_release_time_s", v)) << to_string(st);
+  }
+  EXPECT_FALSE(metric_value(s, "happiness", v));
+  EXPECT_FALSE(metric_value(s, "lat_accel_excess_mean_max_mps2", v));  // no full window
+}
+
+TEST(ScoreMetrics, EveryMetricNameIsReadableFromDefaultScores) {
+  // Default scores: every value and count metric reads (0); the excess and release ones have
+  // no sample yet. No name is listed twice.
+  const Scores s;
+  std::set<std::string> seen;
+  for (const std::string& name : metric_names()) {
+    EXPECT_TRUE(seen.insert(name).second) << name;
+    double v = 0.0;
+    const bool has = metric_value(s, name, v);
+    const bool no_sample = name.find("excess") != std::string::npos || name.find("release") != std::string::npos;
+    EXPECT_EQ(has, !no_sample) << name;
+    if (has) {
+      EXPECT_DOUBLE_EQ(v, 0.0) << name;
+    }
+  }
+}
+
+TEST(ScoreMetrics, ReleaseStatesHavePrintedNames) {
+  EXPECT_STREQ(to_string(ReleaseTime::State::kNotApplicable), "n/a");
+  EXPECT_STREQ(to_string(ReleaseTime::State::kNotTriggered), "not triggered");
+  EXPECT_STREQ(to_string(ReleaseTime::State::kReleased), "released");
+  EXPECT_STREQ(to_string(ReleaseTime::State::kNever), "never");
+  EXPECT_STREQ(to_string(static_cast<ReleaseTime::State>(9)), "?");
+}
+
+TEST(ScoreChecks, AMinOnlyAndAMaxOnlyCheckEachJudgeTheirOwnSide) {
+  const Scenario sc = from_text(R"(
+scenario:
+  duration_s: 10
+  commands: [{t_s: 0, lin_vel_mps: 0, pedals: true}]
+  checks:
+    final_speed_mps: {min: 0.5}
+    rollback_m: {max: 0.1}
+    watchdog_faults: {min: 0, max: 0}
+)");
+  Feed f(sc);
+  f.run(1.0, [](Sample& s) { s.speed_mps = 0.2; });
+  const auto results = evaluate_checks(sc, f.scorer.finish());
+  ASSERT_EQ(results.size(), 3u);
+  EXPECT_FALSE(results[0].pass);  // 0.2 below the min
+  EXPECT_TRUE(results[0].has_value);
+  EXPECT_TRUE(results[1].pass);
+  EXPECT_TRUE(results[2].pass);
+}
+
+TEST(ScoreComparison, NoSteeringMeansYawIsNeverScored) {
+  const Scenario sc = from_text(kSpeedStep);
+  Feed f(sc);
+  f.run(2.0, [](Sample&) {});
+  const Scores s = f.scorer.finish();
+  EXPECT_FALSE(s.yaw_compared);
+  EXPECT_EQ(s.yaw_skip_reason, "yaw rate is never scored (STEER never set while commands flow)");
+  EXPECT_DOUBLE_EQ(s.yaw_rate_rms_error_radps, 0.0);
 }
 
 }  // namespace
