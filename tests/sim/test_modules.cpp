@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
+
 #include "harness.hpp"
 
 namespace ulc::sim {
@@ -493,6 +495,59 @@ TEST(TurnSignal, RejectedSilentlyWhileAnyOverrideIsLatched) {
   send_turn(b, dbw::TurnSignal::kLeft, 500 * kMs);
   ASSERT_TRUE(brake_report(b).override);
   EXPECT_EQ(b.rec.last<dbw::MiscReport>(id::kMiscReport).trnstat, dbw::TurnSignal::kNone);
+}
+
+// Spec 4.1: CMD_TYPE says what PCMD is. The module turns each into a brake torque demand:
+// pedal and percent are a fraction of the maximum, torque and torque-RQ N-m, decel m/s^2 (the
+// car's mass times the wheel radius per m/s^2); none asks for nothing. Every demand is cut to
+// the vehicle's maximum brake torque.
+TEST(BrakeModule, EachCommandTypeGivesItsTorqueDemandCutToTheMaximum) {
+  const params::VehicleParams v = vehicle_params();
+  const params::SimParams sim = quiet_sim_params();
+  const struct {
+    dbw::BrakeCmdType type;
+    double pcmd;
+    double want_nm;
+  } cases[] = {
+      {dbw::BrakeCmdType::kPedal, 0.25, 0.25 * v.max_brake_torque_nm},
+      {dbw::BrakeCmdType::kPercent, 0.5, 0.5 * v.max_brake_torque_nm},
+      {dbw::BrakeCmdType::kTorqueRq, 1500.0, 1500.0},
+      {dbw::BrakeCmdType::kTorque, 12282.0, v.max_brake_torque_nm},
+      {dbw::BrakeCmdType::kDecel, 2.0, 2.0 * sim.longitudinal.mass_kg * v.wheel_radius_m},
+      {dbw::BrakeCmdType::kNone, 0.5, 0.0},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(static_cast<int>(c.type));
+    Bench b;
+    dbw::BrakeCmd cmd = brake_torque_cmd(c.pcmd);
+    cmd.cmd_type = c.type;
+    b.brake = {cmd, true, 0};
+    b.run_until(500 * kMs);
+    EXPECT_NEAR(b.car.truth().brake_torque_demand_nm, c.want_nm, 1e-3 * c.want_nm + 1e-6);
+  }
+}
+
+TEST(ThrottleModule, CommandTypeNoneAsksForNoThrottle) {
+  Bench b;
+  dbw::ThrottleCmd c = throttle_percent_cmd(0.5);
+  c.cmd_type = dbw::ThrottleCmdType::kNone;
+  b.throttle = {c, true, 0};
+  b.run_until(500 * kMs);
+  EXPECT_EQ(b.car.truth().accelerator, 0.0);
+}
+
+TEST(VirtualPacificaSetUp, AnIdentityOfTheWrongLengthAndAMovingStartInParkAreRefused) {
+  params::SimParams sim = quiet_sim_params();
+  sim.identity.vin = "SHORT";
+  EXPECT_THROW(VirtualPacifica(vehicle_params(), sim, 1), std::invalid_argument);
+  sim = quiet_sim_params();
+  sim.identity.build_date = "2018";
+  EXPECT_THROW(VirtualPacifica(vehicle_params(), sim, 1), std::invalid_argument);
+  Bench b;
+  InitialState moving;
+  moving.speed_mps = 3.0;
+  moving.gear = dbw::Gear::kPark;
+  EXPECT_THROW(b.car.reset(moving), std::invalid_argument);
 }
 
 }  // namespace
