@@ -379,6 +379,14 @@ TEST(DecodeRejects, EveryReasonHasADistinctName) {
     }
   }
   EXPECT_STREQ(to_string(DecodeError::kShortLength), "short length");
+  EXPECT_STREQ(to_string(static_cast<DecodeError>(200)), "invalid DecodeError");
+}
+
+TEST(Refusal, EveryEncodeErrorHasADistinctName) {
+  EXPECT_STREQ(to_string(EncodeError::kNone), "ok");
+  EXPECT_STREQ(to_string(EncodeError::kNotANumber), "not a number");
+  EXPECT_STREQ(to_string(EncodeError::kUndefinedValue), "undefined value");
+  EXPECT_STREQ(to_string(static_cast<EncodeError>(200)), "invalid EncodeError");
 }
 
 // ---------------------------------------------------------------------------------------------

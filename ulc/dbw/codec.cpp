@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -202,6 +203,18 @@ constexpr std::size_t member_named(const char* name, Role role) {
   }
 }
 
+/// The integer type a member of type T holds (an enum's underlying type).
+template <class T, bool = std::is_enum_v<T>>
+struct RawTypeOf {
+  using type = T;
+};
+template <class T>
+struct RawTypeOf<T, true> {
+  using type = std::underlying_type_t<T>;
+};
+template <class T>
+using RawType = typename RawTypeOf<T>::type;
+
 template <class T>
 constexpr std::int64_t raw_of(T v) {
   if constexpr (std::is_enum_v<T>) {
@@ -331,16 +344,29 @@ class Writer {
   }
 
   /// An integer or enum value: refused when the field's value set is closed and lacks it,
-  /// otherwise saturated to the encode range.
+  /// otherwise saturated to the encode range. The caller says at compile time whether the
+  /// value set is closed and which bound the member's C++ type can cross (a uint8_t COUNT
+  /// cannot leave an 8-bit unsigned field), so only the checks that can act are emitted.
+  template <bool kClosed, bool kCanBeLow, bool kCanBeHigh>
   [[gnu::always_inline]] void integer(const FieldSpec& f, std::int64_t raw) {
     if (!status_.ok()) return;
-    if (!f.defined(raw)) {
-      refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
-      return;
+    if constexpr (kClosed) {
+      if (!f.defined(raw)) {
+        refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
+        return;
+      }
     }
-    if (raw < f.raw_min || raw > f.raw_max) {
-      saturated(f, static_cast<double>(raw));
-      raw = raw < f.raw_min ? f.raw_min : f.raw_max;
+    if constexpr (kCanBeLow) {
+      if (raw < f.raw_min) {
+        saturated(f, static_cast<double>(raw));
+        raw = f.raw_min;
+      }
+    }
+    if constexpr (kCanBeHigh) {
+      if (raw > f.raw_max) {
+        saturated(f, static_cast<double>(raw));
+        raw = f.raw_max;
+      }
     }
     put(f, raw);
   }
@@ -410,7 +436,8 @@ inline void write_field(const Msg& m, Writer& w) {
   } else if constexpr (std::is_same_v<T, bool>) {
     if (m.*(b.member)) w.put_bits(f.start, 1);
   } else {
-    w.integer(f, raw_of(m.*(b.member)));
+    using Limits = std::numeric_limits<RawType<T>>;
+    w.integer<f.closed, (Limits::min() < f.raw_min), (Limits::max() > f.raw_max)>(f, raw_of(m.*(b.member)));
   }
 }
 
