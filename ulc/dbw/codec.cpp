@@ -437,7 +437,9 @@ inline void write_field(const Msg& m, Writer& w) {
     if (m.*(b.member)) w.put_bits(f.start, 1);
   } else {
     using Limits = std::numeric_limits<RawType<T>>;
-    w.integer<f.closed, (Limits::min() < f.raw_min), (Limits::max() > f.raw_max)>(f, raw_of(m.*(b.member)));
+    constexpr bool kCanBeLow = Limits::min() < f.raw_min;
+    constexpr bool kCanBeHigh = Limits::max() > f.raw_max;
+    w.template integer<f.closed, kCanBeLow, kCanBeHigh>(f, raw_of(m.*(b.member)));
   }
 }
 
