@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 #include <tuple>
 #include <type_traits>
 #include <utility>
@@ -202,6 +203,18 @@ constexpr std::size_t member_named(const char* name, Role role) {
   }
 }
 
+/// The integer type a member of type T holds (an enum's underlying type).
+template <class T, bool = std::is_enum_v<T>>
+struct RawTypeOf {
+  using type = T;
+};
+template <class T>
+struct RawTypeOf<T, true> {
+  using type = std::underlying_type_t<T>;
+};
+template <class T>
+using RawType = typename RawTypeOf<T>::type;
+
 template <class T>
 constexpr std::int64_t raw_of(T v) {
   if constexpr (std::is_enum_v<T>) {
@@ -220,8 +233,8 @@ constexpr bool bindings_complete(std::index_sequence<I...>) {
 // ---------------------------------------------------------------------------------------------
 // Decoding
 
-template <class Msg, std::size_t F, class T>
-inline void read_field(T& dst, std::uint64_t p, Role role) {
+template <class Msg, std::size_t F, Role R, class T>
+inline void read_field(T& dst, std::uint64_t p) {
   constexpr const FieldSpec& f = Binding<Msg>::kSpec.fields[F];
   const std::int64_t raw = f.raw(p);
   if constexpr (std::is_same_v<T, double>) {
@@ -233,7 +246,11 @@ inline void read_field(T& dst, std::uint64_t p, Role role) {
       dst = raw == f.special_raw ? 0.0 : f.scale.value(raw);
     }
   } else if constexpr (std::is_same_v<T, bool>) {
-    dst = role == Role::kValid ? raw != f.special_raw : raw != 0;
+    if constexpr (R == Role::kValid) {
+      dst = raw != f.special_raw;
+    } else {
+      dst = raw != 0;
+    }
   } else {
     dst = static_cast<T>(raw);
   }
@@ -245,7 +262,7 @@ inline void read_in_mode(Msg& m, std::uint64_t p, std::int64_t mode, std::index_
   constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
   // The field of the frame's mode; none (the member keeps its default) when the mode has none.
   (void)((mode == Binding<Msg>::kSpec.fields[set.index[K]].mode
-              ? (read_field<Msg, set.index[K]>(m.*(b.member), p, b.role), true)
+              ? (read_field<Msg, set.index[K], b.role>(m.*(b.member), p), true)
               : false) ||
          ...);
 }
@@ -255,7 +272,7 @@ inline void read_member(Msg& m, std::uint64_t p, std::int64_t mode) {
   constexpr auto b = member_at<Msg, I>();
   constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
   if constexpr (set.count == 1 && Binding<Msg>::kSpec.fields[set.index[0]].mode == kAnyMode) {
-    read_field<Msg, set.index[0]>(m.*(b.member), p, b.role);
+    read_field<Msg, set.index[0], b.role>(m.*(b.member), p);
   } else {
     read_in_mode<Msg, I>(m, p, mode, std::make_index_sequence<set.count>{});
   }
@@ -327,16 +344,29 @@ class Writer {
   }
 
   /// An integer or enum value: refused when the field's value set is closed and lacks it,
-  /// otherwise saturated to the encode range.
+  /// otherwise saturated to the encode range. The caller says at compile time whether the
+  /// value set is closed and which bound the member's C++ type can cross (a uint8_t COUNT
+  /// cannot leave an 8-bit unsigned field), so only the checks that can act are emitted.
+  template <bool kClosed, bool kCanBeLow, bool kCanBeHigh>
   [[gnu::always_inline]] void integer(const FieldSpec& f, std::int64_t raw) {
     if (!status_.ok()) return;
-    if (!f.defined(raw)) {
-      refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
-      return;
+    if constexpr (kClosed) {
+      if (!f.defined(raw)) {
+        refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
+        return;
+      }
     }
-    if (raw < f.raw_min || raw > f.raw_max) {
-      saturated(f, static_cast<double>(raw));
-      raw = raw < f.raw_min ? f.raw_min : f.raw_max;
+    if constexpr (kCanBeLow) {
+      if (raw < f.raw_min) {
+        saturated(f, static_cast<double>(raw));
+        raw = f.raw_min;
+      }
+    }
+    if constexpr (kCanBeHigh) {
+      if (raw > f.raw_max) {
+        saturated(f, static_cast<double>(raw));
+        raw = f.raw_max;
+      }
     }
     put(f, raw);
   }
@@ -406,7 +436,10 @@ inline void write_field(const Msg& m, Writer& w) {
   } else if constexpr (std::is_same_v<T, bool>) {
     if (m.*(b.member)) w.put_bits(f.start, 1);
   } else {
-    w.integer(f, raw_of(m.*(b.member)));
+    using Limits = std::numeric_limits<RawType<T>>;
+    constexpr bool kCanBeLow = Limits::min() < f.raw_min;
+    constexpr bool kCanBeHigh = Limits::max() > f.raw_max;
+    w.template integer<f.closed, kCanBeLow, kCanBeHigh>(f, raw_of(m.*(b.member)));
   }
 }
 
