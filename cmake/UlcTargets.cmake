@@ -10,7 +10,9 @@ function(ulc_project_options target)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 endfunction()
 
-# A gtest executable whose tests ctest discovers one by one.
+# A gtest executable whose tests ctest discovers one by one. Its ::testing::TempDir() is a
+# directory of its own in the build tree (TEST_TMPDIR), so two builds' test runs at once (dev and
+# coverage, or two checkouts) never share a temporary file.
 # Usage: ulc_add_test(NAME test_name SOURCES a.cpp b.cpp LIBS ulc::dbw [LABELS x])
 function(ulc_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -20,9 +22,11 @@ function(ulc_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     ULC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     ULC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(tmp "${PROJECT_BINARY_DIR}/test_tmp/${T_NAME}")
+  file(MAKE_DIRECTORY "${tmp}")
   gtest_discover_tests(${T_NAME}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${T_LABELS}"
+    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "TEST_TMPDIR=${tmp}"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 
