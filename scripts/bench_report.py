@@ -56,8 +56,15 @@ def gb(key):
 
 
 def pick(runs, name, agg="median"):
-    """The aggregate (median by default) of a benchmark, or its single run."""
-    return runs.get(name + "_" + agg) or runs.get(name)
+    """The aggregate (median by default) of a benchmark, or its single run; a benchmark run with
+    arguments (`NAME/iterations:3/real_time`) is found by its name too."""
+    found = runs.get(name + "_" + agg) or runs.get(name)
+    if found:
+        return found
+    for key, run in runs.items():
+        if key.startswith(name + "/") and key.endswith("_" + agg):
+            return run
+    return None
 
 
 def timev(key):
