@@ -225,7 +225,9 @@ std::vector<sock_filter> can_raw_filter_program(const std::vector<can_filter>& f
   return prog;
 }
 
-void attach_filter(int fd, std::vector<sock_filter>& prog) {
+/// Attaches that program for `filters` to fd (the kernel keeps its own copy).
+void attach_can_raw_filter(int fd, const std::vector<can_filter>& filters) {
+  std::vector<sock_filter> prog = can_raw_filter_program(filters);
   const sock_fprog fprog{static_cast<unsigned short>(prog.size()), prog.data()};
   if (::setsockopt(fd, SOL_SOCKET, SO_ATTACH_FILTER, &fprog, sizeof fprog) != 0) {
     std::perror("bench_node: setsockopt(SO_ATTACH_FILTER)");
@@ -296,8 +298,7 @@ void BM_LoadRun(benchmark::State& state) {
       // buffer, the pair holds what a CAN socket would before it drops.
       const int sndbuf = can_io::kReceiveBufferBytes / 2;  // the kernel doubles it
       if (::setsockopt(fds[1], SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf) != 0) std::abort();
-      std::vector<sock_filter> prog = can_raw_filter_program(controller_id_filter().kernel_filters());
-      if (bus_kind == 2) attach_filter(fds[0], prog);
+      if (bus_kind == 2) attach_can_raw_filter(fds[0], controller_id_filter().kernel_filters());
       can_io::SocketCanOptions opt;
       opt.filter = controller_id_filter();  // the kernel's filter on a real socket
       pair_transport = std::make_unique<can_io::SocketCanTransport>(fds[0], "pair", opt);
