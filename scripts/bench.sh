@@ -11,7 +11,7 @@
 #                  dev, which it has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 12 minutes on an idle 2-core machine, most of it the six 60 s load runs
+# A full run takes about 8 minutes on an idle 2-core machine (497 s on 2026-12-17), most of it the six 60 s load runs
 # of ulc_node (three buses, normal and SCHED_FIFO) and the hour-long drive; run it on a quiet
 # machine, with nothing else building. The SCHED_FIFO runs (chrt -f 80, mlockall) need root or
 # CAP_SYS_NICE and CAP_IPC_LOCK; without them the report says "not run".
