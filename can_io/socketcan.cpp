@@ -220,20 +220,27 @@ std::unique_ptr<SocketCanTransport> SocketCanTransport::open(const std::string& 
 }
 
 // cppcheck-suppress passedByValue ; by value on purpose: options.filter (a vector) is moved from
-SocketCanTransport::SocketCanTransport(int fd, std::string name, SocketCanOptions options, SendFunction send_fn)
+SocketCanTransport::SocketCanTransport(int fd, std::string name, SocketCanOptions options, SendFunction send_fn,
+                                       SendManyFunction send_many_fn)
     : Transport(std::move(name)),
       fd_(fd),
       filter_(std::move(options.filter)),
       time_base_(options.time_base),
-      send_fn_(send_fn) {
+      send_fn_(send_fn),
+      send_many_fn_(send_many_fn) {
   if (fd_ < 0) throw std::invalid_argument("SocketCanTransport '" + this->name() + "': invalid descriptor");
   if (send_fn_ == nullptr) send_fn_ = &::send;
+  if (send_many_fn_ == nullptr) send_many_fn_ = &::sendmmsg;
   for (std::size_t k = 0; k < kBatch; ++k) {
     iov_[k].iov_base = &frames_[k];
     iov_[k].iov_len = sizeof(can_frame);
     msgs_[k].msg_hdr.msg_iov = &iov_[k];
     msgs_[k].msg_hdr.msg_iovlen = 1;
     msgs_[k].msg_hdr.msg_control = control_[k].bytes;
+    tx_iov_[k].iov_base = &tx_frames_[k];
+    tx_iov_[k].iov_len = sizeof(can_frame);
+    tx_msgs_[k].msg_hdr.msg_iov = &tx_iov_[k];
+    tx_msgs_[k].msg_hdr.msg_iovlen = 1;
   }
 }
 
@@ -251,7 +258,10 @@ SendResult SocketCanTransport::send(const CanFrame& frame) noexcept {
     ++counters_.tx_frames;
     return SendResult::sent;
   }
-  const int err = n < 0 ? errno : EMSGSIZE;  // a short datagram write: the frame is not on the bus
+  return send_failed(n < 0 ? errno : EMSGSIZE);  // a short datagram write: the frame is not on the bus
+}
+
+SendResult SocketCanTransport::send_failed(int err) noexcept {
   counters_.last_errno = err;
   if (err == ENOBUFS || err == EAGAIN || err == EWOULDBLOCK) {
     ++counters_.tx_queue_full;
@@ -259,6 +269,51 @@ SendResult SocketCanTransport::send(const CanFrame& frame) noexcept {
   }
   ++counters_.tx_failed;
   return err == ENETDOWN ? SendResult::interface_down : SendResult::failed;
+}
+
+std::size_t SocketCanTransport::send_batch(const CanFrame* frames, std::size_t n, SendResult* results) noexcept {
+  std::size_t sent = 0;
+  std::size_t i = 0;
+  while (i < n) {
+    // Stage up to kBatch valid frames; invalid ones are refused here, as send() refuses them.
+    std::size_t staged = 0;
+    for (; i < n && staged < kBatch; ++i) {
+      if (frames[i].error || check_frame(frames[i]) != FrameFault::none) {
+        ++counters_.tx_invalid;
+        results[i] = SendResult::invalid_frame;
+        continue;
+      }
+      tx_frames_[staged] = to_can_frame(frames[i]);
+      tx_index_[staged] = i;
+      ++staged;
+    }
+    std::size_t at = 0;
+    bool retried = false;
+    while (at < staged) {
+      const int got = send_many_fn_(fd_, &tx_msgs_[at], static_cast<unsigned>(staged - at), MSG_DONTWAIT | MSG_NOSIGNAL);
+      if (got < 0 && errno == EINTR && !retried) {  // once per message, as send()
+        retried = true;
+        continue;
+      }
+      retried = false;
+      if (got <= 0) {  // the message at `at` failed; sendmmsg reports only the first failure
+        results[tx_index_[at]] = send_failed(got < 0 ? errno : EIO);
+        ++at;
+        continue;
+      }
+      for (std::size_t k = at; k < at + static_cast<std::size_t>(got); ++k) {
+        if (tx_msgs_[k].msg_len == sizeof(can_frame)) {
+          ++counters_.tx_frames;
+          results[tx_index_[k]] = SendResult::sent;
+          ++sent;
+        } else {
+          results[tx_index_[k]] = send_failed(EMSGSIZE);  // a short datagram: not on the bus
+        }
+      }
+      at += static_cast<std::size_t>(got);
+    }
+  }
+  return sent;
 }
 
 void SocketCanTransport::take(const mmsghdr& msg, const can_frame& raw, std::int64_t now_ns, std::int64_t shift_ns,

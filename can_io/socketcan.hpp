@@ -19,6 +19,10 @@
 //   send: one struct can_frame with MSG_DONTWAIT. ENOBUFS (the interface's queue is full) and
 //     EAGAIN (the socket's send buffer is full) give queue_full: the frame is not sent and the
 //     caller decides next cycle; ENETDOWN gives interface_down.
+//   send_batch: the cycle's frames in one sendmmsg (one struct can_frame per message), with the
+//     results and counters of one send() per frame: sendmmsg stops at the first message that
+//     fails, so that message gets the call's errno (as send() would) and the rest go in the next
+//     sendmmsg; a full queue therefore costs one call per remaining frame, as send() did.
 // Because setup and I/O are separate, the I/O is tested on an AF_UNIX datagram socketpair,
 // which carries struct can_frame datagrams exactly as a raw CAN socket does.
 
@@ -162,8 +166,9 @@ int receive_buffer_bytes(int fd) noexcept;
 
 class SocketCanTransport final : public Transport {
  public:
-  /// The send syscall, replaceable so that tests can inject ENOBUFS or ENETDOWN.
+  /// The send syscalls, replaceable so that tests can inject ENOBUFS or ENETDOWN.
   using SendFunction = ssize_t (*)(int fd, const void* buf, std::size_t len, int flags);
+  using SendManyFunction = int (*)(int fd, mmsghdr* msgs, unsigned int n, int flags);
 
   static constexpr std::size_t kBatch = 32;  ///< datagrams per recvmmsg call
 
@@ -172,12 +177,15 @@ class SocketCanTransport final : public Transport {
 
   /// Takes ownership of `fd`, an already set-up socket carrying struct can_frame datagrams.
   /// Throws std::invalid_argument if fd < 0.
-  SocketCanTransport(int fd, std::string name, SocketCanOptions options, SendFunction send_fn = &::send);
+  SocketCanTransport(int fd, std::string name, SocketCanOptions options, SendFunction send_fn = &::send,
+                     SendManyFunction send_many_fn = &::sendmmsg);
   ~SocketCanTransport() override;
 
   std::size_t receive(TimedFrame* out, std::size_t capacity) noexcept override;
   /// Error frames and frames failing check_frame() are refused as invalid_frame.
   SendResult send(const CanFrame& frame) noexcept override;
+  /// One sendmmsg per kBatch valid frames (invalid ones are refused as send() refuses them).
+  std::size_t send_batch(const CanFrame* frames, std::size_t n, SendResult* results) noexcept override;
   int poll_fd() const noexcept override { return fd_; }
   /// The receive buffer the kernel granted (getsockopt(SO_RCVBUF)); -1 if it cannot say.
   int receive_buffer_bytes() const noexcept { return can_io::receive_buffer_bytes(fd_); }
@@ -188,6 +196,8 @@ class SocketCanTransport final : public Transport {
   static constexpr std::size_t kControlBytes =
       CMSG_SPACE(sizeof(struct timespec)) + CMSG_SPACE(sizeof(std::uint32_t)) + 64;
 
+  /// Counts a send that failed with err and gives its result.
+  SendResult send_failed(int err) noexcept;
   void take(const mmsghdr& msg, const can_frame& raw, std::int64_t now_ns, std::int64_t shift_ns,
             TimedFrame* out, std::size_t& n) noexcept;
 
@@ -195,6 +205,7 @@ class SocketCanTransport final : public Transport {
   IdFilter filter_;
   TimeBase time_base_;
   SendFunction send_fn_;
+  SendManyFunction send_many_fn_;
   DropCounter drops_;
   std::array<can_frame, kBatch> frames_{};
   std::array<iovec, kBatch> iov_{};
@@ -203,6 +214,11 @@ class SocketCanTransport final : public Transport {
     unsigned char bytes[kControlBytes];
   };
   std::array<ControlBuffer, kBatch> control_{};
+  // send_batch's messages: one struct can_frame each, and which input frame it carries.
+  std::array<can_frame, kBatch> tx_frames_{};
+  std::array<iovec, kBatch> tx_iov_{};
+  std::array<mmsghdr, kBatch> tx_msgs_{};
+  std::array<std::size_t, kBatch> tx_index_{};
 };
 
 }  // namespace ulc::can_io

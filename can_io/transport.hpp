@@ -68,6 +68,18 @@ class Transport {
   /// Sends one frame without waiting. A full queue is reported, never waited on.
   virtual SendResult send(const CanFrame& frame) noexcept = 0;
 
+  /// Sends frames[0, n) in order without waiting, as n send() calls would (each frame's result in
+  /// results[i], the same counters), and returns how many were sent. The default calls send();
+  /// SocketCAN hands the batch to the kernel in one sendmmsg (one system call per cycle).
+  virtual std::size_t send_batch(const CanFrame* frames, std::size_t n, SendResult* results) noexcept {
+    std::size_t sent = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      results[i] = send(frames[i]);
+      if (results[i] == SendResult::sent) ++sent;
+    }
+    return sent;
+  }
+
   /// A descriptor that polls readable (POLLIN) while frames may be waiting, or -1 if there is
   /// none. Edge cases are allowed to wake the poll spuriously; receive() then returns 0.
   virtual int poll_fd() const noexcept = 0;

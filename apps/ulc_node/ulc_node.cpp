@@ -47,10 +47,12 @@ std::size_t UlcNode::handle_lcm(std::int64_t now_ns) noexcept {
 }
 
 void UlcNode::send(const bridge::CycleFrames& frames, std::int64_t now_ns) noexcept {
-  for (const CanFrame& f : frames) {
-    if (bus_.send(f) == can_io::SendResult::sent && recorder_ != nullptr) {
-      recorder_->sent(TimedFrame{now_ns, f});
-    }
+  // The cycle's frames in one batch (SocketCAN: one sendmmsg), in id order as encoded.
+  std::array<can_io::SendResult, bridge::kMaxFramesPerCycle> results{};
+  bus_.send_batch(frames.frames.data(), frames.count, results.data());
+  if (recorder_ == nullptr) return;
+  for (std::size_t i = 0; i < frames.count; ++i) {
+    if (results[i] == can_io::SendResult::sent) recorder_->sent(TimedFrame{now_ns, frames.frames[i]});
   }
 }
 

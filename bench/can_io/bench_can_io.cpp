@@ -5,6 +5,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <array>
 #include <random>
 #include <sstream>
 #include <string>
@@ -120,6 +121,35 @@ void BM_SocketCanIoOverSocketpair(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_SocketCanIoOverSocketpair);
+
+// The node's sends of one engaged cycle (0x064, 0x060, 0x062, 0x078) over the socketpair, then
+// taken off the far end in one recvmmsg (the same in both): batch 0 = four send() calls (four
+// sendto), batch 1 = one send_batch() (one sendmmsg), what UlcNode sends with. Items: frames.
+void BM_SocketCanCycleSend(benchmark::State& state) {
+  const bool batch = state.range(0) != 0;
+  int fds[2];
+  ::socketpair(AF_UNIX, SOCK_DGRAM, 0, fds);
+  SocketCanTransport tx(fds[0], "pair", {});
+  SocketCanTransport rx(fds[1], "pair", {});
+  std::array<CanFrame, 4> frames{};
+  const std::array<std::uint32_t, 4> ids{0x064, 0x060, 0x062, 0x078};
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    frames[k].id = ids[k];
+    frames[k].len = 8;
+  }
+  std::array<SendResult, 4> results{};
+  std::array<TimedFrame, 4> sink{};
+  for (auto _ : state) {
+    if (batch) {
+      benchmark::DoNotOptimize(tx.send_batch(frames.data(), frames.size(), results.data()));
+    } else {
+      for (const CanFrame& f : frames) benchmark::DoNotOptimize(tx.send(f));
+    }
+    benchmark::DoNotOptimize(rx.receive(sink.data(), sink.size()));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(frames.size()));
+}
+BENCHMARK(BM_SocketCanCycleSend)->Arg(0)->Arg(1)->ArgName("batch");
 
 }  // namespace
 

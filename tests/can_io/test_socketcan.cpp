@@ -425,6 +425,146 @@ TEST(SocketCanIo, InterruptedSendIsRetriedOnce) {
   EXPECT_EQ(g_fake_calls, 2);
 }
 
+// --- send_batch: the cycle's frames in one sendmmsg ----------------------------------------------
+
+int g_many_calls = 0;
+int count_sendmmsg(int fd, mmsghdr* msgs, unsigned int n, int flags) {
+  ++g_many_calls;
+  return ::sendmmsg(fd, msgs, n, flags);
+}
+
+std::vector<CanFrame> cycle_frames() {
+  return {data_frame(0x064, {1}), data_frame(0x060, {2}), data_frame(0x062, {3}), data_frame(0x078, {4, 5})};
+}
+
+TEST(SocketCanIo, SendBatchPutsTheCycleFramesOnTheBusInOrderInOneSendmmsg) {
+  Pair pair;
+  auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
+                                                &count_sendmmsg);
+  const std::vector<CanFrame> frames = cycle_frames();
+  std::vector<SendResult> results(frames.size(), SendResult::failed);
+  g_many_calls = 0;
+  EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 4u);
+  EXPECT_EQ(g_many_calls, 1);
+  for (const SendResult r : results) EXPECT_EQ(r, SendResult::sent);
+  for (const CanFrame& f : frames) {
+    can_frame r{};
+    ASSERT_TRUE(pair.take(r));
+    EXPECT_EQ(r.can_id, f.id);
+    EXPECT_EQ(r.can_dlc, f.len);
+    EXPECT_EQ(r.data[0], f.data[0]);
+  }
+  can_frame extra{};
+  EXPECT_FALSE(pair.take(extra));
+  EXPECT_EQ(t->counters().tx_frames, 4u);
+}
+
+TEST(SocketCanIo, SendBatchRefusesInvalidFramesAndSendsTheRest) {
+  Pair pair;
+  auto t = over(pair);
+  CanFrame err;
+  err.error = true;
+  err.id = CAN_ERR_BUSOFF;
+  const CanFrame frames[] = {data_frame(0x064, {1}), err, data_frame(0x800, {}), data_frame(0x078, {4})};
+  SendResult results[4] = {};
+  EXPECT_EQ(t->send_batch(frames, 4, results), 2u);
+  EXPECT_EQ(results[0], SendResult::sent);
+  EXPECT_EQ(results[1], SendResult::invalid_frame);
+  EXPECT_EQ(results[2], SendResult::invalid_frame);
+  EXPECT_EQ(results[3], SendResult::sent);
+  EXPECT_EQ(t->counters().tx_invalid, 2u);
+  can_frame r{};
+  ASSERT_TRUE(pair.take(r));
+  EXPECT_EQ(r.can_id, 0x064u);
+  ASSERT_TRUE(pair.take(r));
+  EXPECT_EQ(r.can_id, 0x078u);
+  EXPECT_FALSE(pair.take(r));
+}
+
+// The kernel sends the first message, then the queue fills: sendmmsg returns 1, and every later
+// call fails with ENOBUFS, as sendmmsg reports the error of the first message it could not send.
+int g_many_sent_first = 0;
+int first_then_enobufs(int fd, mmsghdr* msgs, unsigned int n, int flags) {
+  ++g_many_calls;
+  if (g_many_sent_first == 0) {
+    g_many_sent_first = 1;
+    return ::sendmmsg(fd, msgs, 1, flags);
+  }
+  (void)n;
+  errno = ENOBUFS;
+  return -1;
+}
+
+TEST(SocketCanIo, SendBatchGivesEachFrameTheResultOneSendWouldHave) {
+  Pair pair;
+  auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
+                                                &first_then_enobufs);
+  const std::vector<CanFrame> frames = cycle_frames();
+  std::vector<SendResult> results(frames.size(), SendResult::sent);
+  g_many_calls = 0;
+  g_many_sent_first = 0;
+  EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 1u);
+  EXPECT_EQ(results[0], SendResult::sent);
+  for (std::size_t k = 1; k < results.size(); ++k) EXPECT_EQ(results[k], SendResult::queue_full) << k;
+  EXPECT_EQ(g_many_calls, 4);  // one that sent one, then one per frame left, as send() would
+  EXPECT_EQ(t->counters().tx_frames, 1u);
+  EXPECT_EQ(t->counters().tx_queue_full, 3u);
+  EXPECT_EQ(t->counters().last_errno, ENOBUFS);
+}
+
+TEST(SocketCanIo, SendBatchToAFullSocketIsQueueFullNeverABlock) {
+  Pair pair;
+  auto t = over(pair);
+  std::uint64_t sent = 0;
+  while (t->send(data_frame(0x064, {1})) == SendResult::sent && sent < 100000) ++sent;
+  ASSERT_LT(sent, 100000u) << "the socketpair never filled";
+  const std::vector<CanFrame> frames = cycle_frames();
+  std::vector<SendResult> results(frames.size(), SendResult::sent);
+  EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 0u);
+  for (const SendResult r : results) EXPECT_EQ(r, SendResult::queue_full);
+  EXPECT_EQ(t->counters().last_errno, EAGAIN);
+}
+
+int g_many_eintr = 0;
+int eintr_once_then_send(int fd, mmsghdr* msgs, unsigned int n, int flags) {
+  ++g_many_calls;
+  if (g_many_eintr++ == 0) {
+    errno = EINTR;
+    return -1;
+  }
+  return ::sendmmsg(fd, msgs, n, flags);
+}
+int short_first_message(int fd, mmsghdr* msgs, unsigned int n, int flags) {
+  const int got = ::sendmmsg(fd, msgs, n, flags);
+  if (got > 0) msgs[0].msg_len = sizeof(can_frame) - 1;
+  return got;
+}
+
+TEST(SocketCanIo, SendBatchRetriesAnInterruptedCallOnceAndFailsAShortDatagram) {
+  {
+    Pair pair;
+    auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
+                                                  &eintr_once_then_send);
+    const std::vector<CanFrame> frames = cycle_frames();
+    std::vector<SendResult> results(frames.size(), SendResult::failed);
+    g_many_calls = 0;
+    g_many_eintr = 0;
+    EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 4u);
+    EXPECT_EQ(g_many_calls, 2);
+  }
+  {
+    Pair pair;
+    auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
+                                                  &short_first_message);
+    const std::vector<CanFrame> frames = cycle_frames();
+    std::vector<SendResult> results(frames.size(), SendResult::sent);
+    EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 3u);
+    EXPECT_EQ(results[0], SendResult::failed);
+    EXPECT_EQ(t->counters().last_errno, EMSGSIZE);
+    EXPECT_EQ(t->counters().tx_frames, 3u);
+  }
+}
+
 // --- setup -----------------------------------------------------------------------------------
 
 // The node drains once per 20 ms cycle: the buffer must hold a full bus between two drains.

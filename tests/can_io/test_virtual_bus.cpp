@@ -83,6 +83,23 @@ TEST_F(VirtualBusTest, EveryEndpointSeesSendOrderStampedWithTheBusClockAtSend) {
   EXPECT_EQ(at_a[0].frame, frame(0x200, 2));
 }
 
+TEST_F(VirtualBusTest, SendBatchSendsEveryFrameInOrderWithEachResult) {
+  auto& node = bus.attach("node");
+  auto& sim = bus.attach("sim");
+  const CanFrame bad = frame(0x800);  // a standard id above 0x7FF: check_frame refuses it
+  const CanFrame frames[] = {frame(0x064, 1), bad, frame(0x078, 3)};
+  SendResult results[3] = {};
+  EXPECT_EQ(node.send_batch(frames, 3, results), 2u);
+  EXPECT_EQ(results[0], SendResult::sent);
+  EXPECT_EQ(results[1], SendResult::invalid_frame);
+  EXPECT_EQ(results[2], SendResult::sent);
+  const auto got = drain(sim);
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[0].frame.id, 0x064u);
+  EXPECT_EQ(got[1].frame.id, 0x078u);
+  EXPECT_EQ(node.counters().tx_frames, 2u);
+}
+
 TEST_F(VirtualBusTest, FullQueueDropsNewestFramesAndCountsThemAtTheReceiver) {
   auto& tx = bus.attach("tx");
   VirtualBus::EndpointOptions small;
