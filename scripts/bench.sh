@@ -11,8 +11,9 @@
 #                  dev, which it has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 8 minutes on an idle 2-core machine (497 s on 2026-12-17), most of it the six 60 s load runs
-# of ulc_node (three buses, normal and SCHED_FIFO) and the hour-long drive; run it on a quiet
+# A full run takes about 11 minutes on an idle 2-core machine (497 s on 2026-12-17 before the
+# three 60 s floor runs were added), most of it the six 60 s load runs of ulc_node (three buses,
+# normal and SCHED_FIFO), the platform's wake-up floor and the hour-long drive; run it on a quiet
 # machine, with nothing else building. The SCHED_FIFO runs (chrt -f 80, mlockall) need root or
 # CAP_SYS_NICE and CAP_IPC_LOCK; without them the report says "not run".
 #
@@ -33,7 +34,7 @@ while [ $# -gt 0 ]; do
     --preset) preset="$2"; shift ;;
     --out) out="$2"; shift ;;
     --keep) keep="$2"; shift ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -44,7 +45,7 @@ if ! python3 -c "import cantools, can" 2>/dev/null; then
   echo "bench.sh: python3 lacks cantools or python-can; run scripts/setup.sh" >&2
   exit 1
 fi
-for tool in /usr/bin/time strace valgrind; do
+for tool in /usr/bin/time strace valgrind cyclictest; do
   command -v "$tool" >/dev/null || { echo "bench.sh: $tool is missing; run scripts/setup.sh" >&2; exit 1; }
 done
 
@@ -167,8 +168,10 @@ gbench can_io bench_can_io --benchmark_min_time="$MIN_TIME"
 
 # --- ulc_node: one cycle, load runs ---------------------------------------------------------
 gbench node_cycle bench_node "${AGG[@]}" --benchmark_filter=BM_NodeCycle
-load_filter="BM_LoadRun/s:$LOAD_S/"
-if [ "$quick" = 1 ]; then load_filter="BM_LoadRun/s:$LOAD_S/bus:2"; fi
+# BM_SleepFloor (a bare clock_nanosleep loop, same grid, same length) runs with the load runs,
+# under the same scheduling: the floor they are read against.
+load_filter="BM_SleepFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/"
+if [ "$quick" = 1 ]; then load_filter="BM_SleepFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/bus:2"; fi
 gbench node_load bench_node --benchmark_filter="$load_filter"
 # System calls of the node thread per cycle: the 2 s load run on the socketpair with the kernel
 # filter under strace -ff (one file per thread; the node loop runs on the main thread, whose file
@@ -189,6 +192,16 @@ if chrt -f 80 true 2>/dev/null; then
   echo "node_load_fifo $(loadavg)" >> "$W/load.txt"
   "${fifo_cmd[@]}" --benchmark_out="$W/node_load_fifo.json" --benchmark_out_format=json \
     > "$W/node_load_fifo.console" 2>&1 || { cat "$W/node_load_fifo.console" >&2; exit 1; }
+fi
+
+# --- the platform's wake-up floor under SCHED_FIFO (cyclictest, rt-tests) ---------------------
+# The standard measure beside bench_node's own BM_SleepFloor: a bare SCHED_FIFO 80
+# clock_nanosleep loop with memory locked at the node's 20 ms period, as long as a load run; its
+# latency (wake-up minus deadline) is the floor under the node's lateness. --default-system: the
+# system untuned (no /dev/cpu_dma_latency), as the node runs. Its CPU is not used (its main
+# thread wakes every 10 ms too): BM_SleepFloor gives the CPU of a bare wake-up.
+if chrt -f 80 true 2>/dev/null; then
+  timed floor_fifo cyclictest -q -i 20000 -D "$LOAD_S" -h 25000 --default-system -m -p 80 --json="$W/floor_fifo.json"
 fi
 
 # --- ulc_decode and its peers on the same log; scaling 1x, 4x, 16x ---------------------------

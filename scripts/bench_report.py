@@ -123,6 +123,26 @@ def node_thread_calls():
     return calls
 
 
+def cyclictest_floor(key):
+    """cyclictest's run KEY (its --json): wake-up latency p50/p99/max and mean in us (from its
+    1 us histogram) and wake-ups. None when not run."""
+    if not have(key + ".json"):
+        return None
+    t = json.load(open(path(key + ".json")))["thread"]["0"]
+    hist = sorted((int(k), v) for k, v in t["histogram"].items())
+    n = sum(v for _, v in hist)
+
+    def q(frac):
+        seen = 0
+        for us, count in hist:
+            seen += count
+            if seen >= frac * n:
+                return float(us)
+        return float(t["max"])
+
+    return {"p50": q(0.50), "p99": q(0.99), "max": float(t["max"]), "avg": float(t["avg"]), "cycles": n}
+
+
 def lines_of(name):
     return sum(1 for l in open(path(name)) if l.startswith("("))
 
@@ -239,6 +259,18 @@ def load_row(runs, bus):
 sp_normal = load_row(nload, 2)
 sp_fifo = load_row(nfifo, 2)
 
+
+def sleep_floor(runs):
+    for name, b in runs.items():
+        if name.startswith("BM_SleepFloor/"):
+            return b
+    return None
+
+
+floor_normal = sleep_floor(nload)  # bench_node's bare clock_nanosleep loop, in the same run
+floor_fifo_sleep = sleep_floor(nfifo)
+floor_fifo = cyclictest_floor("floor_fifo")
+
 # --- goals --------------------------------------------------------------------------------------
 w("## Goals\n")
 w("Issue 12's goals against this run (benchmarks, not timed tests). The node's rows are the load"
@@ -246,13 +278,24 @@ w("Issue 12's goals against this run (benchmarks, not timed tests). The node's r
   " car (below); the jitter and latency rows are its SCHED_FIFO run.\n")
 rows = []
 if sp_normal:
-    rows.append(["node CPU at 4,505 frames/s, 0 dropped", "<= 0.5 % of a core, 0",
-                 "%s %%, %d dropped" % (num(sp_normal["cpu_share_pct"]), sp_normal["dropped"]),
+    measured = "%s %%, %d dropped" % (num(sp_normal["cpu_share_pct"]), sp_normal["dropped"])
+    if floor_normal:
+        measured += "; a bare 50 Hz sleep (`BM_SleepFloor`) costs %s %%" % num(floor_normal["cpu_share_pct"])
+    rows.append(["node CPU at 4,505 frames/s, 0 dropped", "<= 0.5 % of a core, 0", measured,
                  met(sp_normal["cpu_share_pct"] <= 0.5 and sp_normal["dropped"] == 0)])
 if sp_fifo:
-    rows.append(["loop jitter under SCHED_FIFO", "p99 <= 100 us, max <= 500 us",
-                 "p99 %s us, max %s us" % (num(sp_fifo["jitter_p99_us"]), num(sp_fifo["jitter_max_us"])),
-                 met(sp_fifo["jitter_p99_us"] <= 100 and sp_fifo["jitter_max_us"] <= 500)])
+    ok = sp_fifo["jitter_p99_us"] <= 100 and sp_fifo["jitter_max_us"] <= 500
+    verdict = met(ok)
+    measured = "p99 %s us, max %s us" % (num(sp_fifo["jitter_p99_us"]), num(sp_fifo["jitter_max_us"]))
+    fl = ((floor_fifo["p99"], floor_fifo["max"], "cyclictest") if floor_fifo else
+          (floor_fifo_sleep["lateness_p99_us"], floor_fifo_sleep["lateness_max_us"], "`BM_SleepFloor`")
+          if floor_fifo_sleep else None)
+    if fl:
+        measured += "; the platform's floor (a bare SCHED_FIFO sleep, %s): wake-up p99 %s us, max %s us" % (
+            fl[2], num(fl[0]), num(fl[1]))
+        if not ok and (fl[0] > 100 or fl[1] > 500):
+            verdict += " (blocked: the platform's floor is above the goal)"
+    rows.append(["loop jitter under SCHED_FIFO", "p99 <= 100 us, max <= 500 us", measured, verdict])
 else:
     rows.append(["loop jitter under SCHED_FIFO", "p99 <= 100 us, max <= 500 us", "not run (no SCHED_FIFO)", "not run"])
 lat = sp_fifo or sp_normal
@@ -376,8 +419,9 @@ w("The kernel here has no CAN. `BM_NodeCycle` is one cycle's work on the in-proc
   " thread's voluntary context switches. Deadline to transmit: the cycle's 20 ms deadline to the"
   " end of its sends; receive to transmit: the newest 0x076's kernel receive time to the end of"
   " the sends (mostly the wait for the deadline, by design). Normal rows ran under the default"
-  " scheduler on the machine as it was; SCHED_FIFO rows ran the whole program (node and feeder)"
-  " under `chrt -f 80` with its memory locked (`--lock-memory`: mlockall).\n")
+  " scheduler on the machine as it was; SCHED_FIFO rows ran the whole program under `chrt -f 80`"
+  " with its memory locked (`--lock-memory`: mlockall), the feeder thread one priority below the"
+  " node (the car's frames arrive by interrupt, not from a task at the node's priority).\n")
 w(header("node_cycle", ["node_load", "node_load_fifo"]))
 b = pick(ncyc, "BM_NodeCycle")
 if b:
@@ -398,6 +442,51 @@ for label, runs in [("normal", nload), ("SCHED_FIFO 80, mlockall", nfifo)]:
                      "%s / %s" % (num(r["rx_tx_p50_us"] / 1e3), num(r["rx_tx_p99_us"] / 1e3))])
 w(table(["scheduling", "bus", "bus frames/s", "read/s", "node CPU %", "wake-ups/s", "dropped", "overruns",
          "jitter p50/p99/max us", "deadline to tx p50/p99/max us", "rx to tx p50/p99 ms"], rows))
+
+rows = []
+for label, runs in [("normal", nload), ("SCHED_FIFO 80, mlockall", nfifo)]:
+    for bus in (0, 1, 2):
+        r = load_row(runs, bus)
+        if r and "cpu_per_cycle_us" in r:
+            rows.append([label, BUS_LABELS[bus], num(r["cpu_per_cycle_us"]),
+                         num(r["system_share_pct"]), num(r["tx_per_cycle"])])
+if rows:
+    w("CPU per cycle of the node thread in the same runs, the kernel's share of it (getrusage's"
+      " user/system split, sampled per clock tick and scaled to the total), and the frames it sent"
+      " per cycle (the controller engaged: 0x064, 0x060, 0x062, 0x078, in one `send_batch`).\n")
+    w(table(["scheduling", "bus", "CPU per cycle us", "in the kernel %", "frames sent per cycle"], rows))
+
+# The platform's floor: what a bare sleep at the node's period costs and how late it wakes.
+rows = []
+for label, fl, ct, runs in [("normal", floor_normal, None, nload),
+                            ("SCHED_FIFO 80, mlockall", floor_fifo_sleep, floor_fifo, nfifo)]:
+    if ct:
+        rows.append([label, "cyclictest: a bare `clock_nanosleep` loop", "%d" % ct["cycles"],
+                     "%s / %s / %s" % (num(ct["p50"]), num(ct["p99"]), num(ct["max"])), "-", "-", "-"])
+    if fl:
+        rows.append([label, "`BM_SleepFloor`: a bare `clock_nanosleep` loop", "%d" % fl["cycles"],
+                     "%s / %s / %s" % (num(fl["lateness_p50_us"]), num(fl["lateness_p99_us"]), num(fl["lateness_max_us"])),
+                     "- / %s / %s" % (num(fl["jitter_p99_us"]), num(fl["jitter_max_us"])),
+                     num(fl["cpu_per_cycle_us"]), num(fl["cpu_share_pct"])])
+    r = load_row(runs, 2)
+    if r and "lateness_p99_us" in r:
+        rows.append([label, "the node, socketpair (SocketCAN) + kernel filter", "%d" % r["cycles"],
+                     "%s / %s / %s" % (num(r["lateness_p50_us"]), num(r["lateness_p99_us"]), num(r["lateness_max_us"])),
+                     "%s / %s / %s" % (num(r["jitter_p50_us"]), num(r["jitter_p99_us"]), num(r["jitter_max_us"])),
+                     num(r["cpu_per_cycle_us"]), num(r["cpu_share_pct"])])
+if rows:
+    w("### The platform's floor\n")
+    w(header("floor_fifo", ["node_load", "node_load_fifo"]))
+    w("A bare loop that sleeps to absolute 20 ms deadlines (`clock_nanosleep(TIMER_ABSTIME)`) and"
+      " does nothing else, on this machine, for as long as a load run: `BM_SleepFloor` runs in the"
+      " same bench_node programs as the load runs (so under the same scheduling), and cyclictest"
+      " (rt-tests, SCHED_FIFO 80, memory locked) is the standard measure of the same. Its wake-up"
+      " lateness (cyclictest's latency: wake-up minus deadline) is the floor under the node's, and"
+      " its CPU the cost of one wake-up per cycle, which no node can go below. Period jitter is the"
+      " difference of two consecutive latenesses, so it can reach twice the worst lateness. The"
+      " node's rows repeat the load runs above.\n")
+    w(table(["scheduling", "what", "wake-ups", "lateness p50/p99/max us", "period jitter p50/p99/max us",
+             "CPU per wake-up us", "CPU % of a core"], rows))
 
 calls = node_thread_calls()
 strace_run = load_row(gb("node_strace"), 2)

@@ -18,6 +18,7 @@ APT_PACKAGES=(
   liblcm-java                      # lcm.jar: the Java LCM types for lcm-spy (built with a JDK)
   python3-pip python3-venv
   strace time valgrind             # scripts/bench.sh: syscall counts, max RSS, instructions per frame
+  rt-tests                         # cyclictest: scripts/bench.sh measures the platform's wake-up floor
   pybind11-dev python3-dev         # the ulc Python package (python/)
   clang libclang-rt-14-dev         # libFuzzer harnesses (fuzz preset, scripts/fuzz.sh)
   gcovr                            # coverage report and floors (scripts/coverage.sh)

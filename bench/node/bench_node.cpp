@@ -4,12 +4,17 @@
 //                 carries in 20 ms (the car's reports at their rates, the stack's 0x076/0x077,
 //                 other ECUs' traffic), decode what the controller reads, step the real
 //                 controller, encode and send. Manual time: the node's work only.
+//   BM_SleepFloor the platform's floor: a bare clock_nanosleep loop on the same 20 ms grid
+//                 (CPU per wake-up, wake-up lateness), to read BM_LoadRun against.
 //   BM_LoadRun    the node loop (run_loop, real time, CLOCK_MONOTONIC) for N s while another
 //                 thread feeds the same traffic at 4,505 frames/s (a full 500 kbit/s bus of
 //                 8-byte frames) in 1 ms batches: CPU share and voluntary context switches
 //                 (wake-ups) per second of the node thread, frames it dequeued, dropped frames,
 //                 loop-period jitter, latency from the cycle's deadline to the end of its sends,
-//                 and from the newest 0x076's receive to the end of the sends. Args: seconds, bus:
+//                 and from the newest 0x076's receive to the end of the sends, wake-up lateness
+//                 (cyclictest's latency, to compare with the platform's floor), CPU per cycle and
+//                 the kernel's share of it (getrusage), frames sent per cycle. Under SCHED_FIFO
+//                 the feeder runs one priority below the node. Args: seconds, bus:
 //                   0  the in-process virtual bus (its filter passes only the ids the node reads);
 //                   1  the SocketCAN transport over an AF_UNIX datagram socketpair, which carries
 //                      struct can_frame datagrams with SO_TIMESTAMPNS as a raw CAN socket does
@@ -29,12 +34,15 @@
 
 #include <benchmark/benchmark.h>
 #include <linux/filter.h>
+#include <pthread.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <atomic>
 #include <cstdio>
 #include <cstring>
@@ -77,16 +85,16 @@ std::vector<std::vector<CanFrame>> traffic_20ms() {
   dbw::UlcCfg cfg;
   cfg.lin_accel_mps2 = 1.5;
   cfg.lin_decel_mps2 = 1.5;
+  // The modules report EN=0: a module enabled by nothing on the bus is the sign of another ULC
+  // (core/supervisor.hpp), which would keep this one from engaging. Engaged, the node sends what
+  // it sends while driving: 0x064, 0x060, 0x062 and 0x078 every cycle.
   dbw::SteeringReport st;
   st.angle_deg = 12.0;
   st.speed_kph = 36.0;
-  st.en = true;
   dbw::WheelSpeedReport ws;
   ws.fl_radps = ws.fr_radps = ws.rl_radps = ws.rr_radps = 27.4;
   dbw::BrakeReport br;
-  br.enabled = true;
   dbw::ThrottleReport th;
-  th.enabled = true;
   dbw::GearReport gr;
   gr.state = dbw::Gear::kDrive;
   gr.ready = true;
@@ -186,14 +194,32 @@ double quantile_us(std::vector<std::int64_t> v, double q) {
 
 struct ThreadUsage {
   std::int64_t cpu_ns;
+  std::int64_t user_ns;    ///< getrusage's split of cpu_ns (tick-sampled, scaled to the total)
+  std::int64_t system_ns;
   long voluntary_switches;
   long involuntary_switches;
 };
 
+std::int64_t to_ns(const timeval& tv) {
+  return static_cast<std::int64_t>(tv.tv_sec) * 1'000'000'000 + static_cast<std::int64_t>(tv.tv_usec) * 1000;
+}
+
 ThreadUsage thread_usage() {
   rusage ru{};
   getrusage(RUSAGE_THREAD, &ru);
-  return {thread_cpu_ns(), ru.ru_nvcsw, ru.ru_nivcsw};
+  return {thread_cpu_ns(), to_ns(ru.ru_utime), to_ns(ru.ru_stime), ru.ru_nvcsw, ru.ru_nivcsw};
+}
+
+/// Under SCHED_FIFO (the bench run under chrt) the feeder runs one priority below the node: the
+/// bus's frames arrive on the car by interrupt, never by a task the node's wake-up must wait for
+/// at its own priority. Returns the feeder's policy priority (0: normal scheduling).
+int lower_feeder_priority() {
+  int policy = 0;
+  sched_param param{};
+  if (pthread_getschedparam(pthread_self(), &policy, &param) != 0 || policy != SCHED_FIFO) return 0;
+  param.sched_priority = std::max(param.sched_priority - 1, sched_get_priority_min(SCHED_FIFO));
+  if (pthread_setschedparam(pthread_self(), SCHED_FIFO, &param) != 0) std::abort();
+  return param.sched_priority;
 }
 
 // CAN_RAW_FILTER's rule as a classic BPF socket filter, for the socketpair stand-in: a datagram
@@ -318,7 +344,9 @@ void BM_LoadRun(benchmark::State& state) {
     extra.len = 8;
     std::atomic<bool> stop{false};
     std::atomic<std::uint64_t> fed{0};
+    std::atomic<int> feeder_priority{0};
     std::thread feed([&] {
+      feeder_priority = lower_feeder_priority();
       std::int64_t t = monotonic_now_ns();
       std::size_t k = 0;
       while (!stop.load(std::memory_order_relaxed)) {
@@ -356,6 +384,15 @@ void BM_LoadRun(benchmark::State& state) {
     const can_io::TransportCounters& tc = node_bus->counters();
     const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
     state.counters["cpu_share_pct"] = 100.0 * cpu_s / out.wall_s;
+    const double ticks_s = static_cast<double>(u1.user_ns - u0.user_ns + u1.system_ns - u0.system_ns) * 1e-9;
+    const double system_share =
+        ticks_s > 0 ? static_cast<double>(u1.system_ns - u0.system_ns) * 1e-9 / ticks_s : 0.0;
+    state.counters["system_share_pct"] = 100.0 * system_share;
+    state.counters["cpu_per_cycle_us"] =
+        out.timing.cycles > 0 ? cpu_s * 1e6 / static_cast<double>(out.timing.cycles) : 0.0;
+    state.counters["tx_per_cycle"] =
+        out.timing.cycles > 0 ? static_cast<double>(b.frames_sent) / static_cast<double>(out.timing.cycles) : 0.0;
+    state.counters["feeder_priority"] = static_cast<double>(feeder_priority.load());
     state.counters["wakeups_per_s"] =
         static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / out.wall_s;
     state.counters["preempted_per_s"] =
@@ -374,6 +411,10 @@ void BM_LoadRun(benchmark::State& state) {
     state.counters["jitter_p50_us"] = static_cast<double>(out.timing.period_jitter.p50_ns) / 1e3;
     state.counters["jitter_p99_us"] = static_cast<double>(out.timing.period_jitter.p99_ns) / 1e3;
     state.counters["jitter_max_us"] = static_cast<double>(out.timing.period_jitter.max_ns) / 1e3;
+    // Wake-up lateness (the cycle's start minus its deadline): cyclictest's "latency".
+    state.counters["lateness_p50_us"] = static_cast<double>(out.timing.lateness.p50_ns) / 1e3;
+    state.counters["lateness_p99_us"] = static_cast<double>(out.timing.lateness.p99_ns) / 1e3;
+    state.counters["lateness_max_us"] = static_cast<double>(out.timing.lateness.max_ns) / 1e3;
     state.counters["cycle_p99_us"] = static_cast<double>(out.timing.cycle.p99_ns) / 1e3;
     state.counters["deadline_tx_p50_us"] = quantile_us(latency.deadline_ns, 0.50);
     state.counters["deadline_tx_p99_us"] = quantile_us(latency.deadline_ns, 0.99);
@@ -383,6 +424,43 @@ void BM_LoadRun(benchmark::State& state) {
     state.counters["rx_tx_max_us"] = quantile_us(latency.latency_ns, 1.0);
   }
 }
+// The platform's floor under BM_LoadRun: a bare clock_nanosleep(TIMER_ABSTIME) loop on the same
+// 20 ms grid for N s, nothing else: the CPU of one wake-up per cycle (thread CPU time) and how
+// late the wake-ups come (lateness p50/p99/max, as BM_LoadRun's), on this machine, under the
+// scheduling the program runs with. Arg: seconds.
+void BM_SleepFloor(benchmark::State& state) {
+  const auto seconds = state.range(0);
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
+    LoopTiming timing(kCyclePeriodNs);
+    const std::int64_t first = monotonic_now_ns() + kCyclePeriodNs;
+    const std::int64_t cycles = seconds * 1'000'000'000 / kCyclePeriodNs;
+    const ThreadUsage u0 = thread_usage();
+    for (std::int64_t k = 0; k < cycles; ++k) {
+      const std::int64_t deadline = first + k * kCyclePeriodNs;
+      const timespec ts{static_cast<time_t>(deadline / 1'000'000'000), static_cast<long>(deadline % 1'000'000'000)};
+      while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+      }
+      timing.begin(deadline, monotonic_now_ns());
+      timing.end(0, 0);
+    }
+    const ThreadUsage u1 = thread_usage();
+    const LoopTimingSummary t = timing.summary();
+    const double wall_s = static_cast<double>(cycles) * static_cast<double>(kCyclePeriodNs) * 1e-9;
+    const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
+    state.counters["cycles"] = static_cast<double>(cycles);
+    state.counters["cpu_share_pct"] = 100.0 * cpu_s / wall_s;
+    state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
+    state.counters["wakeups_per_s"] =
+        static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
+    state.counters["lateness_p50_us"] = static_cast<double>(t.lateness.p50_ns) / 1e3;
+    state.counters["lateness_p99_us"] = static_cast<double>(t.lateness.p99_ns) / 1e3;
+    state.counters["lateness_max_us"] = static_cast<double>(t.lateness.max_ns) / 1e3;
+    state.counters["jitter_p99_us"] = static_cast<double>(t.period_jitter.p99_ns) / 1e3;
+    state.counters["jitter_max_us"] = static_cast<double>(t.period_jitter.max_ns) / 1e3;
+  }
+}
+BENCHMARK(BM_SleepFloor)->Arg(60)->Arg(2)->ArgName("s")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
 // Args: seconds, bus (above). 60 s for the numbers, 2 s for scripts/bench.sh --quick.
 BENCHMARK(BM_LoadRun)
     ->ArgsProduct({{60}, {0, 1, 2}})
