@@ -139,7 +139,7 @@ void BM_SocketCanCycleSend(benchmark::State& state) {
   }
   std::array<SendResult, 4> results{};
   std::array<TimedFrame, 4> sink{};
-  for (auto _ : state) {
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     if (batch) {
       benchmark::DoNotOptimize(tx.send_batch(frames.data(), frames.size(), results.data()));
     } else {
