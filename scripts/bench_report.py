@@ -215,10 +215,10 @@ w = doc.append
 
 w("# Performance\n")
 w("<!-- Written by scripts/bench.sh from what it measured; do not edit by hand: run\n"
-  "     `scripts/bench.sh` (about 8 minutes, on a quiet machine) to regenerate. -->\n")
+  "     `scripts/bench.sh` (about 11 minutes, on a quiet machine) to regenerate. -->\n")
 w("Every number in this file was measured by `scripts/bench.sh` in one run and written here by it"
   " (`scripts/bench_report.py`); no number is typed by hand. Regenerate with `scripts/bench.sh`"
-  " on a quiet machine (about 8 minutes); `scripts/bench.sh --quick` is CI's smoke run of the"
+  " on a quiet machine (about 11 minutes); `scripts/bench.sh --quick` is CI's smoke run of the"
   " same script, whose numbers mean nothing.\n")
 w(table(["run", "value"], [
     ["date", META["date"]],
