@@ -402,28 +402,63 @@ inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept
 /// How many bytes scan_canonical may read from its start.
 constexpr std::size_t kCanonicalScan = 64;
 
+/// The seconds "SSSSSSSSSS" (1 to 10 digits) at q as scan_canonical reads them: their value,
+/// or false. Ten digits are remembered in `cache`; the same ten again are not parsed again.
+inline bool scan_seconds(const char*& q, std::uint64_t& sec, CandumpLineCache& cache) noexcept {
+  const std::uint64_t w = load8(q);
+  std::uint16_t tail = 0;
+  std::memcpy(&tail, q + 8, sizeof tail);  // byte order does not matter: compared only
+  if (w == cache.sec_head && tail == cache.sec_tail) {
+    sec = cache.sec;
+    q += 10;
+    return true;
+  }
+  sec = 0;
+  if (eight_digits(w) && is_digit(q[8]) && is_digit(q[9])) {
+    sec = std::uint64_t{eight_digits_value(w)} * 100 + static_cast<std::uint64_t>(q[8] - '0') * 10 +
+          static_cast<std::uint64_t>(q[9] - '0');
+    q += 10;
+    if (sec > kMaxSeconds) return false;
+    cache.sec_head = w;
+    cache.sec_tail = tail;
+    cache.sec = sec;
+    return true;
+  }
+  int k = 0;
+  for (; k < 11 && is_digit(q[k]); ++k) sec = sec * 10 + static_cast<std::uint64_t>(q[k] - '0');
+  if (k == 0 || k > 10) return false;
+  q += k;
+  return sec <= kMaxSeconds;
+}
+
+/// The length of the interface name at q (printable ASCII other than the blank), followed by
+/// a blank; 0 when there is none or it is longer than 15. A name of at most 7 characters is
+/// remembered in `cache`, and the same name and blank again are found by one comparison.
+inline std::size_t scan_iface(const char* q, CandumpLineCache& cache) noexcept {
+  const std::uint64_t w = load8(q);
+  if ((w & cache.iface_mask) == cache.iface_word) return cache.iface_len;
+  const std::size_t len = iface_length(q);  // 16 when none of 16 bytes ends it
+  if (len == 0 || len > kMaxIfaceLen || q[len] != ' ') return 0;
+  if (len < 8) {
+    cache.iface_mask = len == 7 ? ~std::uint64_t{0} : (std::uint64_t{1} << (8 * (len + 1))) - 1;
+    cache.iface_word = w & cache.iface_mask;
+    cache.iface_len = len;
+  }
+  return len;
+}
+
 /// One pass over a line exactly as `candump -L` writes it, "(SSSSSSSSSS.UUUUUU) IFACE
 /// III#DD..\n": standard id, data, nothing else, ended by '\n'. Reads at most kCanonicalScan
 /// bytes from p (the caller guarantees they are readable) and returns the position of the
 /// '\n', or nullptr for anything else (other forms, blanks, flags, errors, '\r'): the general
 /// parser then decides, so this accepts exactly what the general parser accepts, with the same
 /// result. The longest line it accepts (10-digit seconds, 15-character interface, 8 bytes) is
-/// 58 bytes with its '\n'.
-inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
+/// 58 bytes with its '\n'. `cache` holds what the last line began with.
+inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
   if (*p != '(') return nullptr;
   const char* q = p + 1;  // seconds
   std::uint64_t sec = 0;
-  if (const std::uint64_t w = load8(q); eight_digits(w) && is_digit(q[8]) && is_digit(q[9])) {
-    sec = std::uint64_t{eight_digits_value(w)} * 100 + static_cast<std::uint64_t>(q[8] - '0') * 10 +
-          static_cast<std::uint64_t>(q[9] - '0');
-    q += 10;
-  } else {
-    int k = 0;
-    for (; k < 11 && is_digit(q[k]); ++k) sec = sec * 10 + static_cast<std::uint64_t>(q[k] - '0');
-    if (k == 0 || k > 10) return nullptr;
-    q += k;
-  }
-  if (sec > kMaxSeconds) return nullptr;
+  if (!scan_seconds(q, sec, cache)) return nullptr;
   // ".UUUUUU)" as one word: the six digits between '.' and ')' read with '0' in their place.
   const std::uint64_t w = load8(q);
   if ((w & 0xFFU) != '.' || (w >> 56) != ')') return nullptr;
@@ -433,9 +468,9 @@ inline const char* scan_canonical(const char* p, CandumpRecord& out) noexcept {
   q += 8;
   if (*q++ != ' ') return nullptr;
   const char* const if_begin = q;
-  const std::size_t if_len = iface_length(q);  // 16 when none of 16 bytes ends it
-  q += if_len;
-  if (if_len == 0 || if_len > kMaxIfaceLen || *q++ != ' ') return nullptr;
+  const std::size_t if_len = scan_iface(q, cache);
+  if (if_len == 0) return nullptr;
+  q += if_len + 1;
   const int h0 = hex_value(q[0]);
   const int h1 = hex_value(q[1]);
   const int h2 = hex_value(q[2]);
@@ -463,7 +498,8 @@ inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept 
   char buf[kCanonicalScan] = {};
   std::memcpy(buf, line.data(), line.size());
   buf[line.size()] = '\n';
-  if (scan_canonical(buf, out) != buf + line.size()) return false;
+  CandumpLineCache cache;
+  if (scan_canonical(buf, out, cache) != buf + line.size()) return false;
   out.iface = std::string_view(line.data() + (out.iface.data() - buf), out.iface.size());
   return true;
 }
@@ -745,7 +781,7 @@ CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
   // other line (or the last bytes of a chunk) takes the general path below.
   if (end_ - begin_ >= kCanonicalScan) {
     const char* const base = buf_.data();
-    if (const char* const nl = scan_canonical(base + begin_, out); nl != nullptr) {
+    if (const char* const nl = scan_canonical(base + begin_, out, cache_); nl != nullptr) {
       begin_ = static_cast<std::size_t>(nl + 1 - base);
       ++line_no_;
       ++frames_;

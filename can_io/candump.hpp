@@ -127,6 +127,18 @@ const char* describe(FormatFault fault) noexcept;
 std::size_t format_candump_line(const TimedFrame& f, std::string_view iface, Direction dir,
                                 char (&buf)[kCandumpLineMax], FormatFault& why) noexcept;
 
+/// What the last line CandumpReader parsed in one pass began with, so that the next line that
+/// begins alike is not parsed again there: the ten digits of its seconds and their value, and
+/// its interface name with the blank after it (a name of at most 7 characters).
+struct CandumpLineCache {
+  std::uint64_t sec_head = 0x3030303030303030U;  ///< the first eight digits, "00000000"
+  std::uint16_t sec_tail = 0x3030U;              ///< the last two, "00"
+  std::uint64_t sec = 0;                         ///< their value
+  std::uint64_t iface_word = 1;                  ///< the name and ' ', first byte lowest
+  std::uint64_t iface_mask = 0;                  ///< its bytes; 0: none (1 & 0 never matches)
+  std::size_t iface_len = 0;
+};
+
 /// Reads a candump log frame by frame. The stream is read in chunks; `next` allocates nothing.
 ///
 ///   CandumpReader r = CandumpReader::open("drive.log");
@@ -196,6 +208,7 @@ class CandumpReader {
   std::uint64_t malformed_ = 0;
   std::uint64_t error_line_ = 0;
   ParseError error_{};
+  CandumpLineCache cache_{};
   /// A descriptor, closed on destruction when owned; moves hand the ownership over.
   struct Fd {
     int fd = -1;

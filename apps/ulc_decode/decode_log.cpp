@@ -12,6 +12,7 @@
 #include <string>
 #include <string_view>
 
+#include "ulc/dbw/frame_rules.hpp"
 #include "ulc/dbw/pacifica.hpp"
 
 namespace ulc::apps {
@@ -546,6 +547,318 @@ char* put_text_header(char* p, const can_io::CandumpRecord& record, const dbw::F
 
 }  // namespace
 
+namespace {
+
+// Per-message formatters, made when compiling from each message's description: a frame that
+// decodes is printed straight from its payload word, every field's bits, scale, pieces and
+// value names being constants, with no signal listing in between. They write what the listing
+// formatters (text() and json() of a FrameSignals) write, byte for byte; tests/dbw's
+// test_decode_format compares the two on random frames of every message. The License pages,
+// whose characters are listed as runs, keep the listing path.
+
+/// The kDescriptors index of S.
+template <const dbw::MessageSpec& S>
+constexpr std::size_t kIndexOf = [] {
+  std::size_t i = 0;
+  while (i < dbw::kDescriptors.size() && &dbw::kDescriptors[i] != S.descriptor) ++i;
+  return i;
+}();
+
+/// The K digits of v < 10^K, zero-padded, at p.
+template <int K>
+inline void put_padded(char* p, std::uint64_t v) {
+  for (int i = K; i >= 2; i -= 2) {
+    std::memcpy(p + i - 2, &kDigitPairs[2 * (v % 100)], 2);
+    v /= 100;
+  }
+  if constexpr (K % 2 == 1) p[0] = static_cast<char>('0' + v);
+}
+
+/// put_decimal(p, scaled, K) with K a constant: the fixed form as the integer part, then the
+/// K fraction digits zero-padded less their trailing zeros; any other form by put_decimal.
+template <int K>
+inline char* put_decimal_k(char* p, std::int64_t scaled) {
+  if constexpr (K >= 17) {
+    return put_decimal(p, scaled, K);
+  } else {
+    if (scaled == 0) {
+      *p = '0';
+      return p + 1;
+    }
+    const std::uint64_t v = scaled < 0 ? 0 - static_cast<std::uint64_t>(scaled) : static_cast<std::uint64_t>(scaled);
+    constexpr std::uint64_t kUnit = kPow10[static_cast<std::size_t>(K)];
+    constexpr std::uint64_t kSmallest = kPow10[static_cast<std::size_t>(K < 3 ? 0 : K - 3)];  // 0.001
+    if (v / kUnit >= 100000 || (K >= 3 && v < kSmallest)) return put_decimal(p, scaled, K);
+    *p = '-';
+    p += scaled < 0 ? 1 : 0;
+    p = put_uint(p, v / kUnit);
+    if constexpr (K > 0) {
+      if (const std::uint64_t fp = v % kUnit; fp != 0) {
+        *p = '.';
+        put_padded<K>(p + 1, fp);
+        p += 1 + K;
+        while (p[-1] == '0') --p;  // fp != 0: a digit other than '0' stops it
+      }
+    }
+    return p;
+  }
+}
+
+/// put_number for field I of S holding `raw` (`special`: the field's special raw value).
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_field_number(char* p, std::int64_t raw, bool special) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  if constexpr (f.special == dbw::Special::kNoLimit) {
+    if (special) return std::to_chars(p, p + 32, f.special_value).ptr;
+  }
+  if constexpr (f.kind != dbw::FieldKind::kValue) {
+    if (raw >= 0 && raw < 10) {
+      *p = static_cast<char>('0' + raw);
+      return p + 1;
+    }
+    return put_decimal_k<0>(p, raw);
+  } else if constexpr (f.decimal_digits >= 0) {
+    return put_decimal_k<f.decimal_digits>(p, raw * f.decimal_mult);
+  } else {
+    return std::to_chars(p, p + 32, f.scale.value(raw)).ptr;
+  }
+}
+
+/// put_readable for field I of S holding `raw`.
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_field_readable(char* p, std::int64_t raw, bool special) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  constexpr bool kValue = f.kind == dbw::FieldKind::kValue;
+  if (!kValue || f.decimal_digits >= 0 || special) {
+    char* const end = put_field_number<S, I>(p, raw, special);
+    if (end - p <= 10) return end;
+  }
+  if (!special) {
+    if (char* const end = put_general6(p, kValue ? raw * f.scale.num : raw, kValue ? f.scale.den : 1)) return end;
+  }
+  const double value = special && f.special == dbw::Special::kNoLimit ? f.special_value
+                       : kValue                                       ? f.scale.value(raw)
+                                                                      : static_cast<double>(raw);
+  return std::to_chars(p, p + 32, value, std::chars_format::general, 6).ptr;
+}
+
+/// A value's name and its length as the listing prints it (at most kMaxWord characters).
+struct Label {
+  const char* name = nullptr;
+  std::size_t len = 0;
+};
+
+/// An enum field's names by raw value (enums are at most 8 bits wide).
+template <const dbw::MessageSpec& S, std::size_t I>
+constexpr auto kLabels = [] {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  static_assert(f.kind != dbw::FieldKind::kEnum || f.len <= 8, "an enum's names fit a table by raw value");
+  std::array<Label, f.kind == dbw::FieldKind::kEnum ? (std::size_t{1} << f.len) : 1> t{};
+  for (std::uint8_t k = 0; k < f.value_count; ++k) {
+    const auto raw = static_cast<std::size_t>(f.values[k].raw);
+    if (raw < t.size() && t[raw].name == nullptr) t[raw] = Label{f.values[k].name, std::min(text_length(f.values[k].name), kMaxWord)};
+  }
+  return t;
+}();
+
+/// kLabels holds every name value_name finds (the first of a raw value, as value_name does).
+constexpr bool enum_values_in_range() {
+  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
+    for (const dbw::FieldSpec& f : *m) {
+      if (f.kind != dbw::FieldKind::kEnum) continue;
+      for (std::uint8_t k = 0; k < f.value_count; ++k) {
+        if (f.values[k].raw < 0 || f.values[k].raw >= (std::int64_t{1} << f.len)) return false;
+      }
+    }
+  }
+  return true;
+}
+static_assert(enum_values_in_range(), "every enum value of the tables is a raw value of its field");
+
+/// put_value_text for field I of S: its label, its note alone, or the number, unit and note.
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_field_text(char* p, std::int64_t raw) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  if constexpr (f.kind == dbw::FieldKind::kEnum) {
+    if (const Label& l = kLabels<S, I>[static_cast<std::size_t>(raw)]; l.name != nullptr) return put(p, l.name, l.len);
+  }
+  const bool special = f.special != dbw::Special::kNone && raw == f.special_raw;
+  constexpr std::size_t kNoteLen = f.special_note == nullptr ? 0 : std::min(text_length(f.special_note), kMaxWord);
+  if constexpr (f.special == dbw::Special::kInvalid) {
+    if (special) return put(p, f.special_note, kNoteLen);
+  }
+  p = put_field_readable<S, I>(p, raw, special);
+  constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
+  if constexpr (t.unit_len != 0) p = put_piece(p, t.unit, 0, t.unit_len);
+  if constexpr (f.special != dbw::Special::kNone) {
+    if (special) {
+      p = put_lit(p, " (");
+      p = put(p, f.special_note, kNoteLen);
+      *p++ = ')';
+    }
+  }
+  return p;
+}
+
+/// Field I of S in the text form's values ("  NAME=value unit"; `from` 1 for the first).
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  static_assert(f.kind != dbw::FieldKind::kChar, "character runs are listed, not formatted here");
+  if constexpr (f.kind == dbw::FieldKind::kFlag) {
+    return p;  // listed after the values
+  } else {
+    if constexpr (f.mode != dbw::kAnyMode) {
+      if (mode != f.mode) return p;
+    }
+    constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
+    p = put_piece(p, t.text, from, t.text_len);
+    from = 0;
+    return put_field_text<S, I>(p, f.raw(payload));
+  }
+}
+
+/// Field I of S in the text form's flags ("  [NAME" for the first set one, " NAME" after).
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bool& listed) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  if constexpr (f.kind == dbw::FieldKind::kFlag) {
+    if constexpr (f.mode != dbw::kAnyMode) {
+      if (mode != f.mode) return p;
+    }
+    if (f.raw(payload) == 0) return p;
+    constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
+    p = listed ? put_piece(p, t.text, 1, t.text_len - 1u) : put_piece(put_lit(p, "  ["), t.text, 2, t.text_len - 1u);
+    listed = true;
+  }
+  return p;
+}
+
+template <const dbw::MessageSpec& S, std::size_t... I>
+char* put_text_fields(char* p, std::uint64_t payload, std::int64_t mode, std::uint64_t reserved, std::index_sequence<I...>) {
+  std::size_t from = 1;
+  ((p = put_text_value<S, I>(p, payload, mode, from)), ...);
+  bool listed = false;
+  ((p = put_text_flag<S, I>(p, payload, mode, listed)), ...);
+  if (listed) *p++ = ']';
+  if (reserved != 0) {
+    p = put_lit(p, "  reserved bits 0x");
+    p = put_hex(p, reserved, 16);
+  }
+  return p;
+}
+
+/// Field I of S in the JSON form (", \"NAME\": number"; `from` 2 for the first).
+template <const dbw::MessageSpec& S, std::size_t I>
+inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from) {
+  constexpr const dbw::FieldSpec& f = S.fields[I];
+  if constexpr (f.mode != dbw::kAnyMode) {
+    if (mode != f.mode) return p;
+  }
+  constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
+  p = put_piece(p, t.json, from, t.json_len);
+  from = 0;
+  const std::int64_t raw = f.raw(payload);
+  return put_field_number<S, I>(p, raw, f.special != dbw::Special::kNone && raw == f.special_raw);
+}
+
+template <const dbw::MessageSpec& S, std::size_t... I>
+char* put_json_fields(char* p, std::uint64_t payload, std::int64_t mode, std::index_sequence<I...>) {
+  std::size_t from = 2;
+  ((p = put_json_field<S, I>(p, payload, mode, from)), ...);
+  return p;
+}
+
+/// The signals of a frame of S that decodes: after the header, up to the end of the line.
+using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame);
+
+template <const dbw::MessageSpec& S>
+char* text_fields(char* p, const OpenedFrame& o) {
+  return put_text_fields<S>(p, o.payload, o.mode, o.status.reserved_bits, std::make_index_sequence<S.field_count>{});
+}
+template <const dbw::MessageSpec& S>
+char* json_fields(char* p, const OpenedFrame& o) {
+  return put_json_fields<S>(p, o.payload, o.mode, std::make_index_sequence<S.field_count>{});
+}
+
+constexpr bool has_chars(const dbw::MessageSpec& m) {
+  for (const dbw::FieldSpec& f : m) {
+    if (f.kind == dbw::FieldKind::kChar) return true;
+  }
+  return false;
+}
+
+/// The longest line a message's frames can make, each field at its longest (its longest
+/// name of a value, or a number of 32 characters with the unit and the note), with the header
+/// and the reserved bits: it must end before the listing formatter's limit, which then never
+/// cuts one short.
+constexpr std::size_t longest_line(const dbw::MessageSpec& m) {
+  std::size_t n = 17 + 1 + 15 + 1 + 4 + 19 + 3 + 1 + 18 + 16;  // time, iface, id, name; "  []"; reserved bits
+  for (const dbw::FieldSpec& f : m) {
+    std::size_t value = 32 + 1 + f.unit_len + (f.special_note == nullptr ? 0 : 3 + text_length(f.special_note));
+    for (std::uint8_t k = 0; k < f.value_count; ++k) value = std::max(value, text_length(f.values[k].name));
+    n += 3 + f.name_len + value;
+  }
+  return n;
+}
+
+template <const dbw::MessageSpec& S>
+constexpr FieldsWriter text_writer() {
+  if constexpr (has_chars(S)) {
+    return nullptr;
+  } else {
+    static_assert(longest_line(S) < kMaxLine - 1 - kPieceRoom, "no line of the message reaches the listing's limit");
+    return &text_fields<S>;
+  }
+}
+template <const dbw::MessageSpec& S>
+constexpr FieldsWriter json_writer() {
+  if constexpr (has_chars(S)) {
+    return nullptr;
+  } else {
+    return &json_fields<S>;
+  }
+}
+
+using Opener = dbw::DecodeStatus (*)(const CanFrame& frame, std::uint64_t& payload, std::int64_t& mode);
+
+struct MessageLines {
+  Opener open;
+  FieldsWriter text;  ///< nullptr: the message's lines come from its listing
+  FieldsWriter json;
+};
+
+template <std::size_t... I>
+constexpr std::array<MessageLines, sizeof...(I)> message_lines(std::index_sequence<I...>) {
+  return {{MessageLines{&dbw::detail::open_frame<*dbw::pacifica::kMessages[I]>, text_writer<*dbw::pacifica::kMessages[I]>(),
+                        json_writer<*dbw::pacifica::kMessages[I]>()}...}};
+}
+/// kLines[i] for kDescriptors[i].
+constexpr auto kLines = message_lines(std::make_index_sequence<std::size(dbw::pacifica::kMessages)>{});
+
+}  // namespace
+
+bool open_frame(const CanFrame& frame, OpenedFrame& out) {
+  out.status = dbw::DecodeStatus{};
+  out.message = dbw::kDescriptors.size();
+  if (frame.error) {
+    out.status.error = dbw::DecodeError::kErrorFrame;
+    return false;
+  }
+  if (frame.extended) {
+    out.status.error = dbw::DecodeError::kExtendedFrame;
+    return false;
+  }
+  const dbw::MessageSpec* const spec = dbw::find_spec(frame.id);
+  if (spec == nullptr) {
+    out.status.error = dbw::DecodeError::kUnknownId;
+    return false;
+  }
+  out.message = static_cast<std::size_t>(spec->descriptor - dbw::kDescriptors.data());
+  out.status = kLines[out.message].open(frame, out.payload, out.mode);
+  return true;
+}
+
 char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   if (const std::int64_t sec = t_ns / 1'000'000'000; sec != second_) {
     second_ = sec;
@@ -660,6 +973,34 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   return static_cast<std::size_t>(p - buf);
 }
 
+std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]) {
+  const FieldsWriter fields = kLines[frame.message].text;
+  if (fields == nullptr || !frame.status.ok()) return 0;
+  char* p = put_time(buf, record.frame.t_ns);
+  *p++ = ' ';
+  p = put(p, record.iface.substr(0, 15));
+  *p++ = ' ';
+  const MessageText& m = kTexts[frame.message];
+  p = fields(put_piece(p, m.text, 0, m.text_len), frame);
+  *p = '\0';
+  return static_cast<std::size_t>(p - buf);
+}
+
+std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]) {
+  const FieldsWriter fields = kLines[frame.message].json;
+  if (fields == nullptr || !frame.status.ok()) return 0;
+  char* p = put_lit(buf, "{\"t\": ");
+  p = put_time(p, record.frame.t_ns);
+  p = put_lit(p, ", \"iface\": ");
+  p = put_iface_json(p, record.iface.substr(0, 15));
+  const MessageText& m = kTexts[frame.message];
+  std::memcpy(p, m.json.data(), 48);
+  p = fields(put_lit(p + m.json_len, ", \"signals\": {"), frame);
+  p = put_lit(p, "}}");
+  *p = '\0';
+  return static_cast<std::size_t>(p - buf);
+}
+
 namespace {
 
 /// Collects output lines and writes them in large blocks, one write(2) per 256 KiB, straight
@@ -714,6 +1055,44 @@ class OutputBuffer {
 
 }  // namespace
 
+namespace {
+
+/// Counts an opened frame (`known`: its id is a message's) in the summary.
+void count_frame(const CanFrame& f, bool known, const OpenedFrame& o, DecodeLogSummary& sum) {
+  if (known) {
+    ++sum.frames_per_message[o.message];
+    if (!o.status.ok()) ++sum.undecodable_per_message[o.message];
+  } else if (!f.extended && !f.error && f.id < sum.unknown_standard_ids.size()) {
+    ++sum.unknown_standard_ids[f.id];
+  } else {
+    ++sum.unknown_other_ids[std::uint64_t{f.id} | (std::uint64_t{f.extended} << 32) | (std::uint64_t{f.error} << 33)];
+  }
+  if (!o.status.ok()) {
+    ++sum.rejected_by_reason[static_cast<std::size_t>(o.status.error)];
+    return;
+  }
+  ++sum.decoded;
+  if (o.status.reserved_set()) ++sum.reserved_bits_frames;
+  if (f.id == dbw::id::kLicense) {
+    dbw::License page;
+    if (dbw::decode(f, page).ok()) dbw::add_page(sum.license, page);
+  }
+}
+
+/// The frame's line in `format`: from its payload when its message has a formatter, else from
+/// its listing (decoded into `s`). Returns the length.
+std::size_t write_line(const can_io::CandumpRecord& rec, const OpenedFrame& o, OutputFormat format, LineFormatter& formatter,
+                       dbw::FrameSignals& s, char (&line)[kMaxLine]) {
+  const bool json = format == OutputFormat::kJson;
+  if (o.message < dbw::kDescriptors.size()) {
+    if (const std::size_t n = json ? formatter.json(rec, o, line) : formatter.text(rec, o, line); n != 0) return n;
+  }
+  dbw::decode_signals(rec.frame.frame, s);
+  return json ? formatter.json(rec, s, line) : formatter.text(rec, s, line);
+}
+
+}  // namespace
+
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err) {
   DecodeLogSummary sum;
   can_io::CandumpRecord rec;
@@ -736,33 +1115,11 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
       continue;
     }
     ++sum.frames;
-    const CanFrame& f = rec.frame.frame;
-    if (format == OutputFormat::kNone) {
-      dbw::check_signals(f, s);  // the counts need the status only
-    } else {
-      dbw::decode_signals(f, s);
-    }
-    if (s.descriptor != nullptr) {
-      const auto i = static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data());
-      ++sum.frames_per_message[i];
-      if (!s.status.ok()) ++sum.undecodable_per_message[i];
-    } else {
-      const std::uint64_t key = std::uint64_t{f.id} | (std::uint64_t{f.extended} << 32) | (std::uint64_t{f.error} << 33);
-      ++sum.unknown_ids[key];
-    }
-    if (s.status.ok()) {
-      ++sum.decoded;
-      if (s.status.reserved_set()) ++sum.reserved_bits_frames;
-      if (f.id == dbw::id::kLicense) {
-        dbw::License page;
-        if (dbw::decode(f, page).ok()) dbw::add_page(sum.license, page);
-      }
-    } else {
-      ++sum.rejected_by_reason[static_cast<std::size_t>(s.status.error)];
-    }
+    OpenedFrame o;
+    count_frame(rec.frame.frame, open_frame(rec.frame.frame, o), o, sum);
     if (format == OutputFormat::kNone) continue;
     char (&line)[kMaxLine] = *reinterpret_cast<char(*)[kMaxLine]>(buffer->line());
-    const std::size_t n = format == OutputFormat::kJson ? formatter.json(rec, s, line) : formatter.text(rec, s, line);
+    const std::size_t n = write_line(rec, o, format, formatter, s, line);
     line[n] = '\n';
     if (!buffer->commit(n + 1)) break;
   }
@@ -806,7 +1163,12 @@ bool print_summary(const DecodeLogSummary& s, std::FILE* err) {
                  dbw::kDescriptors[i].name, static_cast<unsigned long long>(s.frames_per_message[i]),
                  static_cast<unsigned long long>(s.undecodable_per_message[i])) >= 0 && ok;
   }
-  for (const auto& [key, count] : s.unknown_ids) {
+  for (std::size_t id = 0; id < s.unknown_standard_ids.size(); ++id) {
+    if (s.unknown_standard_ids[id] == 0) continue;
+    const auto count = static_cast<unsigned long long>(s.unknown_standard_ids[id]);
+    ok = std::fprintf(err, "  %03X      %-20s %8llu %12llu\n", static_cast<unsigned>(id), "(unknown)", count, count) >= 0 && ok;
+  }
+  for (const auto& [key, count] : s.unknown_other_ids) {
     const bool extended = (key >> 32) & 1u;
     const bool error = (key >> 33) & 1u;
     const auto id = static_cast<unsigned>(key & 0xFFFFFFFFu);

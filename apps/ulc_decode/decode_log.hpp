@@ -49,7 +49,8 @@ struct DecodeLogSummary {
 
   std::array<std::uint64_t, dbw::kDescriptors.size()> frames_per_message{};       ///< by descriptor
   std::array<std::uint64_t, dbw::kDescriptors.size()> undecodable_per_message{};  ///< by descriptor
-  std::map<std::uint64_t, std::uint64_t> unknown_ids;  ///< key: id | extended << 32 | error << 33
+  std::array<std::uint64_t, 2048> unknown_standard_ids{};  ///< frames of each unknown 11-bit id
+  std::map<std::uint64_t, std::uint64_t> unknown_other_ids;  ///< the rest; key: id | extended << 32 | error << 33
   std::array<std::uint64_t, kDecodeErrorCount> rejected_by_reason{};
   std::uint64_t reserved_bits_frames = 0;  ///< decoded frames that had reserved bits set
 
@@ -69,6 +70,19 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
 /// `s` with every byte outside printable ASCII, and the backslash, written as \xNN.
 std::string escaped(std::string_view s);
 
+/// A frame opened by its message's frame rules (ulc/dbw/frame_rules.hpp), as the per-message
+/// formatters print it.
+struct OpenedFrame {
+  std::size_t message = 0;      ///< kDescriptors index; kDescriptors.size() when no message has the id
+  dbw::DecodeStatus status;     ///< why the frame does not decode, or ok with its reserved bits
+  std::uint64_t payload = 0;    ///< the payload word (status ok)
+  std::int64_t mode = dbw::kAnyMode;  ///< the mode field's value (status ok)
+};
+
+/// Opens `frame` as decode_signals would: true for a message's id (status: the message's
+/// verdict), false for an error or extended frame or an unknown id (status says which).
+bool open_frame(const CanFrame& frame, OpenedFrame& out);
+
 /// Formats decoded (or rejected) frames as ulc_decode prints them, one line each without the
 /// trailing newline: text() and json() return the length written into buf (at most
 /// kMaxLine - 1; NUL-terminated). A log has thousands of lines a second: the text of the last
@@ -78,6 +92,12 @@ class LineFormatter {
  public:
   std::size_t text(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals, char (&buf)[kMaxLine]);
   std::size_t json(const can_io::CandumpRecord& record, const dbw::FrameSignals& signals, char (&buf)[kMaxLine]);
+  /// The same lines for a frame that decodes, written straight from its payload by its
+  /// message's formatter (made when compiling from the message's description): no listing.
+  /// Return 0, writing nothing, for a frame that does not decode or a License page (its
+  /// characters are printed as runs from the listing): print those from decode_signals.
+  std::size_t text(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]);
+  std::size_t json(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]);
 
  private:
   /// "1700000000.000400": the record's time in seconds, microseconds as candump writes them.

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -548,8 +549,10 @@ TEST(CandumpReader, OpenMissingFileNamesPathAndReason) {
 // The reader parses a `candump -L` line in one pass straight from its buffer; every line it
 // does not take there goes to the general parser. Whatever path a line takes, the result is the
 // general parser's (a trailing blank sends a line to the general path).
-TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
-  const std::vector<std::string> lines = {
+/// Lines the one-pass reader must read as the general parser does: the data and the interface
+/// are tested eight bytes at a time, so each neighbour of a digit range is among them.
+const std::vector<std::string>& one_pass_lines() {
+  static const std::vector<std::string> lines = {
       "(1700000000.000400) can0 076#A00F00001C000000",  // the common line
       "(1700000000.000400) can0 076#a00f00001c000000",  // lower case
       "(1.000000) can0 065#0011",                       // short seconds
@@ -590,33 +593,68 @@ TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
       "(1700000000.000400) can\xC3\xA9 076#00",          // UTF-8 in the interface
       "(1700000000.000400) a~ 076#00",                  // '~' is printable
   };
-  for (const std::string& line : lines) {
-    // Enough lines after it that the reader has a full window ahead of this one.
-    std::istringstream in(line + "\n" + std::string(200, '#') + "\n");
-    CandumpReader reader(in);
-    CandumpRecord got;
-    const CandumpReader::Status st = reader.next(got);
-    CandumpRecord want;
-    ParseError why;
-    const std::string general = line + " ";
-    const LineKind kind = parse_candump_line(general, want, why);
-    if (kind == LineKind::frame) {
-      ASSERT_EQ(st, CandumpReader::Status::frame) << line;
-      EXPECT_EQ(got.frame.t_ns, want.frame.t_ns) << line;
-      EXPECT_EQ(got.frame.frame, want.frame.frame) << line;
-      EXPECT_EQ(got.iface, want.iface) << line;
-      EXPECT_EQ(got.direction, want.direction) << line;
-      CandumpRecord alone;
-      ASSERT_EQ(parse_candump_line(line, alone, why), LineKind::frame) << line;
-      EXPECT_EQ(alone.frame.t_ns, want.frame.t_ns) << line;
-      EXPECT_EQ(alone.frame.frame, want.frame.frame) << line;
-      EXPECT_EQ(alone.iface, want.iface) << line;
-      EXPECT_EQ(alone.iface.data(), line.data() + (want.iface.data() - general.data())) << line;
-    } else {
-      ASSERT_EQ(st, CandumpReader::Status::malformed) << line;
-      EXPECT_EQ(reader.error().fault, why.fault) << line;
-      EXPECT_EQ(reader.error().column, why.column) << line;
-    }
+  return lines;
+}
+
+/// Reads `before` (whole frame lines), then `line` with enough lines after it that the reader
+/// has a full window ahead, and expects what the general parser makes of `line`.
+void expect_one_pass_agrees(const std::string& before, const std::string& line) {
+  std::istringstream in(before + line + "\n" + std::string(200, '#') + "\n");
+  CandumpReader reader(in);
+  CandumpRecord got;
+  for (std::size_t k = 0; k < static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n')); ++k) {
+    ASSERT_EQ(reader.next(got), CandumpReader::Status::frame) << before;
+  }
+  const CandumpReader::Status st = reader.next(got);
+  CandumpRecord want;
+  ParseError why;
+  const std::string general = line + " ";
+  const LineKind kind = parse_candump_line(general, want, why);
+  if (kind == LineKind::frame) {
+    ASSERT_EQ(st, CandumpReader::Status::frame) << before << line;
+    EXPECT_EQ(got.frame.t_ns, want.frame.t_ns) << before << line;
+    EXPECT_EQ(got.frame.frame, want.frame.frame) << before << line;
+    EXPECT_EQ(got.iface, want.iface) << before << line;
+    EXPECT_EQ(got.direction, want.direction) << before << line;
+    CandumpRecord alone;
+    ASSERT_EQ(parse_candump_line(line, alone, why), LineKind::frame) << line;
+    EXPECT_EQ(alone.frame.t_ns, want.frame.t_ns) << line;
+    EXPECT_EQ(alone.frame.frame, want.frame.frame) << line;
+    EXPECT_EQ(alone.iface, want.iface) << line;
+    EXPECT_EQ(alone.iface.data(), line.data() + (want.iface.data() - general.data())) << line;
+  } else {
+    ASSERT_EQ(st, CandumpReader::Status::malformed) << before << line;
+    EXPECT_EQ(reader.error().fault, why.fault) << before << line;
+    EXPECT_EQ(reader.error().column, why.column) << before << line;
+  }
+}
+
+TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
+  for (const std::string& line : one_pass_lines()) expect_one_pass_agrees("", line);
+}
+
+// The reader remembers the seconds and the interface of the last line it read in one pass: a
+// line that begins alike, or nearly so, reads as the general parser reads it all the same.
+TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserAfterALineThatBeganAlike) {
+  const std::vector<std::string> befores = {
+      "(1700000000.000400) can0 076#00\n",
+      "(1700000000.999999) can0 076#00\n(1700000000.000000) can0 065#11\n",
+      "(9223372035.000000) can0 7FF#00\n",
+      "(1700000000.000400) abcdefg 076#00\n",          // the longest name remembered
+      "(1700000000.000400) abcdefghijklmno 076#00\n",  // too long to remember
+      "(1700000000.000400) abcdefghijklmn 076#00\n",
+      "(1700000000.000400) a~ 076#00\n",
+      "(1700000000.000400) ca 076#00\n",               // a prefix of can0
+      "(1700000000.000400) can0x 076#00\n",            // can0 is a prefix of it
+      "(1.000000) can0 065#0011\n",                    // short seconds are not remembered
+  };
+  for (const std::string& before : befores) {
+    for (const std::string& line : one_pass_lines()) expect_one_pass_agrees(before, line);
+    expect_one_pass_agrees(before, "(1700000000.000400) can 076#00");
+    expect_one_pass_agrees(before, "(1700000000.000400) can00 076#00");
+    expect_one_pass_agrees(before, "(1700000000.000400) abcdefgh 076#00");
+    expect_one_pass_agrees(before, "(1700000001.000400) can0 076#00");
+    expect_one_pass_agrees(before, "(0700000000.000400) can0 076#00");
   }
 }
 

@@ -1,5 +1,6 @@
 // ulc_decode's number printing from integers gives exactly the text std::to_chars gives for the
-// double (the text and JSON output depend on it byte for byte).
+// double (the text and JSON output depend on it byte for byte), and its per-message formatters
+// print exactly what the listing formatters print from decode_signals.
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,8 @@
 #include <string>
 
 #include "apps/ulc_decode/decode_log.hpp"
+#include "tests/dbw/frames.hpp"
+#include "ulc/dbw/pacifica.hpp"
 
 namespace ulc::apps {
 namespace {
@@ -70,6 +73,89 @@ TEST(DecodeFormat, ADecimalTieIsLeftToToChars) {
   const char* const end = put_general6(buf, 0, 65535);
   ASSERT_NE(end, nullptr);
   EXPECT_EQ(std::string(static_cast<const char*>(buf), end), "0");
+}
+
+
+/// A payload of S's message with each field at an edge, its special value, a value of its table
+/// or random bits, and now and then a reserved bit set.
+std::uint64_t edgy_payload(const dbw::MessageSpec& m, std::mt19937_64& rng) {
+  std::uint64_t p = 0;
+  for (const dbw::FieldSpec& f : m) {
+    const std::uint64_t mask = f.len >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << f.len) - 1;
+    std::uint64_t raw = 0;
+    switch (rng() % 7) {
+      case 0: raw = 0; break;
+      case 1: raw = mask; break;
+      case 2: raw = static_cast<std::uint64_t>(f.special_raw); break;
+      case 3: raw = f.value_count > 0 ? static_cast<std::uint64_t>(f.values[rng() % f.value_count].raw) : rng(); break;
+      case 4: raw = static_cast<std::uint64_t>(f.raw_min); break;
+      case 5: raw = static_cast<std::uint64_t>(f.raw_max); break;
+      default: raw = rng(); break;
+    }
+    p = (p & ~(mask << f.start)) | ((raw & mask) << f.start);
+  }
+  if (rng() % 8 == 0) p |= std::uint64_t{1} << (rng() % 64);
+  return p;
+}
+
+TEST(DecodeFormat, EveryMessageFormatterPrintsWhatTheListingPrints) {
+  std::mt19937_64 rng(7);
+  LineFormatter fast;
+  LineFormatter listed;
+  char a[kMaxLine];
+  char b[kMaxLine];
+  const char* const ifaces[] = {"can0", "vcan12", "a\"b\\c"};
+  for (const dbw::MessageSpec* m : dbw::pacifica::kMessages) {
+    int compared = 0;
+    int listing_only = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const std::uint64_t payload = i % 2 == 0 ? rng() : edgy_payload(*m, rng);
+      can_io::CandumpRecord rec;
+      const std::uint8_t dlc = m->descriptor->length;
+      rec.frame.frame = dbw::test::frame_of(m->descriptor->id, static_cast<std::uint8_t>(i % 16 == 1 ? dlc - 1 : dlc), payload);  // some short
+      rec.frame.t_ns = static_cast<std::int64_t>(rng() % 4'000'000'000'000'000'000);
+      rec.iface = ifaces[i % 3];
+      OpenedFrame o;
+      ASSERT_TRUE(open_frame(rec.frame.frame, o));
+      const dbw::FrameSignals s = dbw::decode_signals(rec.frame.frame);
+      ASSERT_EQ(o.status.ok(), s.status.ok());
+      for (const bool json : {false, true}) {
+        const std::size_t n = json ? fast.json(rec, o, a) : fast.text(rec, o, a);
+        if (n == 0) {
+          ++listing_only;
+          continue;
+        }
+        const std::size_t k = json ? listed.json(rec, s, b) : listed.text(rec, s, b);
+        ASSERT_EQ(std::string(a, n), std::string(b, k)) << m->descriptor->name << " payload 0x" << std::hex << payload;
+        ++compared;
+      }
+    }
+    if (m->descriptor->id == dbw::id::kLicense) {
+      EXPECT_EQ(compared, 0) << "License pages are printed from their listing";
+    } else {
+      EXPECT_GT(compared, 4000) << m->descriptor->name;  // frames that decode, both forms
+    }
+    EXPECT_GT(listing_only, 0) << m->descriptor->name;  // and frames that do not
+  }
+}
+
+TEST(DecodeFormat, AFrameNoMessageHasIsNotOpened) {
+  OpenedFrame o;
+  CanFrame f = dbw::test::frame_of(0x06B, 8, 0);
+  EXPECT_FALSE(open_frame(f, o));
+  EXPECT_EQ(o.status.error, dbw::DecodeError::kUnknownId);
+  f.id = 0x065;
+  f.extended = true;
+  EXPECT_FALSE(open_frame(f, o));
+  EXPECT_EQ(o.status.error, dbw::DecodeError::kExtendedFrame);
+  f.extended = false;
+  f.error = true;
+  EXPECT_FALSE(open_frame(f, o));
+  EXPECT_EQ(o.status.error, dbw::DecodeError::kErrorFrame);
+  f.error = false;
+  f.len = 2;
+  EXPECT_TRUE(open_frame(f, o));
+  EXPECT_EQ(o.status.error, dbw::DecodeError::kShortLength);
 }
 
 }  // namespace
