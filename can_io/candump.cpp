@@ -389,7 +389,7 @@ inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept
   const std::size_t count = leading_unmarked(first8, next8);
   if (count % 2 != 0 || p[count] != '\n') return -1;
   // A digit's value is its low four bits, plus 9 for a letter (0x41 'A' -> 1 + 9).
-  const Bytes16 value = (c & 0x0F) + ((c >> 6) & 1) * 9;
+  const Bytes16 value = (c & 0x0F) + (letter & 9);
   std::uint64_t v0 = 0;
   std::uint64_t v1 = 0;
   marks(value, v0, v1);
@@ -454,7 +454,7 @@ inline std::size_t scan_iface(const char* q, CandumpLineCache& cache) noexcept {
 /// parser then decides, so this accepts exactly what the general parser accepts, with the same
 /// result. The longest line it accepts (10-digit seconds, 15-character interface, 8 bytes) is
 /// 58 bytes with its '\n'. `cache` holds what the last line began with.
-inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
+__attribute__((always_inline)) inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
   if (*p != '(') return nullptr;
   const char* q = p + 1;  // seconds
   std::uint64_t sec = 0;

@@ -177,6 +177,18 @@ inline char* put(char* p, const char* s, std::size_t len) {
   return p + len;
 }
 inline char* put(char* p, std::string_view s) { return put(p, s.data(), s.size()); }
+
+/// a[0, n) == b[0, n) for n <= 16, as two overlapping word comparisons instead of a call.
+inline bool same_bytes(const char* a, const char* b, std::size_t n) {
+  const auto word = [](const char* s, std::size_t at, auto zero) {
+    decltype(zero) w = 0;
+    std::memcpy(&w, s + at, sizeof w);
+    return w;
+  };
+  if (n >= 8) return word(a, 0, std::uint64_t{}) == word(b, 0, std::uint64_t{}) && word(a, n - 8, std::uint64_t{}) == word(b, n - 8, std::uint64_t{});
+  if (n >= 4) return word(a, 0, std::uint32_t{}) == word(b, 0, std::uint32_t{}) && word(a, n - 4, std::uint32_t{}) == word(b, n - 4, std::uint32_t{});
+  return n == 0 || (a[0] == b[0] && a[n / 2] == b[n / 2] && a[n - 1] == b[n - 1]);
+}
 /// A literal, its length known when compiling.
 template <std::size_t N>
 inline char* put_lit(char* p, const char (&s)[N]) {
@@ -284,6 +296,20 @@ char* put_general6(char* p, std::int64_t n, std::int64_t den) {
   *p++ = '.';
   for (int i = 0; i < -e - 1; ++i) *p++ = '0';
   return put(p, digits, static_cast<std::size_t>(nd));
+}
+
+ShortestMemo::ShortestMemo() : entries_(std::make_unique<Entry[]>(kEntries)) {}
+
+char* ShortestMemo::put(char* p, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  Entry& e = entries_[((bits ^ (bits >> 29)) * 0x9E3779B97F4A7C15U) >> (64 - kEntryBits)];
+  if (e.bits != bits || e.len == 0) {
+    e.bits = bits;
+    e.len = static_cast<std::uint8_t>(std::to_chars(e.text.data(), e.text.data() + e.text.size(), v).ptr - e.text.data());
+  }
+  std::memcpy(p, e.text.data(), e.text.size());
+  return p + e.len;
 }
 
 namespace {
@@ -606,7 +632,7 @@ inline char* put_decimal_k(char* p, std::int64_t scaled) {
 
 /// put_number for field I of S holding `raw` (`special`: the field's special raw value).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_number(char* p, std::int64_t raw, bool special) {
+inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.special == dbw::Special::kNoLimit) {
     if (special) return std::to_chars(p, p + 32, f.special_value).ptr;
@@ -620,17 +646,17 @@ inline char* put_field_number(char* p, std::int64_t raw, bool special) {
   } else if constexpr (f.decimal_digits >= 0) {
     return put_decimal_k<f.decimal_digits>(p, raw * f.decimal_mult);
   } else {
-    return std::to_chars(p, p + 32, f.scale.value(raw)).ptr;
+    return memo.put(p, f.scale.value(raw));
   }
 }
 
 /// put_readable for field I of S holding `raw`.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_readable(char* p, std::int64_t raw, bool special) {
+inline char* put_field_readable(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   constexpr bool kValue = f.kind == dbw::FieldKind::kValue;
   if (!kValue || f.decimal_digits >= 0 || special) {
-    char* const end = put_field_number<S, I>(p, raw, special);
+    char* const end = put_field_number<S, I>(p, raw, special, memo);
     if (end - p <= 10) return end;
   }
   if (!special) {
@@ -677,7 +703,7 @@ static_assert(enum_values_in_range(), "every enum value of the tables is a raw v
 
 /// put_value_text for field I of S: its label, its note alone, or the number, unit and note.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_text(char* p, std::int64_t raw) {
+inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.kind == dbw::FieldKind::kEnum) {
     if (const Label& l = kLabels<S, I>[static_cast<std::size_t>(raw)]; l.name != nullptr) return put(p, l.name, l.len);
@@ -687,7 +713,7 @@ inline char* put_field_text(char* p, std::int64_t raw) {
   if constexpr (f.special == dbw::Special::kInvalid) {
     if (special) return put(p, f.special_note, kNoteLen);
   }
-  p = put_field_readable<S, I>(p, raw, special);
+  p = put_field_readable<S, I>(p, raw, special, memo);
   constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
   if constexpr (t.unit_len != 0) p = put_piece(p, t.unit, 0, t.unit_len);
   if constexpr (f.special != dbw::Special::kNone) {
@@ -702,7 +728,7 @@ inline char* put_field_text(char* p, std::int64_t raw) {
 
 /// Field I of S in the text form's values ("  NAME=value unit"; `from` 1 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from) {
+inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   static_assert(f.kind != dbw::FieldKind::kChar, "character runs are listed, not formatted here");
   if constexpr (f.kind == dbw::FieldKind::kFlag) {
@@ -714,7 +740,7 @@ inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, s
     constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
     p = put_piece(p, t.text, from, t.text_len);
     from = 0;
-    return put_field_text<S, I>(p, f.raw(payload));
+    return put_field_text<S, I>(p, f.raw(payload), memo);
   }
 }
 
@@ -735,22 +761,22 @@ inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bo
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_text_fields(char* p, std::uint64_t payload, std::int64_t mode, std::uint64_t reserved, std::index_sequence<I...>) {
+char* put_text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
   std::size_t from = 1;
-  ((p = put_text_value<S, I>(p, payload, mode, from)), ...);
+  ((p = put_text_value<S, I>(p, o.payload, o.mode, from, memo)), ...);
   bool listed = false;
-  ((p = put_text_flag<S, I>(p, payload, mode, listed)), ...);
+  ((p = put_text_flag<S, I>(p, o.payload, o.mode, listed)), ...);
   if (listed) *p++ = ']';
-  if (reserved != 0) {
+  if (o.status.reserved_set()) {
     p = put_lit(p, "  reserved bits 0x");
-    p = put_hex(p, reserved, 16);
+    p = put_hex(p, o.status.reserved_bits, 16);
   }
   return p;
 }
 
 /// Field I of S in the JSON form (", \"NAME\": number"; `from` 2 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from) {
+inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.mode != dbw::kAnyMode) {
     if (mode != f.mode) return p;
@@ -759,26 +785,26 @@ inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, s
   p = put_piece(p, t.json, from, t.json_len);
   from = 0;
   const std::int64_t raw = f.raw(payload);
-  return put_field_number<S, I>(p, raw, f.special != dbw::Special::kNone && raw == f.special_raw);
+  return put_field_number<S, I>(p, raw, f.special != dbw::Special::kNone && raw == f.special_raw, memo);
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_json_fields(char* p, std::uint64_t payload, std::int64_t mode, std::index_sequence<I...>) {
+char* put_json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
   std::size_t from = 2;
-  ((p = put_json_field<S, I>(p, payload, mode, from)), ...);
+  ((p = put_json_field<S, I>(p, o.payload, o.mode, from, memo)), ...);
   return p;
 }
 
 /// The signals of a frame of S that decodes: after the header, up to the end of the line.
-using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame);
+using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame, ShortestMemo& memo);
 
 template <const dbw::MessageSpec& S>
-char* text_fields(char* p, const OpenedFrame& o) {
-  return put_text_fields<S>(p, o.payload, o.mode, o.status.reserved_bits, std::make_index_sequence<S.field_count>{});
+char* text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+  return put_text_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 template <const dbw::MessageSpec& S>
-char* json_fields(char* p, const OpenedFrame& o) {
-  return put_json_fields<S>(p, o.payload, o.mode, std::make_index_sequence<S.field_count>{});
+char* json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+  return put_json_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 
 constexpr bool has_chars(const dbw::MessageSpec& m) {
@@ -838,6 +864,21 @@ constexpr auto kLines = message_lines(std::make_index_sequence<std::size(dbw::pa
 
 }  // namespace
 
+namespace {
+
+/// kDescriptors index + 1 of every standard id, 0 where no message has it (dbw::find_spec's
+/// table, here so that the lookup is one load in the frame loop).
+constexpr std::size_t kStandardIds = 0x800;
+constexpr auto kMessageById = [] {
+  std::array<std::uint8_t, kStandardIds> t{};
+  std::uint8_t index = 0;
+  for (const dbw::MessageDescriptor& d : dbw::kDescriptors) t[d.id] = ++index;
+  return t;
+}();
+static_assert(dbw::kDescriptors.size() < 255, "an index fits a byte");
+
+}  // namespace
+
 bool open_frame(const CanFrame& frame, OpenedFrame& out) {
   out.status = dbw::DecodeStatus{};
   out.message = dbw::kDescriptors.size();
@@ -849,24 +890,30 @@ bool open_frame(const CanFrame& frame, OpenedFrame& out) {
     out.status.error = dbw::DecodeError::kExtendedFrame;
     return false;
   }
-  const dbw::MessageSpec* const spec = dbw::find_spec(frame.id);
-  if (spec == nullptr) {
+  const std::size_t index = frame.id < kStandardIds ? kMessageById[frame.id] : 0;
+  if (index == 0) {
     out.status.error = dbw::DecodeError::kUnknownId;
     return false;
   }
-  out.message = static_cast<std::size_t>(spec->descriptor - dbw::kDescriptors.data());
+  out.message = index - 1;
   out.status = kLines[out.message].open(frame, out.payload, out.mode);
   return true;
 }
 
 char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
-  if (const std::int64_t sec = t_ns / 1'000'000'000; sec != second_) {
-    second_ = sec;
-    second_len_ = static_cast<std::size_t>(put_uint(second_text_.data(), static_cast<std::uint64_t>(sec)) - second_text_.data());
+  if (t_ns < 0) *p++ = '-';  // never from a log: candump has no sign
+  const std::uint64_t t = t_ns < 0 ? 0 - static_cast<std::uint64_t>(t_ns) : static_cast<std::uint64_t>(t_ns);
+  constexpr std::uint64_t kNsPerSec = 1'000'000'000;
+  std::uint64_t into = t - second_start_;  // most lines fall in the second of the line before
+  if (into >= kNsPerSec) {
+    const std::uint64_t sec = t / kNsPerSec;
+    second_start_ = sec * kNsPerSec;
+    second_len_ = static_cast<std::size_t>(put_uint(second_text_.data(), sec) - second_text_.data());
+    into = t - second_start_;
   }
   std::memcpy(p, second_text_.data(), 16);  // second_len_ <= 10
   p += second_len_;
-  const auto us = static_cast<std::uint32_t>((t_ns % 1'000'000'000) / 1000);
+  const auto us = static_cast<std::uint32_t>(into / 1000);
   *p = '.';
   std::memcpy(p + 1, &kDigitPairs[std::size_t{2} * (us / 10000)], 2);
   put4(p + 3, us % 10000);
@@ -874,7 +921,7 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
 }
 
 char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
-  if (!iface_known_ || iface != std::string_view(iface_.data(), iface_len_)) {
+  if (!iface_known_ || iface.size() != iface_len_ || !same_bytes(iface.data(), iface_.data(), iface_len_)) {
     iface_known_ = true;
     iface_len_ = iface.size();
     std::memcpy(iface_.data(), iface.data(), iface.size());
@@ -981,7 +1028,7 @@ std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const Opene
   p = put(p, record.iface.substr(0, 15));
   *p++ = ' ';
   const MessageText& m = kTexts[frame.message];
-  p = fields(put_piece(p, m.text, 0, m.text_len), frame);
+  p = fields(put_piece(p, m.text, 0, m.text_len), frame, *memo_);
   *p = '\0';
   return static_cast<std::size_t>(p - buf);
 }
@@ -995,7 +1042,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const Opene
   p = put_iface_json(p, record.iface.substr(0, 15));
   const MessageText& m = kTexts[frame.message];
   std::memcpy(p, m.json.data(), 48);
-  p = fields(put_lit(p + m.json_len, ", \"signals\": {"), frame);
+  p = fields(put_lit(p + m.json_len, ", \"signals\": {"), frame, *memo_);
   p = put_lit(p, "}}");
   *p = '\0';
   return static_cast<std::size_t>(p - buf);

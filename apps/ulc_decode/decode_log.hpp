@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <string_view>
 
@@ -83,6 +84,29 @@ struct OpenedFrame {
 /// verdict), false for an error or extended frame or an unknown id (status says which).
 bool open_frame(const CanFrame& frame, OpenedFrame& out);
 
+/// std::to_chars(double)'s shortest text of the values it has printed, remembered by value:
+/// the pedal fractions (1/65535 per LSB) have no short decimal form, and to_chars costs about
+/// 230 instructions where a copy of the remembered text costs about 15. Direct-mapped, 4096
+/// entries of 40 bytes (160 KiB, allocated once); a value that meets another in its entry
+/// replaces it.
+class ShortestMemo {
+ public:
+  ShortestMemo();
+  /// Writes what std::to_chars(p, p + 32, v) writes (at most 24 characters, and up to 24 bytes
+  /// of room used) and returns the end.
+  char* put(char* p, double v);
+
+ private:
+  static constexpr int kEntryBits = 12;
+  static constexpr std::size_t kEntries = std::size_t{1} << kEntryBits;
+  struct Entry {
+    std::uint64_t bits = 0;       ///< the value's bits
+    std::array<char, 24> text{};  ///< its text (the longest double, -1.2345678901234567e-308, is 24)
+    std::uint8_t len = 0;         ///< 0: empty
+  };
+  std::unique_ptr<Entry[]> entries_;
+};
+
 /// Formats decoded (or rejected) frames as ulc_decode prints them, one line each without the
 /// trailing newline: text() and json() return the length written into buf (at most
 /// kMaxLine - 1; NUL-terminated). A log has thousands of lines a second: the text of the last
@@ -106,14 +130,17 @@ class LineFormatter {
   /// "\"can0\"": the interface name (at most 15 characters) as a JSON string.
   char* put_iface_json(char* p, std::string_view iface);
 
-  std::int64_t second_ = -1;             ///< the second second_text_ holds; -1: none yet
-  std::array<char, 32> second_text_{};   ///< its decimal digits (at most 10: t_ns < 2^63)
+  /// The start (ns) of the second second_text_ holds; at first 3 * 2^62, which no |t_ns| is
+  /// within a second of.
+  std::uint64_t second_start_ = std::uint64_t{3} << 62;
+  std::array<char, 32> second_text_{};   ///< its decimal digits (at most 10: |t_ns| <= 2^63)
   std::size_t second_len_ = 0;
   bool iface_known_ = false;             ///< iface_ and iface_json_ hold an interface
   std::array<char, 16> iface_{};         ///< the interface iface_json_ holds
   std::size_t iface_len_ = 0;
   std::array<char, 96> iface_json_{};    ///< it quoted and escaped: at most 2 + 6 * 15 characters
   std::size_t iface_json_len_ = 0;
+  std::unique_ptr<ShortestMemo> memo_ = std::make_unique<ShortestMemo>();  ///< for the per-message formatters
 };
 
 /// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)

@@ -158,5 +158,21 @@ TEST(DecodeFormat, AFrameNoMessageHasIsNotOpened) {
   EXPECT_EQ(o.status.error, dbw::DecodeError::kShortLength);
 }
 
+
+TEST(DecodeFormat, TheRememberedShortestTextIsToCharsTextWhateverTheEntriesHeld) {
+  ShortestMemo memo;
+  std::mt19937_64 rng(3);
+  for (int round = 0; round < 3; ++round) {  // rounds 2 and 3 meet what rounds 1 and 2 left
+    for (std::int64_t raw = 0; raw <= 65535; raw += 1 + static_cast<std::int64_t>(rng() % 3)) {
+      for (const double v : {static_cast<double>(raw) / 65535.0, -static_cast<double>(raw) / 65535.0, static_cast<double>(raw) * 1e300}) {
+        char want[32];
+        char got[64];
+        const std::string expected(want, std::to_chars(want, want + sizeof want, v).ptr);
+        ASSERT_EQ(std::string(got, memo.put(got, v)), expected) << raw;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ulc::apps
