@@ -364,16 +364,28 @@ inline std::size_t iface_length(const char* p) noexcept {
   return leading_unmarked(first8, next8);
 }
 
-/// Two words of eight hex-digit values each (one per byte, 0..15) as the eight bytes they spell,
-/// the first pair in the lowest byte: byte i = value[2i] << 4 | value[2i + 1].
-inline std::uint64_t pack_pairs(std::uint64_t first8, std::uint64_t next8) noexcept {
-  const auto pack4 = [](std::uint64_t n) {
-    std::uint64_t b = ((n & 0x00FF00FF00FF00FFU) << 4) | ((n >> 8) & 0x00FF00FF00FF00FFU);
-    b &= 0x00FF00FF00FF00FFU;
+/// Sixteen hex-digit values (one per byte, 0..15) as the eight bytes they spell, the first pair
+/// in the lowest byte: byte i = value[2i] << 4 | value[2i + 1]. Each pair is joined in its
+/// 16-bit lane at once; the lanes' low bytes are then gathered from the two words.
+inline std::uint64_t pack_pairs(Bytes16 value) noexcept {
+  using Lanes = std::uint16_t __attribute__((vector_size(16)));
+  Lanes w;
+  std::memcpy(&w, &value, sizeof w);
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__
+  const Lanes pairs = ((w >> 4) & 0xF0) | (w & 0x0F);  // w's lane i: value[2i] << 8 | value[2i + 1]
+  constexpr unsigned kLow = 8;                        // a lane's low byte is its second
+#else
+  const Lanes pairs = ((w << 4) & 0xF0) | (w >> 8);  // w's lane i: value[2i] | value[2i + 1] << 8
+  constexpr unsigned kLow = 0;
+#endif
+  std::uint64_t first8 = 0;
+  std::uint64_t next8 = 0;
+  marks(pairs, first8, next8);
+  const auto gather = [](std::uint64_t b) {  // bytes 0, 2, 4, 6 to 0, 1, 2, 3
     b = (b | (b >> 8)) & 0x0000FFFF0000FFFFU;
     return (b | (b >> 16)) & 0x00000000FFFFFFFFU;
   };
-  return pack4(first8) | (pack4(next8) << 32);
+  return gather(first8 >> kLow) | (gather(next8 >> kLow) << 32);
 }
 
 /// The data "DDDD..\n" at p: up to 16 hex digits (either case), then the '\n'. Writes the
@@ -389,11 +401,7 @@ inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept
   const std::size_t count = leading_unmarked(first8, next8);
   if (count % 2 != 0 || p[count] != '\n') return -1;
   // A digit's value is its low four bits, plus 9 for a letter (0x41 'A' -> 1 + 9).
-  const Bytes16 value = (c & 0x0F) + (letter & 9);
-  std::uint64_t v0 = 0;
-  std::uint64_t v1 = 0;
-  marks(value, v0, v1);
-  const std::uint64_t bytes = pack_pairs(v0, v1);
+  const std::uint64_t bytes = pack_pairs((c & 0x0F) + (letter & 9));
   const std::size_t len = count / 2;
   store8(data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
   return static_cast<int>(count);

@@ -877,9 +877,8 @@ constexpr auto kMessageById = [] {
 }();
 static_assert(dbw::kDescriptors.size() < 255, "an index fits a byte");
 
-}  // namespace
-
-bool open_frame(const CanFrame& frame, OpenedFrame& out) {
+/// open_frame, inline for the frame loop.
+inline bool open_by_id(const CanFrame& frame, OpenedFrame& out) {
   out.status = dbw::DecodeStatus{};
   out.message = dbw::kDescriptors.size();
   if (frame.error) {
@@ -899,6 +898,10 @@ bool open_frame(const CanFrame& frame, OpenedFrame& out) {
   out.status = kLines[out.message].open(frame, out.payload, out.mode);
   return true;
 }
+
+}  // namespace
+
+bool open_frame(const CanFrame& frame, OpenedFrame& out) { return open_by_id(frame, out); }
 
 char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   if (t_ns < 0) *p++ = '-';  // never from a log: candump has no sign
@@ -1146,24 +1149,23 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
   // Large: on the heap, once per run (the frame loop itself allocates nothing).
   const auto buffer = std::make_unique<OutputBuffer>(out);
   dbw::FrameSignals s;
+  OpenedFrame o;
   LineFormatter formatter;
   for (;;) {
-    const can_io::CandumpReader::Status st = reader.next(rec);
-    if (st == can_io::CandumpReader::Status::end) break;
-    if (st == can_io::CandumpReader::Status::read_failed) {
-      (void)std::fprintf(err, "ulc_decode: %s\n", reader.error_message().c_str());
-      sum.read_failed = true;
-      break;
-    }
-    if (st == can_io::CandumpReader::Status::malformed) {
-      if (!buffer->flush()) break;  // keep the report next to the frames around it on a terminal
+    if (const can_io::CandumpReader::Status st = reader.next(rec); st != can_io::CandumpReader::Status::frame) {
+      if (st == can_io::CandumpReader::Status::end) break;
+      if (st == can_io::CandumpReader::Status::read_failed) {
+        (void)std::fprintf(err, "ulc_decode: %s\n", reader.error_message().c_str());
+        sum.read_failed = true;
+        break;
+      }
+      if (!buffer->flush()) break;  // malformed: the report next to the frames around it on a terminal
       (void)std::fflush(out);
       (void)std::fprintf(err, "ulc_decode: malformed log line: %s\n", reader.error_message().c_str());
       continue;
     }
     ++sum.frames;
-    OpenedFrame o;
-    count_frame(rec.frame.frame, open_frame(rec.frame.frame, o), o, sum);
+    count_frame(rec.frame.frame, open_by_id(rec.frame.frame, o), o, sum);
     if (format == OutputFormat::kNone) continue;
     char (&line)[kMaxLine] = *reinterpret_cast<char(*)[kMaxLine]>(buffer->line());
     const std::size_t n = write_line(rec, o, format, formatter, s, line);
