@@ -174,5 +174,28 @@ TEST(DecodeFormat, TheRememberedShortestTextIsToCharsTextWhateverTheEntriesHeld)
   }
 }
 
+
+// open_frame is decode_signals without the list, for the counts and the per-message formatters:
+// the same message and status on every frame (all ids 0..0x7FF and a few payload patterns,
+// lengths 0..8).
+TEST(DecodeFormat, OpeningAFrameGivesTheStatusDecodingGives) {
+  const std::uint64_t patterns[] = {0, ~std::uint64_t{0}, 0x0123456789ABCDEFU, 0x8000000000000001U, 0x00FF00FF00FF00FFU};
+  for (std::uint32_t id = 0; id <= 0x7FF; ++id) {
+    for (const std::uint64_t p : patterns) {
+      for (std::uint8_t len = 0; len <= 8; ++len) {
+        const CanFrame f = dbw::test::frame_of(id, len, p);
+        const dbw::FrameSignals full = dbw::decode_signals(f);
+        OpenedFrame o;
+        ASSERT_EQ(open_frame(f, o), full.descriptor != nullptr) << id;
+        if (full.descriptor != nullptr) {
+          ASSERT_EQ(&dbw::kDescriptors[o.message], full.descriptor) << id;
+        }
+        ASSERT_EQ(o.status.error, full.status.error) << id << " len " << int{len};
+        ASSERT_EQ(o.status.reserved_bits, full.status.reserved_bits) << id << " len " << int{len};
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace ulc::apps

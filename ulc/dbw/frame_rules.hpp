@@ -1,8 +1,9 @@
 #pragma once
 // The decode rules every message shares, applied to a message's description (spec.hpp): the
 // rejection checks in docs/protocol.md's order, the frame's mode, its reserved bits and the
-// reserved-bit policy. Used by the typed decoders (codec.cpp) and by decode_signals
-// (signals.cpp), so the two accept and reject exactly the same frames. Internal to ulc::dbw.
+// reserved-bit policy. Used by the typed decoders (codec.cpp), by decode_signals
+// (signals.cpp) and by ulc_decode's per-message formatters, so all accept and reject exactly
+// the same frames. Internal to ulc::dbw and ulc_decode.
 
 #include <cstddef>
 #include <cstdint>

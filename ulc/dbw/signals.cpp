@@ -102,20 +102,6 @@ constexpr std::array<Lister, sizeof...(I)> make_listers(std::index_sequence<I...
 /// One lister per message, kListers[i] for kDescriptors[i].
 constexpr auto kListers = make_listers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
 
-/// The frame rules of a message alone: its status, no signals.
-template <const MessageSpec& S>
-void check_message(const CanFrame& frame, FrameSignals& out) {
-  std::uint64_t p = 0;
-  std::int64_t mode = kAnyMode;
-  out.status = detail::open_frame<S>(frame, p, mode);
-}
-
-template <std::size_t... I>
-constexpr std::array<Lister, sizeof...(I)> make_checkers(std::index_sequence<I...>) {
-  return {{&check_message<*pacifica::kMessages[I]>...}};
-}
-constexpr auto kCheckers = make_checkers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
-
 constexpr std::uint32_t kMaxStandardId = 0x7FF;  ///< 11-bit identifiers
 
 /// kDescriptors index + 1 of every standard id, 0 where no message has it: one load per lookup.
@@ -135,8 +121,8 @@ constexpr bool standard_ids_only() {
 }
 static_assert(standard_ids_only(), "kIndexById covers every message id");
 
-/// decode_signals with `run` (kListers or kCheckers) for the message's own work.
-void decode_with(const CanFrame& frame, FrameSignals& out, const std::array<Lister, kDescriptors.size()>& run) {
+/// decode_signals' work: the frame's message by its id, then that message's lister.
+void decode_with(const CanFrame& frame, FrameSignals& out) {
   out.descriptor = nullptr;
   out.spec = nullptr;
   out.status = DecodeStatus{};
@@ -155,7 +141,7 @@ void decode_with(const CanFrame& frame, FrameSignals& out, const std::array<List
     return;
   }
   out.descriptor = out.spec->descriptor;
-  run[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
+  kListers[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
 }
 
 }  // namespace
@@ -165,9 +151,7 @@ const MessageSpec* find_spec(std::uint32_t can_id) {
   return pacifica::kMessages[kIndexById[can_id] - 1];
 }
 
-void decode_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out, kListers); }
-
-void check_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out, kCheckers); }
+void decode_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out); }
 
 FrameSignals decode_signals(const CanFrame& frame) {
   FrameSignals out;

@@ -60,10 +60,6 @@ FrameSignals decode_signals(const CanFrame& frame);
 /// The same into `out` (overwritten), for callers that keep one FrameSignals across frames.
 void decode_signals(const CanFrame& frame, FrameSignals& out);
 
-/// What decode_signals says about `frame` (descriptor, spec and status) without listing its
-/// signals (count is 0): for callers that only count frames (`ulc_decode --summary-only`).
-void check_signals(const CanFrame& frame, FrameSignals& out);
-
 /// The description of the message with `can_id`, or nullptr (kMessages[i] is kDescriptors[i]'s).
 const MessageSpec* find_spec(std::uint32_t can_id);
 
