@@ -2,7 +2,9 @@
 // grade estimation, speed control, steering, gear.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "tests/core/fixtures.hpp"
 #include "ulc/core/bicycle_model.hpp"
@@ -700,6 +702,51 @@ TEST(BicycleModel, CurvatureInvertsTheSteeringWheelAngle) {
       EXPECT_NEAR(m.curvature(m.swa_deg(k, v), v), k, 1e-12) << v << " " << k;
     }
   }
+}
+
+TEST(LagStep, RemembersTheLastDtAndGivesLagStepsValueForEveryDt) {
+  LagStep lag(0.3);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double dt : {0.02, 0.02, 0.01, 0.0, 0.02, 0.5, 0.02}) {
+    EXPECT_EQ(lag(dt), lag_step(dt, 0.3)) << dt;
+  }
+  EXPECT_TRUE(std::isnan(lag(nan)));
+  EXPECT_EQ(lag(0.02), lag_step(0.02, 0.3));
+  LagStep none(0.0);
+  EXPECT_EQ(none(0.02), 1.0);
+}
+
+TEST(BicycleModel, CurvatureLowerBoundIsBelowTheStopsCurvatureAtEverySpeed) {
+  const BicycleModel m(test::pacifica());
+  const double stop_deg = test::pacifica().max_steering_wheel_angle_deg;
+  for (double v = 0.0; v <= 60.0; v += 0.25) {
+    const double bound = m.curvature_lower_bound(stop_deg, v);
+    EXPECT_GT(bound, 0.0) << v;
+    EXPECT_LT(bound, m.curvature(stop_deg, v)) << v;
+  }
+}
+
+// bounds() skips Newton's method where LAT_ACCEL's curvature is below the stop's lower bound:
+// its result must be the full computation's, bit for bit, on both sides of the switch.
+TEST(Steering, BoundsEqualTheFullStopComputationOnBothSidesOfTheShortcut) {
+  const params::VehicleParams car = test::pacifica();
+  const BicycleModel m(car);
+  const SteeringController s(car, open_loop());
+  int stop_binds = 0;
+  int lat_binds = 0;
+  for (double lat : {1.0, 3.0, 6.0, 12.75}) {
+    for (double v = -10.0; v <= 45.0; v += 0.01) {
+      const SteeringBounds b = s.bounds(v, v < 0.0 ? -1.0 : 1.0, lat, 1.0);
+      const double kappa_lat = lat / std::max(v * v, 1e-6);
+      const double kappa_stop = m.curvature(car.max_steering_wheel_angle_deg, v);
+      const bool is_stop = kappa_stop < kappa_lat;
+      ASSERT_EQ(b.curvature_max_is_stop, is_stop) << v << " " << lat;
+      ASSERT_EQ(b.curvature_max_1pm, is_stop ? kappa_stop : kappa_lat) << v << " " << lat;
+      (is_stop ? stop_binds : lat_binds) += 1;
+    }
+  }
+  EXPECT_GT(stop_binds, 100);  // both sides were exercised
+  EXPECT_GT(lat_binds, 100);
 }
 
 // ---------------------------------------------------------------------------------------------

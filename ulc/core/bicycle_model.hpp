@@ -39,9 +39,9 @@ class BicycleModel {
            kDegPerRad;
   }
 
-  /// The curvature whose steering-wheel angle is swa_deg at speed v (Newton's method, a fixed
-  /// number of iterations from the kinematic guess; converges to double precision for
-  /// |swa| <= 550 deg on the Pacifica).
+  /// The curvature whose steering-wheel angle is swa_deg at speed v (Newton's method, at most
+  /// 8 iterations from the kinematic guess, fewer once an iteration stops moving it; converges
+  /// to double precision for |swa| <= 550 deg on the Pacifica).
   double curvature(double swa_deg_in, double speed_mps) const noexcept {
     const double delta = swa_deg_in / kDegPerRad / ratio_;
     double k = std::tan(clamp_half_pi(delta)) / wheelbase_m_;
@@ -49,9 +49,19 @@ class BicycleModel {
       const double f = swa_deg(k, speed_mps) - swa_deg_in;
       const double d = swa_per_curvature(k, speed_mps);
       if (!(d > 0.0)) break;
-      k -= f / d;
+      const double next = k - f / d;
+      if (next == k) break;  // a fixed point: the remaining iterations would not move it
+      k = next;
     }
     return k;
+  }
+
+  /// A lower bound of curvature(swa_deg, v) for swa_deg >= 0, without iterating: atan(x) <= x
+  /// for x >= 0 gives swa(kappa) <= ratio (L + K v^2) kappa deg/rad, so the curvature that
+  /// reaches swa_deg is at least swa_deg / (ratio (L + K v^2)) (rad). Within a relative 1e-9
+  /// of it (rounding) it is not a strict bound: callers keep that margin.
+  double curvature_lower_bound(double swa_deg_in, double speed_mps) const noexcept {
+    return swa_deg_in / kDegPerRad / (ratio_ * (wheelbase_m_ + understeer_ * speed_mps * speed_mps));
   }
 
   double wheelbase_m() const noexcept { return wheelbase_m_; }

@@ -36,7 +36,7 @@ GradeEstimator::GradeEstimator(const params::VehicleParams& v,
       grade_filter_s_(p.grade_filter_s),
       min_speed_mps_(p.grade_min_speed_mps),
       max_grade_mps2_(p.max_grade * kGravity_mps2),
-      powertrain_lag_s_(p.powertrain_lag_s) {}
+      powertrain_lag_(p.powertrain_lag_s) {}
 
 void GradeEstimator::reset() noexcept {
   have_model_ = false;
@@ -66,7 +66,7 @@ GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexce
   if (!have_model_) {
     axle_torque_lagged_nm_ = axle_torque_nm;
   } else if (dt > 0.0) {
-    axle_torque_lagged_nm_ += lag_step(dt, powertrain_lag_s_) * (axle_torque_nm - axle_torque_lagged_nm_);
+    axle_torque_lagged_nm_ += powertrain_lag_(dt) * (axle_torque_nm - axle_torque_lagged_nm_);
   }
   const double force_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_ -
                          sign_of(speed_mps) * brake_torque_nm / wheel_radius_m_ -

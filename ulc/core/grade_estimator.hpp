@@ -34,6 +34,8 @@
 // breakaway set it; the launch then holds only what the estimated slope needs
 // (speed_controller.hpp). The estimate is kept through stops; reset() (with the car) clears it.
 
+#include <limits>
+
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
 
@@ -56,6 +58,25 @@ struct ResistanceModel {
 /// 1 - exp(-dt / tau) (1 for tau = 0). The actuator models of the estimator and the speed
 /// controller use it, as the plant's own lags do.
 double lag_step(double dt, double tau_s) noexcept;
+
+/// lag_step(dt, tau) for one tau, remembering the value for the last dt: dt is the same
+/// nearly every step, so exp() runs only when dt changes (the same value, bit for bit).
+class LagStep {
+ public:
+  explicit LagStep(double tau_s) noexcept : tau_s_(tau_s) {}
+  double operator()(double dt) noexcept {
+    if (!(dt == dt_)) {  // NaN never matches: computed every time
+      dt_ = dt;
+      value_ = lag_step(dt, tau_s_);
+    }
+    return value_;
+  }
+
+ private:
+  double tau_s_;
+  double dt_ = std::numeric_limits<double>::quiet_NaN();
+  double value_ = 0.0;
+};
 
 class GradeEstimator {
  public:
@@ -95,7 +116,7 @@ class GradeEstimator {
   bool have_model_ = false;
   double model_accel_f_mps2_ = 0.0;  // a_model through the ACCEL_MEAS lag
   double grade_mps2_ = 0.0;
-  double powertrain_lag_s_;
+  LagStep powertrain_lag_;
   double axle_torque_lagged_nm_ = 0.0;  // AXLTRQ through the assumed powertrain lag
   double moving_s_ = 0.0;               // time the residual has been filtered since reset()
   // The static band of the last kBandDelay steps (ring buffer) and how long the car has stood.

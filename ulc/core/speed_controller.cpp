@@ -26,7 +26,10 @@ SpeedController::SpeedController(const params::VehicleParams& v,
       tracking_cut_error_mps_(p.tracking.cut_error_mps),
       jerk_mps3_(std::max(p.speed_reference.jerk_mps3, p.speed_reference.approach_jerk_mps3)),
       sc_(p.speed_control),
-      ss_(p.standstill) {}
+      ss_(p.standstill),
+      powertrain_lag_(p.speed_control.powertrain_lag_s),
+      brake_lag_(p.speed_control.brake_lag_s),
+      torque_response_(p.speed_control.torque_response_s) {}
 
 double SpeedController::LagInverse::command(double want, double lo, double hi) const noexcept {
   return clamp_to(estimate + gain * (want - estimate), lo, hi).value;
@@ -85,9 +88,9 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
 
   // The actuators' lag models over this step, and the gain that makes them respond within
   // torque_response_s instead.
-  s_.drive.alpha = lag_step(dt, sc_.powertrain_lag_s);
-  s_.brake.alpha = lag_step(dt, sc_.brake_lag_s);
-  const double response = lag_step(dt, sc_.torque_response_s);
+  s_.drive.alpha = powertrain_lag_(dt);
+  s_.brake.alpha = brake_lag_(dt);
+  const double response = torque_response_(dt);
   s_.drive.gain = s_.drive.alpha > 0.0 ? std::max(1.0, response / s_.drive.alpha) : 1.0;
   s_.brake.gain = s_.brake.alpha > 0.0 ? std::max(1.0, response / s_.brake.alpha) : 1.0;
 

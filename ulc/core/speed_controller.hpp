@@ -133,6 +133,9 @@ class SpeedController {
   double jerk_mps3_;
   params::SpeedControlParams sc_;
   params::StandstillParams ss_;
+  LagStep powertrain_lag_;  // the lags' 1 - exp(-dt / tau), computed when dt changes
+  LagStep brake_lag_;
+  LagStep torque_response_;
 
   /// A first-order actuator lag, x += alpha (u - x) per step, and its inverse: the command that
   /// moves the modelled actual torque x toward `want` as fast as a lag of torque_response_s

@@ -9,6 +9,8 @@ namespace ulc::core {
 namespace {
 
 constexpr double kMinSpeedSquared = 1e-6;  // (m/s)^2, keeps LAT_ACCEL / v^2 finite
+// BicycleModel::curvature_lower_bound is a bound within this relative rounding margin.
+constexpr double kStopBoundMargin = 1.0 - 1e-9;
 
 }  // namespace
 
@@ -28,9 +30,17 @@ SteeringBounds SteeringController::bounds(double speed_mps, double direction,
                         ? v
                         : (direction < 0.0 ? -p_.yaw_min_speed_mps : p_.yaw_min_speed_mps);
   const double kappa_lat = lat_accel_mps2 / std::max(v * v, kMinSpeedSquared);
-  const double kappa_stop = model_.curvature(max_swa_deg_, v);
-  b.curvature_max_is_stop = kappa_stop < kappa_lat;
-  b.curvature_max_1pm = b.curvature_max_is_stop ? kappa_stop : kappa_lat;
+  // The physical stop's curvature (Newton's method, 8 atan) only where it can be the tighter
+  // bound: kappa_lat at or below its lower bound (less the bound's rounding margin) is
+  // kappa_max whatever the stop's exact value (the common case at speed).
+  if (kappa_lat <= kStopBoundMargin * model_.curvature_lower_bound(max_swa_deg_, v)) {
+    b.curvature_max_is_stop = false;
+    b.curvature_max_1pm = kappa_lat;
+  } else {
+    const double kappa_stop = model_.curvature(max_swa_deg_, v);
+    b.curvature_max_is_stop = kappa_stop < kappa_lat;
+    b.curvature_max_1pm = b.curvature_max_is_stop ? kappa_stop : kappa_lat;
+  }
   b.max_ang_deg = std::min(max_swa_deg_, model_.swa_deg(b.curvature_max_1pm, v));
   const double rate = model_.swa_per_curvature(0.0, v) * ang_accel_radps2 / std::fabs(b.speed_eff_mps);
   b.max_rate_degps = std::min(rate, max_rate_degps_);

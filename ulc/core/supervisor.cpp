@@ -108,7 +108,9 @@ struct ReasonChain {
 }  // namespace
 
 Supervisor::Supervisor(const params::ControllerParams& p) noexcept
-    : t_(p.timeouts), clear_grace_s_(p.supervisor.clear_grace_s) {}
+    : t_(p.timeouts),
+      clear_grace_s_(p.supervisor.clear_grace_s),
+      enable_window_ns_(seconds_to_ns(p.timeouts.module_enable_s)) {}
 
 void Supervisor::reset() noexcept { s_ = State{}; }
 
@@ -189,7 +191,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   // Another ULC: a foreign 0x078, or a module enabled by nothing on the bus. After a jump of
   // the clock (backwards, or ahead by more than the window) the times of the frames this ULC
   // sent move with it, so that the jump is not taken for time without EN=1 frames.
-  const std::int64_t enable_window_ns = seconds_to_ns(t_.module_enable_s);
+  const std::int64_t enable_window_ns = enable_window_ns_;
   const std::int64_t since_last_ns = s_.have_now ? diff_ns(now_ns, s_.last_now_ns) : 0;
   if (since_last_ns < 0 || since_last_ns > enable_window_ns) {
     // t keeps its distance before the last update, now before this one.

@@ -125,6 +125,7 @@ class Supervisor {
  private:
   params::TimeoutParams t_;
   double clear_grace_s_;
+  std::int64_t enable_window_ns_;  ///< t_.module_enable_s in ns
 
   struct State {
     bool have_command_count = false;
