@@ -34,7 +34,16 @@ LongitudinalModel::LongitudinalModel(const params::VehicleParams& vehicle,
       dt_s_(dt_s),
       power_alpha_(lag_alpha(p.powertrain_lag_s, dt_s)),
       brake_alpha_(lag_alpha(p.brake_lag_s, dt_s)),
-      grade_(p.road_grade) {}
+      grade_(p.road_grade) {
+  set_grade(p.road_grade);
+}
+
+void LongitudinalModel::set_grade(double grade) {
+  grade_ = grade;
+  const double theta = std::atan(grade_);
+  sin_theta_ = std::sin(theta);
+  cos_theta_ = std::cos(theta);
+}
 
 void LongitudinalModel::reset(double speed_mps) {
   v_ = speed_mps;
@@ -61,15 +70,14 @@ double LongitudinalModel::drive_torque_demand(double throttle, double speed_mps,
 void LongitudinalModel::step(const LongitudinalInput& in) {
   const double m = p_.mass_kg;
   const double r = vehicle_.wheel_radius_m;
-  const double theta = std::atan(grade_);
 
   axle_dem_nm_ = drive_torque_demand(in.throttle, v_, in.gear);
   axle_nm_ += power_alpha_ * (axle_dem_nm_ - axle_nm_);
   brake_dem_nm_ = std::clamp(in.brake_torque_nm, 0.0, vehicle_.max_brake_torque_nm);
   brake_nm_ += brake_alpha_ * (brake_dem_nm_ - brake_nm_);
 
-  const double f_ext = gear_direction(in.gear) * axle_nm_ / r - m * kGravity * std::sin(theta);
-  const double f_res = brake_nm_ / r + p_.rolling_resistance * m * kGravity * std::cos(theta);
+  const double f_ext = gear_direction(in.gear) * axle_nm_ / r - m * kGravity * sin_theta_;
+  const double f_res = brake_nm_ / r + p_.rolling_resistance * m * kGravity * cos_theta_;
   const bool park = in.gear == dbw::Gear::kPark;
 
   const double v_old = v_;

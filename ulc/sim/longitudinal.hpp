@@ -41,7 +41,7 @@ class LongitudinalModel {
 
   /// Sets the speed (stopped when 0) and clears the actuator lags.
   void reset(double speed_mps);
-  void set_grade(double grade) { grade_ = grade; }
+  void set_grade(double grade);
 
   /// Axle torque demand for an accelerator fraction at a speed in a gear (pure; s_g applied by
   /// the caller through the sign of the drive force).
@@ -65,6 +65,8 @@ class LongitudinalModel {
   double brake_alpha_;
 
   double grade_;
+  double sin_theta_ = 0.0;  ///< sin(atan(grade_)), computed when the grade is set
+  double cos_theta_ = 1.0;  ///< cos(atan(grade_))
   double v_ = 0.0;
   double a_ = 0.0;
   double distance_m_ = 0.0;

@@ -72,7 +72,7 @@ VirtualPacifica::VirtualPacifica(const params::VehicleParams& vehicle,
   if (sim.identity.vin.size() != 17 || sim.identity.build_date.size() != 10) {
     throw std::invalid_argument("sim identity: the VIN needs 17 and the build date 10 characters");
   }
-  update_truth(driver_now_);
+  update_truth();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -86,15 +86,17 @@ void VirtualPacifica::reset(const InitialState& s) {
   lat_.reset(s.x_m, s.y_m, s.yaw_rad);
   steering_.reset(s.steering_wheel_angle_deg);
   gear_.place(s.gear);
-  update_truth(driver_now_);
+  update_truth();
 }
 
 void VirtualPacifica::set_grade(double grade) {
+  truth();  // the truth of the last step, before the change (its grade is the new one)
   lon_.set_grade(grade);
   truth_.grade = grade;
 }
 
 void VirtualPacifica::power_cycle() {
+  truth();  // the truth of the last step shows the modules before the power cycle
   gates_ = {};
   for (auto& c : counters_wdc_) c.reset();
   last_report_tx_ns_.fill(now_ns_);
@@ -236,7 +238,7 @@ void VirtualPacifica::step(FrameSink& out) {
     if (!blocked) {
       steer_.cmd = dbw::SteeringCmd{};
       steer_.cmd.en = true;
-      steer_.cmd.scmd = truth_.steering_wheel_angle_deg;  // holds the wheel where it is
+      steer_.cmd.scmd = steering_.angle_deg();  // holds the wheel where it is
       steer_.have = true;
     }
   }
@@ -245,7 +247,7 @@ void VirtualPacifica::step(FrameSink& out) {
   update_modules(t, driver_now_);
   step_plant(driver_now_);
   now_ns_ += kStepNs;
-  update_truth(driver_now_);
+  truth_stale_ = true;
   emit_reports(now_ns_, out);
 }
 
@@ -380,8 +382,10 @@ void VirtualPacifica::step_plant(const DriverInputs& d) {
   }
 }
 
-void VirtualPacifica::update_truth(const DriverInputs& d) {
+void VirtualPacifica::update_truth() const {
+  const DriverInputs& d = driver_now_;
   Truth& t = truth_;
+  truth_stale_ = false;
   t.t_ns = now_ns_;
   t.x_m = lat_.x_m();
   t.y_m = lat_.y_m();

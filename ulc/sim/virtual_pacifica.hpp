@@ -152,7 +152,14 @@ class VirtualPacifica {
   void power_cycle();
 
   std::int64_t now_ns() const { return now_ns_; }
-  const Truth& truth() const { return truth_; }
+  /// The state after the last step. Built when asked, not in every 1 ms step: the first call
+  /// after a step fills it (so truth() is const but not safe to call from two threads at once).
+  const Truth& truth() const {
+    if (truth_stale_) {
+      update_truth();
+    }
+    return truth_;
+  }
   const SimCounters& counters() const { return counters_; }
   Driver& driver() { return driver_; }
   FaultInjector& faults() { return faults_; }
@@ -199,7 +206,8 @@ class VirtualPacifica {
   void on_turn_signal(const dbw::TurnSignalCmd& cmd, std::int64_t t_ns);
   void update_modules(std::int64_t t_ns, const DriverInputs& d);
   void step_plant(const DriverInputs& d);
-  void update_truth(const DriverInputs& d);
+  /// Fills truth_ from the state after the last step (and driver_now_, its driver inputs).
+  void update_truth() const;
   // Stage 5 (virtual_pacifica_reports.cpp).
   void emit_reports(std::int64_t t_ns, FrameSink& out);
   void transmit(std::uint32_t id, std::int64_t t_ns, FrameSink& out);
@@ -253,7 +261,8 @@ class VirtualPacifica {
   TimedQueue<kQueueCapacity> outbox_;  ///< delayed reports
 
   std::int64_t now_ns_ = 0;
-  Truth truth_;
+  mutable Truth truth_;
+  mutable bool truth_stale_ = false;  ///< a step ran since truth_ was filled
   SimCounters counters_;
 };
 

@@ -43,7 +43,7 @@ void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
   // A module's firmware ULC, when the fault runs it, reports in 0x078 every 20 ms.
   if (t_ms % 20 == 0 && faults_.firmware_ulc_active(t_ns)) {
     dbw::UlcReport report;
-    report.speed_meas_mps = std::clamp(truth_.speed_mps, -81.9, 81.9);
+    report.speed_meas_mps = std::clamp(lon_.speed_mps(), -81.9, 81.9);
     TimedFrame f;
     f.t_ns = t_ns;
     if (dbw::encode(report, f.frame).ok()) {
