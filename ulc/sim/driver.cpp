@@ -68,6 +68,9 @@ bool Driver::ok_pressed_between(std::int64_t t0_ns, std::int64_t t1_ns) const {
 }
 
 DriverInputs Driver::inputs_at(std::int64_t t_ns) const {
+  if (steering_.empty() && brake_.empty() && throttle_.empty() && ok_presses_.empty()) {
+    return DriverInputs{};  // no script (the common case): what sampling it would give, sooner
+  }
   DriverInputs in;
   in.steering_torque_nm = sample(steering_, t_ns);
   in.brake_pedal = sample(brake_, t_ns);
