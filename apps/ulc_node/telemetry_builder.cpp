@@ -144,6 +144,7 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   sc.grade_known = lcm_bool(dg.grade.known);
   sc.accel_trim_up_mps2 = dg.speed.accel_trim_up_mps2;
   sc.accel_trim_down_mps2 = dg.speed.accel_trim_down_mps2;
+  sc.accel_cut_share = dg.speed.accel_cut_share;
   sc.wheel_force_n = dg.speed.wheel_force_n;
   sc.drive_torque_nm = dg.speed.drive_torque_nm;
   sc.drive_torque_max_nm = dg.speed.drive_torque_max_nm;

@@ -125,5 +125,15 @@ TEST(TelemetryBuilder, EveryMessageCarriesTheVersion) {
   EXPECT_EQ(m.ulc_version, ULC_VERSION);
 }
 
+TEST(TelemetryBuilder, CarriesTheLinAccelCutsShare) {
+  core::Outputs out;
+  out.diag.speed.accel_cut_share = 0.9;
+  out.diag.speed.accel_trim_up_mps2 = 0.2;
+  TelemetryBuilder builder;
+  const ulc_lcm::telemetry_t& m = builder.build(0, 0, core::Inputs{}, out, CycleTiming{}, BusCounts{}, CommandCounts{});
+  EXPECT_EQ(m.speed_control.accel_cut_share, 0.9);
+  EXPECT_EQ(m.speed_control.accel_trim_up_mps2, 0.2);
+}
+
 }  // namespace
 }  // namespace ulc::node

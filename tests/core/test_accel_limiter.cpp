@@ -95,5 +95,50 @@ TEST(AccelLimiter, WithoutAMeasurementOnlyTheOpenLoopCutActs) {
   EXPECT_DOUBLE_EQ(o.trim_up_mps2, 0.0);
 }
 
+TEST(AccelLimiter, TheLinAccelCutStartsAtTheLightestCarsShare) {
+  // Before the car has shown its mass the cut assumes the lightest: the model's force for
+  // 0.85 LIN_ACCEL moves a car 15 % lighter than the model at exactly LIN_ACCEL.
+  AccelLimiter l;
+  AccelLimitInput in = forward(3.0, 0.0);
+  in.light_scale = 0.85;
+  const AccelLimitOutput o = l.update(in, kDt);
+  EXPECT_DOUBLE_EQ(o.accel_mps2, 0.85);
+  EXPECT_DOUBLE_EQ(o.scale_up, 0.85);
+}
+
+// A plant of gain k (model mass / true mass) with a first-order lag, driven at the cut for
+// `steps`; returns the car's acceleration at the end.
+double drive_at_cut(AccelLimiter& l, double k, int steps) {
+  double a_car = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    AccelLimitInput in = forward(3.0, a_car);
+    in.light_scale = 0.85;
+    a_car += 0.3 * (k * l.update(in, kDt).accel_mps2 - a_car);
+  }
+  return a_car;
+}
+
+TEST(AccelLimiter, ACarThatStaysBelowTheLimitAtTheCutRaisesItToLinAccel) {
+  AccelLimiter l;
+  EXPECT_NEAR(drive_at_cut(l, 1.0, 500), 1.0, 1e-3);  // the model's own mass
+  EXPECT_DOUBLE_EQ(l.update(forward(3.0, 1.0), kDt).scale_up, 1.0);
+}
+
+TEST(AccelLimiter, TheRaiseWaitsUntilTheCarHasSettledAtTheCut) {
+  AccelLimiter l;
+  const int before = static_cast<int>(AccelLimiter::kRaiseDelay_s / kDt) - 2;
+  drive_at_cut(l, 1.0, before);
+  AccelLimitInput in = forward(3.0, 0.0);
+  in.light_scale = 0.85;
+  EXPECT_DOUBLE_EQ(l.update(in, kDt).scale_up, 0.85);
+}
+
+TEST(AccelLimiter, OnTheLightestCarTheCutKeepsItsShareAndTheCarItsLimit) {
+  // 15 % lighter than the model: 0.85 x 1 / 0.85 = LIN_ACCEL, nothing to raise or take back.
+  AccelLimiter l;
+  EXPECT_NEAR(drive_at_cut(l, 1.0 / 0.85, 500), 1.0, 1e-3);
+  EXPECT_NEAR(l.update(forward(3.0, 1.0), kDt).scale_up, 0.85, 1e-3);
+}
+
 }  // namespace
 }  // namespace ulc::core

@@ -39,7 +39,9 @@ TEST_F(ClosedLoop, ReachesAndHoldsTenMetresPerSecond) {
     v_max = std::max(v_max, l.plant.v);
   });
   EXPECT_NEAR(loop.plant.v, 10.0, 0.05);
-  EXPECT_LT(std::sqrt(sq / n), 0.1) << "RMS of SPEED_REF - v";
+  // The launch starts at the lightest car's share of LIN_ACCEL (0.85, AccelLimiter) until the
+  // car shows it is heavier: about 0.11 m/s RMS.
+  EXPECT_LT(std::sqrt(sq / n), 0.12) << "RMS of SPEED_REF - v";
   EXPECT_LT(v_max, 10.25) << "overshoot";
   EXPECT_EQ(loop.out.diag.reference.mode, TrackingMode::kTight);
   // Holding it: 5 s more within 5 cm/s.

@@ -442,8 +442,9 @@ TEST(SpeedControl, IntegratorHoldsWhileTheThrottleIsSaturated) {
 
 TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   // 1 m/s behind at 10 m/s with a_ref = 1.0: a_ref + kp e = 1 + 3 * 1 = 4 m/s^2, cut to LIN_ACCEL
-  // 1.5 plus the catch-up margin 0.03 (the car is behind, AccelLimiter), the measured
-  // acceleration 0: F = 1.53 * 2242 + 68.92 + 263.84 = 3763.0 N.
+  // 1.5 plus the catch-up margin 0.03 (the car is behind, AccelLimiter), times the share s+ =
+  // light_mass_ratio 0.85 while no measurement has shown the car heavier than the lightest:
+  // F = 0.85 * 1.53 * 2242 + 68.92 + 263.84 = 3248.5 N.
   const params::VehicleParams v = test::pacifica();
   params::ControllerParams p = test::shipped();
   SpeedController c(v, p);
@@ -453,7 +454,7 @@ TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   in.lin_accel_mps2 = 1.5;
   SpeedControlOutput o;
   for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
-  const double force = 1.53 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
+  const double force = 0.85 * 1.53 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
   EXPECT_TRUE(o.accel_clamped);
   EXPECT_NEAR(o.wheel_force_n, force, 1e-9);
   EXPECT_EQ(o.integrator_mps2, 0.0) << "no windup against the cut";
@@ -482,8 +483,9 @@ TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
   for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
   EXPECT_TRUE(o.accel_clamped);
   const ResistanceModel model(v, params::SpeedControlParams{});
-  // LIN_ACCEL plus the catch-up margin of a car behind its reference (AccelLimiter).
-  EXPECT_NEAR(o.wheel_force_n, -1.03 * 2242.0 + model.force_n(-4.0), 1e-9);
+  // LIN_ACCEL plus the catch-up margin of a car behind its reference, at the lightest car's
+  // share 0.85 (AccelLimiter).
+  EXPECT_NEAR(o.wheel_force_n, -0.85 * 1.03 * 2242.0 + model.force_n(-4.0), 1e-9);
 }
 
 TEST(SpeedControl, TheThrottleLeadsThePowertrainLagToTheResponseTime) {

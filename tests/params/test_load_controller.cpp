@@ -43,6 +43,7 @@ TEST(LoadController, ShippedFileMatchesTheStructDefaults) {
   EXPECT_DOUBLE_EQ(f.speed_control.feedforward_lead_s, d.speed_control.feedforward_lead_s);
   EXPECT_DOUBLE_EQ(f.speed_control.powertrain_lag_s, d.speed_control.powertrain_lag_s);
   EXPECT_DOUBLE_EQ(f.speed_control.brake_lag_s, d.speed_control.brake_lag_s);
+  EXPECT_DOUBLE_EQ(f.speed_control.light_mass_ratio, d.speed_control.light_mass_ratio);
   EXPECT_DOUBLE_EQ(f.speed_control.torque_response_s, d.speed_control.torque_response_s);
   EXPECT_DOUBLE_EQ(f.speed_control.grade_filter_s, d.speed_control.grade_filter_s);
   EXPECT_DOUBLE_EQ(f.speed_control.grade_min_speed_mps, d.speed_control.grade_min_speed_mps);

@@ -13,21 +13,31 @@ AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noex
   const double down = in.lin_decel_mps2 + std::clamp(-in.catch_up_mps2, 0.0, kCatchUpMax_mps2);
   const double x_up = in.meas_valid ? a_m - up : -up;
   const double x_down = in.meas_valid ? -a_m - down : -down;
-  double a = std::clamp(want, -down, up);
+  if (!have_scale_) {
+    scale_up_ = std::clamp(in.light_scale, 0.1, 1.0);
+    have_scale_ = true;
+  }
+  const double up_cut = scale_up_ * up;
+  double a = std::clamp(want, -down, up_cut);
   a = std::max(a - (trim_up_ + kProportional * std::max(0.0, x_up)), -down);
-  a = std::min(a + (trim_down_ + kProportional * std::max(0.0, x_down)), up);
+  a = std::min(a + (trim_down_ + kProportional * std::max(0.0, x_down)), up_cut);
   out.acted = a != want;
   if (dt > 0.0) {
+    at_cut_s_ = want >= up_cut ? at_cut_s_ + dt : 0.0;
+    if (in.meas_valid && at_cut_s_ >= kRaiseDelay_s && x_up < 0.0 && up > 0.0) {
+      scale_up_ = std::min(1.0, scale_up_ - kRaise_per_s * x_up / up * dt);
+    }
     const auto trim = [dt](double& t, bool at_cut, double excess) {
       t = excess > 0.0 || at_cut ? t + kIntegral_per_s * excess * dt : t - kLeak_mps3 * dt;
       t = std::clamp(t, 0.0, kTrimMax_mps2);
     };
-    trim(trim_up_, want >= up, x_up);
+    trim(trim_up_, want >= up_cut, x_up);
     trim(trim_down_, -want >= down, x_down);
   }
   out.accel_mps2 = u * a;
   out.trim_up_mps2 = trim_up_;
   out.trim_down_mps2 = trim_down_;
+  out.scale_up = scale_up_;
   return out;
 }
 

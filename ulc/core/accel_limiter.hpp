@@ -11,16 +11,26 @@
 // launch would last the whole ramp:
 //   x+ = a_m - A+,   x- = -a_m - A-                       how far the car is beyond each limit
 //   c+ = T+ + k_p max(0, x+),   c- = T- + k_p max(0, x-)  the corrections
-//   a  = clamp(a_w, -A-, A+)                              the open-loop cut
-//   a  = max(a - c+, -A-),  then  a = min(a + c-, A+)     the closed-loop corrections
+//   a  = clamp(a_w, -A-, s+ A+)                           the open-loop cut
+//   a  = max(a - c+, -A-),  then  a = min(a + c-, s+ A+)  the closed-loop corrections
 //   a_des = u a
 //   T+ += k_i x+ dt  while the car is beyond A+ (x+ > 0) or the command is at the cut
-//         (a_w >= A+: T+ then settles where the car is at the limit), else T+ -= r_leak dt;
+//         (a_w >= s+ A+: T+ then settles where the car is at the limit), else T+ -= r_leak dt;
 //         0 <= T+ <= T_max.  T- likewise.
+// The mass behind the cut: the force of a_des is computed with the model's mass m, and a car of
+// mass m_t shows (m / m_t) a_des, before the measurement (delayed by the actuators' lags and
+// the ACCEL_MEAS filter) can take the excess back. So the LIN_ACCEL cut starts at the share
+// s+ = s_min = m_light / m (speed_control.light_mass_ratio) that the lightest car it may drive
+// turns into exactly A+, and s+ rises only on evidence that the car is heavier: after t_s at
+// the cut (the actuators and the filter settled), while the car stays below A+,
+//   s+ += k_s (-x+ / A+) dt,   s_min <= s+ <= 1
+// (s+ never passes 1: a learnt heavier car never raises the force past the cut of a car that
+// matches the model). On a car lighter than m, s+ stays at s_min and T+ takes back the rest.
+// s+ rises with the evidence and never falls; like the trims it resets with the axis.
 // The correction acts on whatever force the command implies, so a model error or a grade
 // estimate that makes the car faster than asked is taken back, and the trims hold the car at
 // the limit (the integral of the excess) whatever force that needs. They reset with the axis.
-//   k_p = 2.0, k_i = 10 /s, r_leak = 0.5 m/s^3, T_max = 1.5 m/s^2
+//   k_p = 2.0, k_i = 10 /s, r_leak = 0.5 m/s^3, T_max = 1.5 m/s^2, k_s = 3 /s, t_s = 0.4 s
 
 namespace ulc::core {
 
@@ -32,6 +42,7 @@ struct AccelLimitInput {
   double lin_accel_mps2 = 1.0;    ///< A+
   double lin_decel_mps2 = 1.5;    ///< A-
   double catch_up_mps2 = 0.0;     ///< c: > 0 behind the reference, < 0 ahead of it
+  double light_scale = 1.0;       ///< s_min = m_light / m: the LIN_ACCEL cut's start after reset
 };
 
 struct AccelLimitOutput {
@@ -39,6 +50,7 @@ struct AccelLimitOutput {
   bool acted = false;       ///< the cut or a correction changed a_want
   double trim_up_mps2 = 0.0;    ///< T+
   double trim_down_mps2 = 0.0;  ///< T-
+  double scale_up = 1.0;        ///< s+
 };
 
 class AccelLimiter {
@@ -50,9 +62,15 @@ class AccelLimiter {
   static constexpr double kCatchUpMax_mps2 = 0.03;
 
   AccelLimitOutput update(const AccelLimitInput& in, double dt) noexcept;
-  void reset() noexcept { trim_up_ = trim_down_ = 0.0; }
+  static constexpr double kRaise_per_s = 3.0;
+  static constexpr double kRaiseDelay_s = 0.4;
+
+  void reset() noexcept { *this = AccelLimiter{}; }
 
  private:
+  bool have_scale_ = false;
+  double scale_up_ = 1.0;
+  double at_cut_s_ = 0.0;
   double trim_up_ = 0.0;
   double trim_down_ = 0.0;
 };

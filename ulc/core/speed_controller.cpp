@@ -145,6 +145,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   li.meas_valid = in.accel_meas_valid;
   li.lin_accel_mps2 = in.lin_accel_mps2;
   li.lin_decel_mps2 = in.lin_decel_mps2;
+  li.light_scale = sc_.light_mass_ratio;
   const double ahead_by = moving * e;  // how far the reference is ahead of the car
   li.catch_up_mps2 =
       sc_.kp_per_s * (ahead_by - sign_of(ahead_by) * std::min(std::fabs(ahead_by), kCatchUpDeadbandMps));
@@ -153,6 +154,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   out.accel_clamped = a_lim.acted;
   out.accel_trim_up_mps2 = lo.trim_up_mps2;
   out.accel_trim_down_mps2 = lo.trim_down_mps2;
+  out.accel_cut_share = lo.scale_up;
   const double force = model_.mass_kg * (a_lim.value + in.grade_accel_mps2) + model_.force_n(in.speed_ref_mps);
   const double force_d = in.direction * force;
   out.speed_error_mps = e;

@@ -108,6 +108,7 @@ struct SpeedControlOutput {
   bool accel_clamped = false;  ///< a_cmd cut to LIN_ACCEL / LIN_DECEL (AccelLimiter's caps)
   double accel_trim_up_mps2 = 0.0;    ///< AccelLimiter's T+ (LIN_ACCEL side)
   double accel_trim_down_mps2 = 0.0;  ///< AccelLimiter's T- (LIN_DECEL side)
+  double accel_cut_share = 1.0;       ///< AccelLimiter's s+: the LIN_ACCEL cut's share (mass behind it)
   bool saturated_against_error = false;  ///< a pedal saturated, or the LIN_ACCEL/LIN_DECEL cut,
                                          ///< against the direction e asks for
   double hold_s = 0.0;  ///< time in the holding state with the brake at the hold torque

@@ -89,6 +89,9 @@ struct SpeedControlParams {
   double grade_min_speed_mps = 0.1; ///< below this |speed| the estimate runs only with the brake released
   double max_grade = 0.3;           ///< |sin(grade)| bound of the estimate
   bool wheel_speed_signed = true;   ///< false: wheel speeds taken as |w|, sign from the gear
+  /// m_light / vehicle mass_kg: the lightest car the LIN_ACCEL cut assumes until the car shows,
+  /// at the cut, that it is heavier (accel_limiter.hpp)
+  double light_mass_ratio = 0.85;
 };
 
 struct StandstillParams {

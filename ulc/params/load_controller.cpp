@@ -118,6 +118,7 @@ ControllerParams load_controller(const YAML::Node& root, const std::string& file
   p.speed_control.grade_min_speed_mps = sc.number("grade_min_speed_mps", 0.01, 20.0, "m/s");
   p.speed_control.max_grade = sc.number("max_grade", 0.0, 0.6, "");
   p.speed_control.wheel_speed_signed = sc.boolean("wheel_speed_signed");
+  p.speed_control.light_mass_ratio = sc.number("light_mass_ratio", 0.5, 1.0, "");
   sc.reject_unknown();
 
   Section ss = c.section("standstill");

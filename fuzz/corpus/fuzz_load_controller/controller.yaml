@@ -58,6 +58,7 @@ controller:
     grade_min_speed_mps: 0.1
     max_grade: 0.3
     wheel_speed_signed: true
+    light_mass_ratio: 0.85        # m_light / vehicle mass: the LIN_ACCEL cut assumes it until the car shows more
 
   standstill:
     stop_speed_mps: 0.15
