@@ -16,6 +16,10 @@ option(ULC_BUILD_APPS "Build the programs ulc_decode, ulc_scenarios and (with LC
 option(ULC_BUILD_SIM "Build the virtual Pacifica ulc::sim and ulc::scenario_sim (needs Eigen)" ON)
 option(ULC_WITH_LCM "Build the LCM telemetry and command types (needs LCM; ulc_node needs it)" ON)
 option(ULC_BUILD_PYTHON "Build the ulc Python package (pybind11; docs/python.md; needs the apps and the simulator)" ${PROJECT_IS_TOP_LEVEL})
+# One compiler run per test executable (and one for the Python bindings) instead of one per
+# source: each test source re-parses GoogleTest and the project's headers (docs/reliability.md,
+# "CI and its budget"). OFF compiles every source on its own (a quicker rebuild of one edited test).
+option(ULC_UNITY_BUILD_TESTS "Unity-build the test executables and the Python bindings" ON)
 option(ULC_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)

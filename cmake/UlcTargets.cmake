@@ -18,6 +18,7 @@ function(ulc_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   ulc_project_options(${T_NAME})
+  set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ${ULC_UNITY_BUILD_TESTS})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE
     ULC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -44,6 +44,7 @@ ulc_project_options(ulc_python)
 # bindings instantiate them (false positives in third-party code the module cannot change); the
 # project's own libraries keep the warning as an error.
 target_compile_options(ulc_python PRIVATE -Wno-null-dereference)
+set_target_properties(ulc_python PROPERTIES UNITY_BUILD ${ULC_UNITY_BUILD_TESTS})
 target_link_libraries(ulc_python PRIVATE ${CMAKE_DL_LIBS}
   ulc_scenario_runner ulc::baseline ulc::scenario ulc::scenario_sim ulc::bridge ulc::core ulc::sim
   ulc::params ulc::dbw)

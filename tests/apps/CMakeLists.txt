@@ -8,6 +8,9 @@ ulc_add_test(NAME test_node_plumbing
           test_shutdown_signals.cpp
   LIBS ulc_node_lib
   LABELS node)
+# Not in the executable's unity build (ULC_UNITY_BUILD_TESTS): its anonymous-namespace kPeriod is
+# defined by test_deadline_loop.cpp too.
+set_source_files_properties(test_loop_timing.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 ulc_add_test(NAME test_lcm_io
   SOURCES test_telemetry.cpp test_command_input.cpp
@@ -43,6 +46,9 @@ ulc_add_test(NAME test_node
   LIBS ulc_node_lib nlohmann_json::nlohmann_json
   LABELS node)
 ulc_lcm_target(test_node)
+# Not in the executable's unity build (ULC_UNITY_BUILD_TESTS): their anonymous-namespace kMs and
+# kCycleNs are defined by test_node_cycle.cpp and test_lcm_drive.cpp too.
+set_source_files_properties(test_node_loop.cpp test_sim_world.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 foreach(case sim_fast sigterm bad_can unknown_scenario bad_params no_lcm unwritable_summary
              unwritable_outputs telemetry_netns

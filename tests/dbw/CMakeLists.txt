@@ -4,6 +4,9 @@ ulc_add_test(NAME test_dbw_codec
           test_signals.cpp test_codec_every_field.cpp test_codec_flags.cpp
   LIBS ulc::dbw
   LABELS dbw)
+# Not in the executable's unity build (ULC_UNITY_BUILD_TESTS): its anonymous-namespace kNaN is
+# defined by another source of test_dbw_codec too.
+set_source_files_properties(test_codec_every_field.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # Cross-check against cantools on the shipped DBC. python3 is looked up on PATH when the test
 # runs (scripts/test.sh puts .venv/bin first); the script falls back to the repository's .venv

@@ -1,4 +1,7 @@
 ulc_add_test(NAME test_scenario SOURCES test_load.cpp test_player.cpp test_score.cpp LIBS ulc::scenario LABELS scenario)
+# No unity build (ULC_UNITY_BUILD_TESTS): its three sources each define the anonymous-namespace
+# helper from_text().
+set_target_properties(test_scenario PROPERTIES UNITY_BUILD OFF)
 ulc_add_test(NAME test_scenario_runner SOURCES test_closed_loop.cpp
   LIBS ulc_scenario_runner ulc::baseline LABELS scenario)
 
