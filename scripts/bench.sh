@@ -127,12 +127,15 @@ with open(sys.argv[1] + ".time", "w") as f:
     f.write("Voluntary context switches: %d\n" % ru.ru_nvcsw)
 sys.exit(os.waitstatus_to_exitcode(status))
 '
-timed() {
-  local key=$1; shift
+timed() { timed_out "$W/$1.out" "$@"; }
+# timed_out FILE KEY CMD...: timed, with the command's stdout to FILE (ulc_decode's listings go to
+# /dev/null, as the peers' do: a file's page-cache writes are the kernel's work, not the decoder's).
+timed_out() {
+  local out=$1 key=$2; shift 2
   echo "bench.sh: $key" >&2
-  note_cmd "$key" "$*"
+  if [ "$out" = /dev/null ]; then note_cmd "$key" "$* > /dev/null"; else note_cmd "$key" "$*"; fi
   echo "$key $(loadavg)" >> "$W/load.txt"
-  python3 -c "$RUSAGE_RUNNER" "$W/$key" "$@" > "$W/$key.out" 2> "$W/$key.err" || { cat "$W/$key.err" >&2; exit 1; }
+  python3 -c "$RUSAGE_RUNNER" "$W/$key" "$@" > "$out" 2> "$W/$key.err" || { cat "$W/$key.err" >&2; exit 1; }
 }
 
 AGG=(--benchmark_repetitions="$REPS" --benchmark_report_aggregates_only=true --benchmark_min_time="$MIN_TIME")
@@ -220,13 +223,13 @@ for mult in (1, 4, 16):
                 out.write("(%.6f)%s" % (t, l[l.index(")") + 1:]))
 EOF
 for mult in 1 4 16; do
-  timed "decode_text_${mult}x" "$BUILD/apps/ulc_decode" --no-summary "$W/log_${mult}x.log"
-  timed "decode_summary_${mult}x" "$BUILD/apps/ulc_decode" --summary-only "$W/log_${mult}x.log"
+  timed_out /dev/null "decode_text_${mult}x" "$BUILD/apps/ulc_decode" --no-summary "$W/log_${mult}x.log"
+  timed_out /dev/null "decode_summary_${mult}x" "$BUILD/apps/ulc_decode" --summary-only "$W/log_${mult}x.log"
 done
-timed decode_json_1x "$BUILD/apps/ulc_decode" --json --no-summary "$W/log_1x.log"
+timed_out /dev/null decode_json_1x "$BUILD/apps/ulc_decode" --json --no-summary "$W/log_1x.log"
 # Peers on a smaller slice of the same drive (they are ~100x slower); rates are per frame.
 head -n "$((PEER_REPEATS * $(grep -c '^(' tests/data/sample_drive.log)))" "$W/log_1x.log" > "$W/log_peer.log"
-timed decode_text_peer "$BUILD/apps/ulc_decode" --no-summary "$W/log_peer.log"
+timed_out /dev/null decode_text_peer "$BUILD/apps/ulc_decode" --no-summary "$W/log_peer.log"
 timed peer_cantools python3 bench/peers/decode_peer.py "$W/log_peer.log"
 timed peer_cantools_json python3 bench/peers/decode_peer.py --json "$W/log_peer.log"
 timed peer_python_can python3 bench/peers/decode_peer.py --reader python-can "$W/log_peer.log"

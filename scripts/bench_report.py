@@ -506,7 +506,7 @@ w("## ulc_decode and its peers\n")
 w("The sample drive (`tests/data/sample_drive.log`) repeated with its time running on. Rates are"
   " frames per CPU second (user + system) of the whole process; the peers' are of their read,"
   " decode and print loop only (interpreter start-up and DBC load left out), on a slice of the same"
-  " log, printing the same one line per frame to /dev/null. cantools: `bench/peers/decode_peer.py`"
+  " log; every decoder prints its one line per frame to /dev/null. cantools: `bench/peers/decode_peer.py`"
   " (lines split by hand, `cantools` decodes); python-can + cantools: `can.LogReader` reads,"
   " `cantools` decodes.\n")
 w(header("decode_text_1x", ["decode_json_1x", "decode_summary_1x", "decode_text_peer", "peer_cantools",
