@@ -866,35 +866,11 @@ constexpr auto kLines = message_lines(std::make_index_sequence<std::size(dbw::pa
 
 namespace {
 
-/// kDescriptors index + 1 of every standard id, 0 where no message has it (dbw::find_spec's
-/// table, here so that the lookup is one load in the frame loop).
-constexpr std::size_t kStandardIds = 0x800;
-constexpr auto kMessageById = [] {
-  std::array<std::uint8_t, kStandardIds> t{};
-  std::uint8_t index = 0;
-  for (const dbw::MessageDescriptor& d : dbw::kDescriptors) t[d.id] = ++index;
-  return t;
-}();
-static_assert(dbw::kDescriptors.size() < 255, "an index fits a byte");
-
 /// open_frame, inline for the frame loop.
 inline bool open_by_id(const CanFrame& frame, OpenedFrame& out) {
   out.status = dbw::DecodeStatus{};
-  out.message = dbw::kDescriptors.size();
-  if (frame.error) {
-    out.status.error = dbw::DecodeError::kErrorFrame;
-    return false;
-  }
-  if (frame.extended) {
-    out.status.error = dbw::DecodeError::kExtendedFrame;
-    return false;
-  }
-  const std::size_t index = frame.id < kStandardIds ? kMessageById[frame.id] : 0;
-  if (index == 0) {
-    out.status.error = dbw::DecodeError::kUnknownId;
-    return false;
-  }
-  out.message = index - 1;
+  out.message = dbw::detail::message_index(frame, out.status.error);
+  if (out.message == dbw::kDescriptors.size()) return false;
   out.status = kLines[out.message].open(frame, out.payload, out.mode);
   return true;
 }

@@ -9,6 +9,7 @@
 // Header-only, constexpr, allocation-free.
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 
 #include "ulc/dbw/messages.hpp"
@@ -50,12 +51,34 @@ inline constexpr std::array<MessageDescriptor, 19> kDescriptors{{
     {id::kVersion, "Version", 8, 1000, 0, Direction::kReport},
 }};
 
+inline constexpr std::uint32_t kMaxStandardId = 0x7FF;  ///< 11-bit identifiers
+
+/// kDescriptors index + 1 of every standard id, 0 where no message has it: one load per lookup.
+inline constexpr auto kSlotById = [] {
+  std::array<std::uint8_t, std::size_t{kMaxStandardId} + 1> t{};
+  std::uint8_t slot = 0;
+  for (const MessageDescriptor& d : kDescriptors) t[d.id] = ++slot;
+  return t;
+}();
+
+constexpr bool standard_ids_only() {
+  for (const MessageDescriptor& d : kDescriptors) {
+    if (d.id > kMaxStandardId) return false;
+  }
+  return kDescriptors.size() < 255;
+}
+static_assert(standard_ids_only(), "kSlotById covers every message id, and an index fits a byte");
+
+/// The kDescriptors index of `can_id`, or kDescriptors.size() when no message has it.
+constexpr std::size_t descriptor_index(std::uint32_t can_id) {
+  const std::size_t slot = can_id <= kMaxStandardId ? kSlotById[can_id] : 0;
+  return slot == 0 ? kDescriptors.size() : slot - 1;
+}
+
 /// The descriptor of `can_id`, or nullptr when the id is not one of this protocol's messages.
 constexpr const MessageDescriptor* find_descriptor(std::uint32_t can_id) {
-  for (const MessageDescriptor& d : kDescriptors) {
-    if (d.id == can_id) return &d;
-  }
-  return nullptr;
+  const std::size_t i = descriptor_index(can_id);
+  return i == kDescriptors.size() ? nullptr : &kDescriptors[i];
 }
 
 /// The descriptor of a message struct, e.g. descriptor_of<SteeringCmd>().

@@ -16,6 +16,18 @@
 
 namespace ulc::dbw::detail {
 
+/// The kDescriptors index of the frame's message; kDescriptors.size() for an error frame, an
+/// extended frame or an id no message has, with the reason in `error`.
+inline std::size_t message_index(const CanFrame& f, DecodeError& error) {
+  if (f.error || f.extended) {
+    error = f.error ? DecodeError::kErrorFrame : DecodeError::kExtendedFrame;
+    return kDescriptors.size();
+  }
+  const std::size_t i = descriptor_index(f.id);
+  if (i == kDescriptors.size()) error = DecodeError::kUnknownId;
+  return i;
+}
+
 /// The payload of a frame as one little-endian word; only the first min(len, 8) bytes count.
 inline std::uint64_t load(const CanFrame& f) {
   const unsigned n = f.len < 8 ? f.len : 8;

@@ -102,53 +102,24 @@ constexpr std::array<Lister, sizeof...(I)> make_listers(std::index_sequence<I...
 /// One lister per message, kListers[i] for kDescriptors[i].
 constexpr auto kListers = make_listers(std::make_index_sequence<std::size(pacifica::kMessages)>{});
 
-constexpr std::uint32_t kMaxStandardId = 0x7FF;  ///< 11-bit identifiers
-
-/// kDescriptors index + 1 of every standard id, 0 where no message has it: one load per lookup.
-constexpr std::size_t kStandardIds = std::size_t{kMaxStandardId} + 1;
-constexpr auto kIndexById = [] {
-  std::array<std::uint8_t, kStandardIds> t{};
-  std::uint8_t index = 0;
-  for (const MessageDescriptor& d : kDescriptors) t[d.id] = ++index;
-  return t;
-}();
-
-constexpr bool standard_ids_only() {
-  for (const MessageDescriptor& d : kDescriptors) {
-    if (d.id > kMaxStandardId) return false;
-  }
-  return kDescriptors.size() < 255;
-}
-static_assert(standard_ids_only(), "kIndexById covers every message id");
-
 /// decode_signals' work: the frame's message by its id, then that message's lister.
 void decode_with(const CanFrame& frame, FrameSignals& out) {
   out.descriptor = nullptr;
   out.spec = nullptr;
   out.status = DecodeStatus{};
   out.count = 0;
-  if (frame.error) {
-    out.status.error = DecodeError::kErrorFrame;
-    return;
-  }
-  if (frame.extended) {
-    out.status.error = DecodeError::kExtendedFrame;
-    return;
-  }
-  out.spec = find_spec(frame.id);
-  if (out.spec == nullptr) {
-    out.status.error = DecodeError::kUnknownId;
-    return;
-  }
+  const std::size_t i = detail::message_index(frame, out.status.error);
+  if (i == kDescriptors.size()) return;
+  out.spec = pacifica::kMessages[i];
   out.descriptor = out.spec->descriptor;
-  kListers[static_cast<std::size_t>(out.descriptor - kDescriptors.data())](frame, out);
+  kListers[i](frame, out);
 }
 
 }  // namespace
 
 const MessageSpec* find_spec(std::uint32_t can_id) {
-  if (can_id >= kIndexById.size() || kIndexById[can_id] == 0) return nullptr;
-  return pacifica::kMessages[kIndexById[can_id] - 1];
+  const std::size_t i = descriptor_index(can_id);
+  return i == kDescriptors.size() ? nullptr : pacifica::kMessages[i];
 }
 
 void decode_signals(const CanFrame& frame, FrameSignals& out) { decode_with(frame, out); }
