@@ -246,19 +246,24 @@ SocketCanTransport::SocketCanTransport(int fd, std::string name, SocketCanOption
 
 SocketCanTransport::~SocketCanTransport() { ::close(fd_); }
 
+bool SocketCanTransport::refused(const CanFrame& frame) noexcept {
+  if (!frame.error && check_frame(frame) == FrameFault::none) return false;
+  ++counters_.tx_invalid;
+  return true;
+}
+
 SendResult SocketCanTransport::send(const CanFrame& frame) noexcept {
-  if (frame.error || check_frame(frame) != FrameFault::none) {
-    ++counters_.tx_invalid;
-    return SendResult::invalid_frame;
-  }
+  if (refused(frame)) return SendResult::invalid_frame;
   const can_frame raw = to_can_frame(frame);
   ssize_t n = send_fn_(fd_, &raw, sizeof raw, MSG_DONTWAIT | MSG_NOSIGNAL);
   if (n < 0 && errno == EINTR) n = send_fn_(fd_, &raw, sizeof raw, MSG_DONTWAIT | MSG_NOSIGNAL);
-  if (n == static_cast<ssize_t>(sizeof raw)) {
-    ++counters_.tx_frames;
-    return SendResult::sent;
-  }
-  return send_failed(n < 0 ? errno : EMSGSIZE);  // a short datagram write: the frame is not on the bus
+  return n < 0 ? send_failed(errno) : written(static_cast<std::size_t>(n));
+}
+
+SendResult SocketCanTransport::written(std::size_t bytes) noexcept {
+  if (bytes != sizeof(can_frame)) return send_failed(EMSGSIZE);  // a short datagram: not on the bus
+  ++counters_.tx_frames;
+  return SendResult::sent;
 }
 
 SendResult SocketCanTransport::send_failed(int err) noexcept {
@@ -278,8 +283,7 @@ std::size_t SocketCanTransport::send_batch(const CanFrame* frames, std::size_t n
     // Stage up to kBatch valid frames; invalid ones are refused here, as send() refuses them.
     std::size_t staged = 0;
     for (; i < n && staged < kBatch; ++i) {
-      if (frames[i].error || check_frame(frames[i]) != FrameFault::none) {
-        ++counters_.tx_invalid;
+      if (refused(frames[i])) {
         results[i] = SendResult::invalid_frame;
         continue;
       }
@@ -302,13 +306,8 @@ std::size_t SocketCanTransport::send_batch(const CanFrame* frames, std::size_t n
         continue;
       }
       for (std::size_t k = at; k < at + static_cast<std::size_t>(got); ++k) {
-        if (tx_msgs_[k].msg_len == sizeof(can_frame)) {
-          ++counters_.tx_frames;
-          results[tx_index_[k]] = SendResult::sent;
-          ++sent;
-        } else {
-          results[tx_index_[k]] = send_failed(EMSGSIZE);  // a short datagram: not on the bus
-        }
+        results[tx_index_[k]] = written(tx_msgs_[k].msg_len);
+        if (results[tx_index_[k]] == SendResult::sent) ++sent;
       }
       at += static_cast<std::size_t>(got);
     }

@@ -196,6 +196,10 @@ class SocketCanTransport final : public Transport {
   static constexpr std::size_t kControlBytes =
       CMSG_SPACE(sizeof(struct timespec)) + CMSG_SPACE(sizeof(std::uint32_t)) + 64;
 
+  /// Counts and refuses an error frame or a frame failing check_frame(); false for the others.
+  bool refused(const CanFrame& frame) noexcept;
+  /// Counts a datagram of `bytes` the kernel took and gives its result (short: failed).
+  SendResult written(std::size_t bytes) noexcept;
   /// Counts a send that failed with err and gives its result.
   SendResult send_failed(int err) noexcept;
   void take(const mmsghdr& msg, const can_frame& raw, std::int64_t now_ns, std::int64_t shift_ns,

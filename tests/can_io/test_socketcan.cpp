@@ -72,6 +72,19 @@ std::unique_ptr<SocketCanTransport> over(Pair& pair, SocketCanOptions options = 
   return std::make_unique<SocketCanTransport>(pair.transport_end, "pair", std::move(options), send_fn);
 }
 
+/// A transport over the pair whose sendmmsg is `send_many` (the system call, or a test's stand-in).
+std::unique_ptr<SocketCanTransport> batching(Pair& pair, SocketCanTransport::SendManyFunction send_many) {
+  return std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send, send_many);
+}
+
+/// An error frame: the controller went bus-off.
+CanFrame bus_off() {
+  CanFrame err;
+  err.error = true;
+  err.id = CAN_ERR_BUSOFF;
+  return err;
+}
+
 std::vector<TimedFrame> drain(Transport& t) {
   std::vector<TimedFrame> all;
   TimedFrame buf[8];
@@ -341,10 +354,7 @@ TEST(SocketCanIo, SendWritesOneStructCanFrame) {
 TEST(SocketCanIo, SendRefusesErrorFramesAndInvalidFrames) {
   Pair pair;
   auto t = over(pair);
-  CanFrame err;
-  err.error = true;
-  err.id = CAN_ERR_BUSOFF;
-  EXPECT_EQ(t->send(err), SendResult::invalid_frame);
+  EXPECT_EQ(t->send(bus_off()), SendResult::invalid_frame);
   EXPECT_EQ(t->send(data_frame(0x800, {})), SendResult::invalid_frame);
   EXPECT_EQ(t->counters().tx_invalid, 2u);
   can_frame r{};
@@ -439,8 +449,7 @@ std::vector<CanFrame> cycle_frames() {
 
 TEST(SocketCanIo, SendBatchPutsTheCycleFramesOnTheBusInOrderInOneSendmmsg) {
   Pair pair;
-  auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
-                                                &count_sendmmsg);
+  auto t = batching(pair, &count_sendmmsg);
   const std::vector<CanFrame> frames = cycle_frames();
   std::vector<SendResult> results(frames.size(), SendResult::failed);
   g_many_calls = 0;
@@ -462,10 +471,7 @@ TEST(SocketCanIo, SendBatchPutsTheCycleFramesOnTheBusInOrderInOneSendmmsg) {
 TEST(SocketCanIo, SendBatchRefusesInvalidFramesAndSendsTheRest) {
   Pair pair;
   auto t = over(pair);
-  CanFrame err;
-  err.error = true;
-  err.id = CAN_ERR_BUSOFF;
-  const CanFrame frames[] = {data_frame(0x064, {1}), err, data_frame(0x800, {}), data_frame(0x078, {4})};
+  const CanFrame frames[] = {data_frame(0x064, {1}), bus_off(), data_frame(0x800, {}), data_frame(0x078, {4})};
   SendResult results[4] = {};
   EXPECT_EQ(t->send_batch(frames, 4, results), 2u);
   EXPECT_EQ(results[0], SendResult::sent);
@@ -497,8 +503,7 @@ int first_then_enobufs(int fd, mmsghdr* msgs, unsigned int n, int flags) {
 
 TEST(SocketCanIo, SendBatchGivesEachFrameTheResultOneSendWouldHave) {
   Pair pair;
-  auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
-                                                &first_then_enobufs);
+  auto t = batching(pair, &first_then_enobufs);
   const std::vector<CanFrame> frames = cycle_frames();
   std::vector<SendResult> results(frames.size(), SendResult::sent);
   g_many_calls = 0;
@@ -543,8 +548,7 @@ int short_first_message(int fd, mmsghdr* msgs, unsigned int n, int flags) {
 TEST(SocketCanIo, SendBatchRetriesAnInterruptedCallOnceAndFailsAShortDatagram) {
   {
     Pair pair;
-    auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
-                                                  &eintr_once_then_send);
+    auto t = batching(pair, &eintr_once_then_send);
     const std::vector<CanFrame> frames = cycle_frames();
     std::vector<SendResult> results(frames.size(), SendResult::failed);
     g_many_calls = 0;
@@ -554,8 +558,7 @@ TEST(SocketCanIo, SendBatchRetriesAnInterruptedCallOnceAndFailsAShortDatagram) {
   }
   {
     Pair pair;
-    auto t = std::make_unique<SocketCanTransport>(pair.transport_end, "pair", SocketCanOptions{}, &::send,
-                                                  &short_first_message);
+    auto t = batching(pair, &short_first_message);
     const std::vector<CanFrame> frames = cycle_frames();
     std::vector<SendResult> results(frames.size(), SendResult::sent);
     EXPECT_EQ(t->send_batch(frames.data(), frames.size(), results.data()), 3u);
