@@ -247,11 +247,17 @@ fast_calls = strace_calls("sim_fast.strace") if have("sim_fast.strace") else Non
 fast_cycles = fast_sum["cycles"] if fast_sum else None
 
 
-def load_row(runs, bus):
-    for name, b in runs.items():
-        if name.startswith("BM_LoadRun/") and "/bus:%d/" % bus in name + "/":
+def first_run(runs, name, arg=None):
+    """The first run of benchmark NAME with arguments (`NAME/...`), with argument ARG (e.g.
+    "bus:2") when given; None when there is none."""
+    for key, b in runs.items():
+        if key.startswith(name + "/") and (arg is None or "/%s/" % arg in key + "/"):
             return b
     return None
+
+
+def load_row(runs, bus):
+    return first_run(runs, "BM_LoadRun", "bus:%d" % bus)
 
 
 # The goals' node rows: the SocketCAN transport on the socketpair with the kernel's filter, the
@@ -259,16 +265,8 @@ def load_row(runs, bus):
 sp_normal = load_row(nload, 2)
 sp_fifo = load_row(nfifo, 2)
 
-
-def sleep_floor(runs):
-    for name, b in runs.items():
-        if name.startswith("BM_SleepFloor/"):
-            return b
-    return None
-
-
-floor_normal = sleep_floor(nload)  # bench_node's bare clock_nanosleep loop, in the same run
-floor_fifo_sleep = sleep_floor(nfifo)
+floor_normal = first_run(nload, "BM_SleepFloor")  # bench_node's bare clock_nanosleep loop, in the same run
+floor_fifo_sleep = first_run(nfifo, "BM_SleepFloor")
 floor_fifo = cyclictest_floor("floor_fifo")
 
 # --- goals --------------------------------------------------------------------------------------

@@ -42,12 +42,13 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <atomic>
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <cmath>
 #include <memory>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -190,6 +191,13 @@ double quantile_us(std::vector<std::int64_t> v, double q) {
   std::sort(v.begin(), v.end());
   const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size()))) - 1;
   return static_cast<double>(v[std::min(i, v.size() - 1)]) / 1000.0;
+}
+
+/// The counters NAME_p50_us, NAME_p99_us and NAME_max_us of a loop-timing distribution.
+void put_quantiles_us(benchmark::State& state, const std::string& name, const Quantiles& q) {
+  state.counters[name + "_p50_us"] = static_cast<double>(q.p50_ns) / 1e3;
+  state.counters[name + "_p99_us"] = static_cast<double>(q.p99_ns) / 1e3;
+  state.counters[name + "_max_us"] = static_cast<double>(q.max_ns) / 1e3;
 }
 
 struct ThreadUsage {
@@ -408,13 +416,9 @@ void BM_LoadRun(benchmark::State& state) {
     state.counters["dropped"] = static_cast<double>(b.rx_dropped + feed_end->refused());
     state.counters["cycles"] = static_cast<double>(out.timing.cycles);
     state.counters["overruns"] = static_cast<double>(out.timing.overruns);
-    state.counters["jitter_p50_us"] = static_cast<double>(out.timing.period_jitter.p50_ns) / 1e3;
-    state.counters["jitter_p99_us"] = static_cast<double>(out.timing.period_jitter.p99_ns) / 1e3;
-    state.counters["jitter_max_us"] = static_cast<double>(out.timing.period_jitter.max_ns) / 1e3;
+    put_quantiles_us(state, "jitter", out.timing.period_jitter);
     // Wake-up lateness (the cycle's start minus its deadline): cyclictest's "latency".
-    state.counters["lateness_p50_us"] = static_cast<double>(out.timing.lateness.p50_ns) / 1e3;
-    state.counters["lateness_p99_us"] = static_cast<double>(out.timing.lateness.p99_ns) / 1e3;
-    state.counters["lateness_max_us"] = static_cast<double>(out.timing.lateness.max_ns) / 1e3;
+    put_quantiles_us(state, "lateness", out.timing.lateness);
     state.counters["cycle_p99_us"] = static_cast<double>(out.timing.cycle.p99_ns) / 1e3;
     state.counters["deadline_tx_p50_us"] = quantile_us(latency.deadline_ns, 0.50);
     state.counters["deadline_tx_p99_us"] = quantile_us(latency.deadline_ns, 0.99);
@@ -452,9 +456,7 @@ void BM_SleepFloor(benchmark::State& state) {
     state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
     state.counters["wakeups_per_s"] =
         static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
-    state.counters["lateness_p50_us"] = static_cast<double>(t.lateness.p50_ns) / 1e3;
-    state.counters["lateness_p99_us"] = static_cast<double>(t.lateness.p99_ns) / 1e3;
-    state.counters["lateness_max_us"] = static_cast<double>(t.lateness.max_ns) / 1e3;
+    put_quantiles_us(state, "lateness", t.lateness);
     state.counters["jitter_p99_us"] = static_cast<double>(t.period_jitter.p99_ns) / 1e3;
     state.counters["jitter_max_us"] = static_cast<double>(t.period_jitter.max_ns) / 1e3;
   }
