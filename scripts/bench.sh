@@ -7,15 +7,15 @@
 #   --quick        a smoke run (under a minute on a built tree): tiny logs, short load runs, the
 #                  scenario suites and the 1 h drive left out. For CI: proves the script works;
 #                  its numbers mean nothing.
-#   --preset NAME  the CMake preset to build and measure (default release; CI's quick run uses
-#                  dev, which it has built already)
+#   --preset NAME  the CMake preset to build and measure (default release; CI's quick run names
+#                  release, which its release step has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 11 minutes on an idle 2-core machine (497 s on 2026-12-17 before the
-# three 60 s floor runs were added), most of it the six 60 s load runs of ulc_node (three buses,
-# normal and SCHED_FIFO), the platform's wake-up floor and the hour-long drive; run it on a quiet
-# machine, with nothing else building. The SCHED_FIFO runs (chrt -f 80, mlockall) need root or
-# CAP_SYS_NICE and CAP_IPC_LOCK; without them the report says "not run".
+# A full run takes about 11 minutes on an idle 2-core machine (686 s on 2026-12-17), most of it
+# the six 60 s load runs of ulc_node (three buses, normal and SCHED_FIFO), the platform's wake-up
+# floor and the hour-long drive; run it on a quiet machine, with nothing else building. The
+# SCHED_FIFO runs (chrt -f 80, mlockall) need root or CAP_SYS_NICE and CAP_IPC_LOCK; without them
+# the report says "not run".
 #
 # The sweep against the number of cars runs `$ULC_SWEEP_CMD` with {cars} replaced by the count
 # when it is set (for the robustness sweep program); otherwise it runs the scenario suite once
