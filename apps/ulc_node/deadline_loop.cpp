@@ -29,6 +29,10 @@ std::int64_t monotonic_now_ns() noexcept {
 }
 
 Wake wait_until(std::int64_t deadline_ns, pollfd* fds, std::size_t n) noexcept {
+  if (n == 0) {  // nothing to watch: one absolute sleep, no clock read, no poll set
+    sleep_until(deadline_ns);
+    return Wake::kDeadline;
+  }
   for (;;) {
     const std::int64_t left_ns = deadline_ns - monotonic_now_ns();
     const timespec timeout = to_timespec(left_ns > 0 ? left_ns : 0);

@@ -1,11 +1,14 @@
 #pragma once
 // The 50 Hz cadence of ulc_node: cycles start on absolute deadlines t0 + k * period of
 // CLOCK_MONOTONIC, so lateness in one cycle never shifts the next (no drift), and the wait in
-// between is a single poll over every file descriptor that can bring work (CAN, signals).
+// between is a single system call: clock_nanosleep(TIMER_ABSTIME) when no descriptor needs
+// watching (the node on CAN: signals are latched by a handler, shutdown_signals.hpp), else one
+// poll over the descriptors that cannot wait for the deadline (LCM commands).
 //
 // Real-time rules: wait_until() is the only place the loop blocks. It allocates nothing and
-// makes exactly one ppoll() per wake-up, finishing with clock_nanosleep(TIMER_ABSTIME) when
-// ppoll's relative timeout (rounded by the kernel) returns before the deadline.
+// makes one system call per wake-up: the clock_nanosleep, or one ppoll() finished with
+// clock_nanosleep(TIMER_ABSTIME) when ppoll's relative timeout (rounded by the kernel) returns
+// before the deadline. A signal handler's EINTR resumes the same sleep.
 
 #include <poll.h>
 
@@ -49,8 +52,9 @@ enum class Wake {
 
 /// Blocks until `deadline_ns` (CLOCK_MONOTONIC) or until one of `fds` has an event, whichever
 /// comes first. A descriptor with an event wins even when the deadline has also passed, so the
-/// caller drains input before stepping. fds may be empty (n == 0). Never throws; an unexpected
-/// ppoll error (not EINTR) is treated like a deadline wake-up after sleeping to the deadline.
+/// caller drains input before stepping. fds may be empty (n == 0): then it is one
+/// clock_nanosleep(TIMER_ABSTIME) to the deadline. Never throws; an unexpected ppoll error (not
+/// EINTR) is treated like a deadline wake-up after sleeping to the deadline.
 Wake wait_until(std::int64_t deadline_ns, pollfd* fds, std::size_t n) noexcept;
 
 }  // namespace ulc::node

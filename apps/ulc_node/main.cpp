@@ -271,7 +271,7 @@ int run(const NodeOptions& o, ShutdownSignals& signals) {
 
 int main(int argc, char** argv) {
   try {
-    // First, before LCM can start a thread: SIGINT/SIGTERM become a descriptor for the loop.
+    // First, before LCM can start a thread: SIGINT/SIGTERM are latched for the loop.
     ShutdownSignals signals;
     const ParseResult parsed = parse_options(argc, argv, apps::default_params_dir());
     if (!parsed.run) {

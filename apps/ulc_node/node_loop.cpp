@@ -8,9 +8,6 @@ namespace ulc::node {
 
 namespace {
 constexpr std::int64_t kFlushPeriodNs = 1'000'000'000;  // the record reaches the kernel each second
-// With --fast the signal descriptor is read at a deadline once this much wall-clock time has
-// passed (clock_gettime is a vDSO call, the read a system call): a signal is seen within 10 ms.
-constexpr std::int64_t kFastSignalCheckNs = 10'000'000;
 }  // namespace
 
 LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
@@ -23,12 +20,13 @@ LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
 
   DeadlineSchedule schedule(options.first_deadline_ns, kCyclePeriodNs);
   LoopTiming timing(kCyclePeriodNs);
-  // The wait watches only what cannot wait for the deadline: the signal descriptor, and LCM's
-  // when the commands come from LCM (its slot holds -1, ignored by ppoll, otherwise or once LCM
-  // has failed). The CAN socket is not watched: its frames carry the kernel's receive time, so
-  // draining them at the deadline gives the controller the same ages as draining on arrival.
+  // The wait watches only what cannot wait for the deadline: LCM's descriptor when the commands
+  // come from LCM (until LCM fails), else nothing: one clock_nanosleep. Signals need no
+  // descriptor (a handler latches them). The CAN socket is not watched: its frames carry the
+  // kernel's receive time, so draining them at the deadline gives the controller the same ages
+  // as draining on arrival.
   const bool lcm_polled = !fast && node.command_source() == CommandSource::kLcm;
-  pollfd fds[2] = {{signals.fd(), POLLIN, 0}, {-1, POLLIN, 0}};
+  pollfd lcm_fd{-1, POLLIN, 0};
   const std::int64_t end_ns = options.duration_ns > 0
                                   ? options.first_deadline_ns + options.duration_ns
                                   : INT64_MAX;
@@ -37,34 +35,24 @@ LoopOutcome run_loop(UlcNode& node, ShutdownSignals& signals, SimWorld* world,
   std::int64_t next_flush_ns = options.first_deadline_ns + kFlushPeriodNs;
   LoopOutcome outcome;
   outcome.first_cycle_ns = options.first_deadline_ns;
-  std::int64_t next_signal_check_ns = wall_start;
 
   for (;;) {
     const std::int64_t deadline = schedule.next_deadline_ns();
     const std::int64_t wake = world != nullptr ? std::min(deadline, world->next_tick_ns())
                                                : deadline;
-    bool check_signals = false;
     bool lcm_readable = false;
     if (fast) {
       virtual_now = wake;
-      if (wake == deadline) {
-        const std::int64_t wall = monotonic_now_ns();
-        check_signals = wall >= next_signal_check_ns;
-        if (check_signals) next_signal_check_ns = wall + kFastSignalCheckNs;
-      }
     } else {
-      fds[1].fd = lcm_polled ? node.lcm_fd() : -1;
-      fds[0].revents = fds[1].revents = 0;
-      wait_until(wake + options.base_ns, fds, 2);
-      check_signals = (fds[0].revents & POLLIN) != 0;
+      lcm_fd.fd = lcm_polled ? node.lcm_fd() : -1;
+      lcm_fd.revents = 0;
+      wait_until(wake + options.base_ns, &lcm_fd, lcm_fd.fd >= 0 ? 1 : 0);
       // POLLHUP/POLLERR too: handling then finds LCM's error and the input stops polling it.
-      lcm_readable = fds[1].revents != 0;
+      lcm_readable = lcm_fd.revents != 0;
     }
-    if (check_signals) {
-      if (const int sig = signals.take(); sig != 0 && outcome.signal == 0 && !letting_go) {
-        outcome.signal = sig;
-        letting_go = true;
-      }
+    if (const int sig = signals.take(); sig != 0 && outcome.signal == 0 && !letting_go) {
+      outcome.signal = sig;
+      letting_go = true;
     }
     const std::int64_t t = now();
     if (world != nullptr) world->advance_to(t);

@@ -6,21 +6,21 @@
 // run with --sim (simulated time 0 = start). With --fast there is no waiting at all: time jumps
 // from one piece of work to the next, and only the step and cycle durations are wall-clock.
 //
-// One wake-up per cycle (real time). The loop sleeps in one ppoll until the next deadline (or,
-// with --sim, the next 1 ms world tick) and watches only the signal descriptor and, with
-// --command-source lcm, LCM's. The CAN transport is not watched: at the deadline every frame
+// One wake-up per cycle (real time). The loop sleeps until the next deadline (or, with --sim,
+// the next 1 ms world tick) in one clock_nanosleep(TIMER_ABSTIME), or, with --command-source
+// lcm, in one ppoll on LCM's descriptor. The CAN transport is not watched: at the deadline every frame
 // waiting is drained in one go, each stamped with its kernel receive time (SO_TIMESTAMPNS), so
 // the ages the controller sees are those of draining on arrival, and a full bus costs one
 // wake-up per cycle instead of one per frame burst. The socket's receive buffer holds several
 // cycles of a full bus (can_io::kReceiveBufferBytes); an overflow is counted (SO_RXQ_OVFL,
-// BusCounts::rx_dropped). Served sooner, and why:
-//   - SIGINT/SIGTERM: latched at once (the shutdown itself starts at the next cycle);
+// BusCounts::rx_dropped). Signals need no wake-up: a handler latches SIGINT/SIGTERM
+// (ShutdownSignals) and the loop reads the latch after every wake-up, so the shutdown starts with
+// the next cycle, as it would had the signal woken the loop. Served sooner, and why:
 //   - LCM commands (--command-source lcm): LCM gives the node no receive time, so a message is
 //     stamped when handled; handling it on arrival keeps its age (and the 100 ms TMOUT) true.
 //     With source can, LCM messages are only counted, once per cycle at the deadline.
 // With --fast nothing waits and nothing in the loop is a system call: LCM is handled once per
-// cycle, just before the step, and the signal descriptor is read at a deadline once 10 ms of
-// wall clock have passed since the last read. A cycle that
+// cycle, just before the step, and the signal latch is an atomic read. A cycle that
 // ends past the next deadline counts an overrun and the missed deadlines are skipped, never
 // caught up in a burst.
 //

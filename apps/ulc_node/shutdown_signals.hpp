@@ -1,9 +1,17 @@
 #pragma once
-// SIGINT and SIGTERM as a readable file descriptor (signalfd), so a shutdown request wakes the
-// loop's one poll like any other input, and is acted on between cycles, never inside one.
+// SIGINT and SIGTERM latched by a signal handler, so that the loop sees a shutdown request with
+// no system call of its own: the handler (sigaction, SA_RESTART) stores the first signal's
+// number in a lock-free atomic, and take() reads it between cycles, never inside one. The loop
+// sleeps with no descriptor for signals: a signal that interrupts its sleep (EINTR) only
+// shortens the wait, and the shutdown starts with the next cycle, as it would anyway.
 //
-// Construct it first thing in main(), before any thread starts (LCM may start one): the signals
-// are blocked for the process, and threads inherit the mask.
+// SA_RESTART: a system call that a handler interrupts elsewhere (the record's write, LCM's
+// receive thread) is restarted by the kernel rather than failing with EINTR; the calls the
+// kernel never restarts (clock_nanosleep, ppoll, recvmmsg with a timeout) are retried by their
+// callers on EINTR.
+//
+// One instance at a time (the handler writes to one process-wide latch); construct it first
+// thing in main(). The destructor puts the previous handlers back.
 
 #include <csignal>
 
@@ -11,21 +19,20 @@ namespace ulc::node {
 
 class ShutdownSignals {
  public:
-  /// Blocks SIGINT and SIGTERM and opens a non-blocking signalfd for them. Throws
-  /// std::system_error if the kernel refuses.
+  /// Installs the handler for SIGINT and SIGTERM. Throws std::system_error if the kernel
+  /// refuses, std::logic_error if another instance is alive.
   ShutdownSignals();
   ~ShutdownSignals();
   ShutdownSignals(const ShutdownSignals&) = delete;
   ShutdownSignals& operator=(const ShutdownSignals&) = delete;
 
-  int fd() const { return fd_; }
-
-  /// The signal number of a pending SIGINT/SIGTERM (consuming it), or 0 if none. Never blocks.
+  /// The number of the first SIGINT/SIGTERM since the last take() (consuming it), or 0 if none.
+  /// A load and a store of one atomic: no system call, never blocks.
   int take() noexcept;
 
  private:
-  int fd_ = -1;
-  sigset_t previous_mask_{};
+  struct sigaction previous_int_ {};
+  struct sigaction previous_term_ {};
 };
 
 }  // namespace ulc::node

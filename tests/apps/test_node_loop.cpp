@@ -3,11 +3,13 @@
 // the frames reach the step with ages from their kernel receive times, not from the drain.
 
 #include <gtest/gtest.h>
+#include <pthread.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <csignal>
 #include <memory>
 #include <stdexcept>
 #include <thread>
@@ -106,10 +108,32 @@ TEST(RunLoop, FramesArrivingBetweenDeadlinesDoNotWakeTheLoop) {
   stop = true;
   feeder.join();
   ASSERT_EQ(controller.seen.size(), 3U);
-  // One sleep per cycle (a ppoll, perhaps finished by a clock_nanosleep): at most two voluntary
+  // One sleep per cycle (one clock_nanosleep to the deadline): at most two voluntary
   // switches per cycle, where waking on the socket would give one per frame (about 60).
   EXPECT_LE(after.ru_nvcsw - before.ru_nvcsw, 2 * 3 + 2);
   EXPECT_GE(node.bus_counts().frames_received, 10U);
+}
+
+TEST(RunLoop, ASignalDuringTheSleepStartsTheShutdownWithTheNextCycle) {
+  PairRig rig;
+  RecordingController controller;
+  UlcNode node(*rig.transport, controller, nullptr, nullptr);
+  ShutdownSignals signals;
+  const pthread_t loop_thread = pthread_self();
+  LoopOptions options;
+  options.first_deadline_ns = monotonic_now_ns() + 20 * kMs;
+  std::thread sender([&] {
+    struct timespec ms30 {0, 30'000'000};
+    nanosleep(&ms30, nullptr);  // in the sleep between the cycles at 20 and 40 ms
+    pthread_kill(loop_thread, SIGTERM);
+  });
+  options.duration_ns = 0;  // only a signal ends the run
+  options.release_cycles = 2;
+  const LoopOutcome out = run_loop(node, signals, nullptr, nullptr, nullptr, options);
+  sender.join();
+  EXPECT_EQ(out.signal, SIGTERM);
+  // The cycle at 20 ms before the signal (sent at 30 ms), then the two of letting go.
+  EXPECT_GE(controller.seen.size(), 3U);
 }
 
 }  // namespace
