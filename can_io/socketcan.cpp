@@ -237,6 +237,7 @@ SocketCanTransport::SocketCanTransport(int fd, std::string name, SocketCanOption
     msgs_[k].msg_hdr.msg_iov = &iov_[k];
     msgs_[k].msg_hdr.msg_iovlen = 1;
     msgs_[k].msg_hdr.msg_control = control_[k].bytes;
+    ready_message(msgs_[k]);
     tx_iov_[k].iov_base = &tx_frames_[k];
     tx_iov_[k].iov_len = sizeof(can_frame);
     tx_msgs_[k].msg_hdr.msg_iov = &tx_iov_[k];
@@ -315,6 +316,12 @@ std::size_t SocketCanTransport::send_batch(const CanFrame* frames, std::size_t n
   return sent;
 }
 
+void SocketCanTransport::ready_message(mmsghdr& msg) noexcept {
+  msg.msg_hdr.msg_controllen = kControlBytes;
+  msg.msg_hdr.msg_flags = 0;
+  msg.msg_len = 0;
+}
+
 void SocketCanTransport::take(const mmsghdr& msg, const can_frame& raw, std::int64_t now_ns, std::int64_t shift_ns,
                               TimedFrame* out, std::size_t& n) noexcept {
   const RxControl rc = parse_rx_control(msg.msg_hdr);
@@ -349,12 +356,9 @@ std::size_t SocketCanTransport::receive(TimedFrame* out, std::size_t capacity) n
   std::size_t n = 0;
   while (n < capacity) {
     // Every datagram yields at most one frame, so asking for capacity - n never overfills out.
+    // Every message is ready for the kernel (control length, flags and length as set by
+    // ready_message()): the kernel writes only the ones it fills, which are made ready again below.
     const std::size_t want = std::min(kBatch, capacity - n);
-    for (std::size_t k = 0; k < want; ++k) {
-      msgs_[k].msg_hdr.msg_controllen = kControlBytes;
-      msgs_[k].msg_hdr.msg_flags = 0;
-      msgs_[k].msg_len = 0;
-    }
     const int got = ::recvmmsg(fd_, msgs_.data(), static_cast<unsigned>(want), MSG_DONTWAIT, nullptr);
     if (got < 0) {
       const int err = errno;
@@ -370,8 +374,10 @@ std::size_t SocketCanTransport::receive(TimedFrame* out, std::size_t capacity) n
     const std::int64_t real_now = clock_ns(CLOCK_REALTIME);
     const std::int64_t now = time_base_ == TimeBase::monotonic ? clock_ns(CLOCK_MONOTONIC) : real_now;
     const std::int64_t shift = now - real_now;
-    for (int k = 0; k < got; ++k) take(msgs_[static_cast<std::size_t>(k)], frames_[static_cast<std::size_t>(k)],
-                                       now, shift, out, n);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(got); ++k) {
+      take(msgs_[k], frames_[k], now, shift, out, n);
+      ready_message(msgs_[k]);
+    }
     if (static_cast<std::size_t>(got) < want) break;  // the socket is drained
   }
   return n;

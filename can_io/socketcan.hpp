@@ -202,6 +202,10 @@ class SocketCanTransport final : public Transport {
   SendResult written(std::size_t bytes) noexcept;
   /// Counts a send that failed with err and gives its result.
   SendResult send_failed(int err) noexcept;
+  /// Sets what the kernel overwrites in a received message back for the next recvmmsg (the
+  /// control buffer's length, the flags, the datagram length); the kernel leaves the messages it
+  /// did not fill as they were, so after a call only the filled ones need it.
+  static void ready_message(mmsghdr& msg) noexcept;
   void take(const mmsghdr& msg, const can_frame& raw, std::int64_t now_ns, std::int64_t shift_ns,
             TimedFrame* out, std::size_t& n) noexcept;
 
