@@ -11,9 +11,10 @@
 #                  release, which its release step has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 11 minutes on an idle 2-core machine (686 s on 2026-12-17), most of it
-# the six 60 s load runs of ulc_node (three buses, normal and SCHED_FIFO), the platform's wake-up
-# floor and the hour-long drive; run it on a quiet machine, with nothing else building. The
+# A full run takes about 11 minutes on an idle 2-core machine (686 s on 2026-12-17, 60 s less
+# since the SCHED_FIFO BM_SleepFloor runs beside cyclictest), most of it the six 60 s load runs of
+# ulc_node (three buses, normal and SCHED_FIFO), the platform's wake-up floor and the hour-long
+# drive; run it on a quiet machine, with nothing else building. The
 # SCHED_FIFO runs (chrt -f 80, mlockall) need root or CAP_SYS_NICE and CAP_IPC_LOCK; without them
 # the report says "not run".
 #
@@ -34,7 +35,7 @@ while [ $# -gt 0 ]; do
     --preset) preset="$2"; shift ;;
     --out) out="$2"; shift ;;
     --keep) keep="$2"; shift ;;
-    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "bench.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -189,7 +190,8 @@ strace -ff -o "$W/node_strace/t" "$BUILD/bench/node/bench_node" --benchmark_filt
 # The same under SCHED_FIFO with memory locked, where permitted (root, CAP_SYS_NICE and
 # CAP_IPC_LOCK); the report says "not run" otherwise.
 if chrt -f 80 true 2>/dev/null; then
-  fifo_cmd=(chrt -f 80 "$BUILD/bench/node/bench_node" --lock-memory --benchmark_filter="$load_filter")
+  fifo_cmd=(chrt -f 80 "$BUILD/bench/node/bench_node" --lock-memory --benchmark_filter="BM_LoadRun/s:$LOAD_S/")
+  if [ "$quick" = 1 ]; then fifo_cmd=(chrt -f 80 "$BUILD/bench/node/bench_node" --lock-memory --benchmark_filter="BM_LoadRun/s:$LOAD_S/bus:2"); fi
   echo "bench.sh: node_load_fifo" >&2
   note_cmd node_load_fifo "${fifo_cmd[*]}"
   echo "node_load_fifo $(loadavg)" >> "$W/load.txt"
@@ -202,9 +204,20 @@ fi
 # clock_nanosleep loop with memory locked at the node's 20 ms period, as long as a load run; its
 # latency (wake-up minus deadline) is the floor under the node's lateness. --default-system: the
 # system untuned (no /dev/cpu_dma_latency), as the node runs. Its CPU is not used (its main
-# thread wakes every 10 ms too): BM_SleepFloor gives the CPU of a bare wake-up.
+# thread wakes every 10 ms too): BM_SleepFloor gives the CPU of a bare wake-up. The two bare
+# loops run at the same time, so that they sample the same minute of the platform: on a shared
+# or virtual machine the wake-up tail changes from one minute to the next by more than any
+# difference between two bare loops (two runs one after the other differed 10x at p99).
 if chrt -f 80 true 2>/dev/null; then
+  floor_cmd=(chrt -f 80 "$BUILD/bench/node/bench_node" --lock-memory --benchmark_filter="BM_SleepFloor/s:$LOAD_S/")
+  echo "bench.sh: node_floor_fifo" >&2
+  note_cmd node_floor_fifo "${floor_cmd[*]}"
+  echo "node_floor_fifo $(loadavg)" >> "$W/load.txt"
+  "${floor_cmd[@]}" --benchmark_out="$W/node_floor_fifo.json" --benchmark_out_format=json \
+    > "$W/node_floor_fifo.console" 2>&1 &
+  floor_pid=$!
   timed floor_fifo cyclictest -q -i 20000 -D "$LOAD_S" -h 25000 --default-system -m -p 80 --json="$W/floor_fifo.json"
+  wait "$floor_pid" || { cat "$W/node_floor_fifo.console" >&2; exit 1; }
 fi
 
 # --- ulc_decode and its peers on the same log; scaling 1x, 4x, 16x ---------------------------

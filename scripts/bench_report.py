@@ -209,6 +209,7 @@ cio = gb("can_io")
 ncyc = gb("node_cycle")
 nload = gb("node_load")
 nfifo = gb("node_load_fifo")
+nfloor_fifo = gb("node_floor_fifo")  # BM_SleepFloor under SCHED_FIFO, run beside cyclictest
 
 doc = []
 w = doc.append
@@ -266,7 +267,7 @@ sp_normal = load_row(nload, 2)
 sp_fifo = load_row(nfifo, 2)
 
 floor_normal = first_run(nload, "BM_SleepFloor")  # bench_node's bare clock_nanosleep loop, in the same run
-floor_fifo_sleep = first_run(nfifo, "BM_SleepFloor")
+floor_fifo_sleep = first_run(nfloor_fifo, "BM_SleepFloor") or first_run(nfifo, "BM_SleepFloor")
 floor_fifo = cyclictest_floor("floor_fifo")
 
 # --- goals --------------------------------------------------------------------------------------
@@ -474,11 +475,15 @@ for label, fl, ct, runs in [("normal", floor_normal, None, nload),
                      num(r["cpu_per_cycle_us"]), num(r["cpu_share_pct"])])
 if rows:
     w("### The platform's floor\n")
-    w(header("floor_fifo", ["node_load", "node_load_fifo"]))
+    w(header("floor_fifo", ["node_load", "node_floor_fifo"]))
     w("A bare loop that sleeps to absolute 20 ms deadlines (`clock_nanosleep(TIMER_ABSTIME)`) and"
-      " does nothing else, on this machine, for as long as a load run: `BM_SleepFloor` runs in the"
-      " same bench_node programs as the load runs (so under the same scheduling), and cyclictest"
-      " (rt-tests, SCHED_FIFO 80, memory locked) is the standard measure of the same. Its wake-up"
+      " does nothing else, on this machine, for as long as a load run: `BM_SleepFloor` runs in"
+      " bench_node under the scheduling of the load runs (with normal scheduling in the same"
+      " program; under SCHED_FIFO, as the load runs, in a program of its own at the same time as"
+      " cyclictest, rt-tests, SCHED_FIFO 80, memory locked, the standard measure of the same: two"
+      " bare loops in the same minute, where on a shared or virtual machine the tail of the"
+      " wake-ups changes from one minute to the next by more than any difference between two bare"
+      " loops). Its wake-up"
       " lateness (cyclictest's latency: wake-up minus deadline) is the floor under the node's, and"
       " its CPU the cost of one wake-up per cycle, which no node can go below. Period jitter is the"
       " difference of two consecutive latenesses, so it can reach twice the worst lateness. The"
