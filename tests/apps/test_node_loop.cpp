@@ -125,13 +125,13 @@ TEST(RunLoop, ASignalDuringTheSleepStartsTheShutdownWithTheNextCycle) {
   std::thread sender([&] {
     struct timespec ms30 {0, 30'000'000};
     nanosleep(&ms30, nullptr);  // in the sleep between the cycles at 20 and 40 ms
-    pthread_kill(loop_thread, SIGTERM);
+    pthread_kill(loop_thread, SIGINT);
   });
   options.duration_ns = 0;  // only a signal ends the run
   options.release_cycles = 2;
   const LoopOutcome out = run_loop(node, signals, nullptr, nullptr, nullptr, options);
   sender.join();
-  EXPECT_EQ(out.signal, SIGTERM);
+  EXPECT_EQ(out.signal, SIGINT);
   // The cycle at 20 ms before the signal (sent at 30 ms), then the two of letting go.
   EXPECT_GE(controller.seen.size(), 3U);
 }

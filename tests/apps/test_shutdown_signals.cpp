@@ -69,14 +69,14 @@ TEST(ShutdownSignals, ASignalDuringTheSleepIsLatchedAndTheSleepRunsToItsDeadline
   std::thread sender([&] {
     struct timespec ms5 {0, 5'000'000};
     nanosleep(&ms5, nullptr);
-    sent = pthread_kill(sleeper, SIGTERM) == 0;
+    sent = pthread_kill(sleeper, SIGINT) == 0;
   });
   const std::int64_t deadline = monotonic_now_ns() + 30'000'000;
   EXPECT_EQ(wait_until(deadline, nullptr, 0), Wake::kDeadline);  // EINTR resumes the sleep
   EXPECT_GE(monotonic_now_ns(), deadline);
   sender.join();
   ASSERT_TRUE(sent);
-  EXPECT_EQ(s.take(), SIGTERM);
+  EXPECT_EQ(s.take(), SIGINT);
 }
 
 }  // namespace
