@@ -9,9 +9,11 @@ EffectiveConfig intake_config(const dbw::UlcCfg& cfg, bool fresh,
                               LimitFlags& limits) noexcept {
   const dbw::UlcCfg wire = fresh ? cfg : dbw::UlcCfg{};
   namespace r = spec_range;
+  // The table is read only when its value is used (a LIN_ACCEL of 0 or not finite).
+  const bool lin_accel_default = wire.lin_accel_mps2 == 0.0 || !std::isfinite(wire.lin_accel_mps2);
   const ConfigField la =
       config_field(wire.lin_accel_mps2, r::kLinAccelMin_mps2, r::kLinAccelMax_mps2,
-                   interpolate(defaults.lin_accel, std::fabs(table_speed_mps)));
+                   lin_accel_default ? interpolate(defaults.lin_accel, std::fabs(table_speed_mps)) : 0.0);
   const ConfigField ld = config_field(wire.lin_decel_mps2, r::kLinDecelMin_mps2,
                                       r::kLinDecelMax_mps2, defaults.lin_decel_mps2);
   const ConfigField lt = config_field(wire.lat_accel_mps2, r::kLatAccelMin_mps2,

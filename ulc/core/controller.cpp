@@ -1,6 +1,7 @@
 #include "ulc/core/controller.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 #include <string>
 
@@ -510,15 +511,28 @@ void Controller::count(const Diagnostics& d, const Outputs& out) noexcept {
   if (sup.clear_forward) ++c.clears_forwarded;
   if (pre_st && !s_.pre_st) ++c.steering_preemptions;
   if (pre_pd && !s_.pre_pd) ++c.pedal_preemptions;
-  for (const auto& [now, before] : {std::pair<AxisReason, AxisReason>{sup.steering.reason, s_.steering_reason},
-                                    {sup.pedals.reason, s_.pedals_reason},
-                                    {sup.shift.reason, s_.shift_reason}}) {
-    if (now != before && is_stale(now)) ++c.stale_reports;
-    if (now != before && is_module_fault(now)) ++c.module_faults;
+  const auto count_reason = [&c](AxisReason now, AxisReason before) {
+    if (now == before) return;
+    if (is_stale(now)) ++c.stale_reports;
+    if (is_module_fault(now)) ++c.module_faults;
+  };
+  count_reason(sup.steering.reason, s_.steering_reason);
+  count_reason(sup.pedals.reason, s_.pedals_reason);
+  count_reason(sup.shift.reason, s_.shift_reason);
+  // Only the limits that acted: their flags as one bit each (eight flags per 8-byte load, the
+  // multiply gathers the low bit of each byte into the top byte), then one increment per set
+  // bit; a loop over every flag costs five times as much.
+  static_assert(sizeof(bool) == 1 && kLimitCount <= 64, "eight flags per load, one word of bits");
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "flag k is byte k of the load");
+  std::uint64_t acted = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= kLimitCount; i += 8) {
+    std::uint64_t bytes = 0;
+    std::memcpy(&bytes, &d.limits.acted[i], sizeof bytes);
+    acted |= ((bytes * 0x0102040810204080ULL) >> 56) << i;
   }
-  for (std::size_t i = 0; i < kLimitCount; ++i) {
-    if (d.limits.acted[i]) ++c.limits[i];
-  }
+  for (; i < kLimitCount; ++i) acted |= static_cast<std::uint64_t>(d.limits.acted[i]) << i;
+  for (; acted != 0; acted &= acted - 1) ++c.limits[static_cast<std::size_t>(__builtin_ctzll(acted))];
   s_.mode = d.reference.mode;
   s_.command_fresh = sup.command_fresh;
   s_.config_fresh = sup.config_fresh;

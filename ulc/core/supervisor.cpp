@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <utility>
 
 namespace ulc::core {
 namespace {
@@ -34,19 +33,33 @@ std::int64_t add_ns(std::int64_t now_ns, std::int64_t d_ns) noexcept {
 // Sums of 20 ms steps are not exact in binary: 10 steps are 0.2 s, not 0.19999999999999998.
 constexpr double kTimeEps_s = 1e-9;
 
-std::int64_t seconds_to_ns(double s) noexcept { return static_cast<std::int64_t>(std::llround(s * 1e9)); }
+// llround(s * 1e9): rounded half away from zero. Inside +-2^62 ns by the exact split into the
+// truncated integer and the fraction (both exact in a double), which costs a few instructions
+// instead of libm's llround (~130, three times a step while the modules report EN=1).
+std::int64_t seconds_to_ns(double s) noexcept {
+  constexpr double kSplitLimit_ns = static_cast<double>(std::int64_t{1} << 62);
+  const double ns = s * 1e9;
+  if (ns > -kSplitLimit_ns && ns < kSplitLimit_ns) {
+    auto whole = static_cast<std::int64_t>(ns);  // toward zero
+    const double fraction = ns - static_cast<double>(whole);
+    if (fraction >= 0.5) ++whole;
+    if (fraction <= -0.5) --whole;
+    return whole;
+  }
+  return static_cast<std::int64_t>(std::llround(ns));
+}
 
 // One foreign id: extends its preemption window while its latest frame is enabled and fresh;
 // a fresh disabling frame (EN=0) ends the window when it was received (the sender let go).
 // Returns whether the id is occupied: its latest frame is younger than foreign_command_s
 // (enabled) or foreign_release_s (disabled: the sender may still be there, sending EN=0).
 template <class Cmd>
-bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::int64_t now_ns,
-                   Supervisor::ForeignWindow& w) noexcept {
+bool track_foreign(const Stamped<Cmd>& f, const params::TimeoutParams& t, std::int64_t foreign_command_ns,
+                   std::int64_t now_ns, Supervisor::ForeignWindow& w) noexcept {
   if (!fresh(f.age_s, t.foreign_command_s)) return false;
   const std::int64_t received_ns = add_ns(now_ns, -seconds_to_ns(f.age_s));
   if (f.msg.en) {
-    const std::int64_t until = add_ns(received_ns, seconds_to_ns(t.foreign_command_s));
+    const std::int64_t until = add_ns(received_ns, foreign_command_ns);
     if (!w.seen || until > w.until_ns) w.until_ns = until;
     if (!w.seen || received_ns > w.enabled_ns) w.enabled_ns = received_ns;
     w.seen = true;
@@ -109,8 +122,10 @@ struct ReasonChain {
 
 Supervisor::Supervisor(const params::ControllerParams& p) noexcept
     : t_(p.timeouts),
-      clear_grace_s_(p.supervisor.clear_grace_s),
-      enable_window_ns_(seconds_to_ns(p.timeouts.module_enable_s)) {}
+      clear_grace_ns_(seconds_to_ns(p.supervisor.clear_grace_s)),
+      enable_window_ns_(seconds_to_ns(p.timeouts.module_enable_s)),
+      foreign_command_ns_(seconds_to_ns(p.timeouts.foreign_command_s)),
+      foreign_ulc_ns_(seconds_to_ns(p.timeouts.foreign_ulc_s)) {}
 
 void Supervisor::reset() noexcept { s_ = State{}; }
 
@@ -141,7 +156,9 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
 
   // --- Vehicle reports: fresh and holding finite numbers where the core reads them.
   const bool steer_rep_recent = fresh(in.steering.age_s, t_.steering_report_s);
-  const bool steer_rep_plausible = plausible_angle(in.steering.msg) && plausible_speed(in.steering.msg);
+  const bool steer_angle_plausible = plausible_angle(in.steering.msg);
+  const bool steer_speed_plausible = plausible_speed(in.steering.msg);
+  const bool steer_rep_plausible = steer_angle_plausible && steer_speed_plausible;
   r.steering_report_fresh = steer_rep_recent && steer_rep_plausible;
   const bool wheels_recent = fresh(in.wheel_speed.age_s, t_.wheel_speed_s);
   const bool wheels_plausible = plausible(in.wheel_speed.msg);
@@ -155,13 +172,17 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   const bool brake_rep_fresh = fresh(in.brake.age_s, t_.brake_report_s);
   const bool throttle_rep_fresh = fresh(in.throttle.age_s, t_.throttle_report_s);
   r.gear_report_fresh = fresh(in.gear.age_s, t_.gear_report_s);
-  for (const auto& [bad, field] :
-       {std::pair<bool, InputField>{steer_rep_recent && !plausible_angle(in.steering.msg), InputField::kSteeringAngle},
-        {steer_rep_recent && !plausible_speed(in.steering.msg), InputField::kSteeringSpeed},
-        {wheels_recent && !wheels_plausible, InputField::kWheelSpeed},
-        {brake_info_recent && !brake_info_plausible, InputField::kBrakeTorque},
-        {throttle_info_recent && !throttle_info_plausible, InputField::kAxleTorque}}) {
-    if (bad && r.implausible == InputField::kNone) r.implausible = field;
+  // The first implausible field, in this order.
+  if (steer_rep_recent && !steer_angle_plausible) {
+    r.implausible = InputField::kSteeringAngle;
+  } else if (steer_rep_recent && !steer_speed_plausible) {
+    r.implausible = InputField::kSteeringSpeed;
+  } else if (wheels_recent && !wheels_plausible) {
+    r.implausible = InputField::kWheelSpeed;
+  } else if (brake_info_recent && !brake_info_plausible) {
+    r.implausible = InputField::kBrakeTorque;
+  } else if (throttle_info_recent && !throttle_info_plausible) {
+    r.implausible = InputField::kAxleTorque;
   }
   r.invalid_input = (r.command_fresh && !r.command_valid) || r.implausible != InputField::kNone;
 
@@ -171,7 +192,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     r.override_cleared_now = s_.override_latched;
     s_.override_latched = false;
     s_.grace_active = true;
-    s_.grace_until_ns = add_ns(now_ns, seconds_to_ns(clear_grace_s_));
+    s_.grace_until_ns = add_ns(now_ns, clear_grace_ns_);
   }
   if (s_.grace_active && now_ns >= s_.grace_until_ns) s_.grace_active = false;
   const bool module_override = (steer_rep_recent && in.steering.msg.override) ||
@@ -185,9 +206,9 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.override_latched = s_.override_latched;
 
   // --- Preemption by other senders.
-  r.foreign_steering_present = track_foreign(in.foreign.steering, t_, now_ns, s_.steering_preempt);
-  r.foreign_brake_present = track_foreign(in.foreign.brake, t_, now_ns, s_.brake_preempt);
-  r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, now_ns, s_.throttle_preempt);
+  r.foreign_steering_present = track_foreign(in.foreign.steering, t_, foreign_command_ns_, now_ns, s_.steering_preempt);
+  r.foreign_brake_present = track_foreign(in.foreign.brake, t_, foreign_command_ns_, now_ns, s_.brake_preempt);
+  r.foreign_throttle_present = track_foreign(in.foreign.throttle, t_, foreign_command_ns_, now_ns, s_.throttle_preempt);
   // Another ULC: a foreign 0x078, or a module enabled by nothing on the bus. After a jump of
   // the clock (backwards, or ahead by more than the window) the times of the frames this ULC
   // sent move with it, so that the jump is not taken for time without EN=1 frames.
@@ -208,9 +229,8 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   s_.last_now_ns = now_ns;
   // A report back after a gap may carry old news (a delayed frame): its EN counts once it
   // has been fresh again for the window.
-  const auto unexplained = [&](double age_s, double limit_s, bool en, EnableWatch& watch,
+  const auto unexplained = [&](double age_s, bool is_fresh, bool en, EnableWatch& watch,
                                const ForeignWindow& w, std::uint32_t id) {
-    const bool is_fresh = fresh(age_s, limit_s);
     if (is_fresh && !watch.was_fresh) watch.back_ns = now_ns;
     if (!is_fresh && watch.was_fresh) watch.gap = true;
     watch.was_fresh = is_fresh;
@@ -218,18 +238,18 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     if (watch.gap && diff_ns(now_ns, watch.back_ns) < enable_window_ns) return;
     const std::int64_t received_ns = add_ns(now_ns, -seconds_to_ns(age_s));
     if (enable_explained(received_ns, watch.sent, watch.sent_ns, w, enable_window_ns)) return;
-    const std::int64_t until = add_ns(received_ns, seconds_to_ns(t_.foreign_ulc_s));
+    const std::int64_t until = add_ns(received_ns, foreign_ulc_ns_);
     if (!s_.unexplained_enable_seen || until >= s_.unexplained_enable_until_ns) {
       s_.unexplained_enable_until_ns = until;
       s_.unexplained_enable_id = id;
     }
     s_.unexplained_enable_seen = true;
   };
-  unexplained(in.steering.age_s, t_.steering_report_s, in.steering.msg.en, s_.steering_watch,
+  unexplained(in.steering.age_s, steer_rep_recent, in.steering.msg.en, s_.steering_watch,
               s_.steering_preempt, dbw::id::kSteeringReport);
-  unexplained(in.brake.age_s, t_.brake_report_s, in.brake.msg.enabled, s_.brake_watch, s_.brake_preempt,
+  unexplained(in.brake.age_s, brake_rep_fresh, in.brake.msg.enabled, s_.brake_watch, s_.brake_preempt,
               dbw::id::kBrakeReport);
-  unexplained(in.throttle.age_s, t_.throttle_report_s, in.throttle.msg.enabled, s_.throttle_watch,
+  unexplained(in.throttle.age_s, throttle_rep_fresh, in.throttle.msg.enabled, s_.throttle_watch,
               s_.throttle_preempt, dbw::id::kThrottleReport);
   const bool unexplained_enable = s_.unexplained_enable_seen && now_ns < s_.unexplained_enable_until_ns;
   const bool ulc_report = fresh(in.foreign.ulc_report.age_s, t_.foreign_ulc_s);

@@ -124,8 +124,10 @@ class Supervisor {
 
  private:
   params::TimeoutParams t_;
-  double clear_grace_s_;
-  std::int64_t enable_window_ns_;  ///< t_.module_enable_s in ns
+  std::int64_t clear_grace_ns_;      ///< supervisor.clear_grace_s in ns
+  std::int64_t enable_window_ns_;    ///< t_.module_enable_s in ns
+  std::int64_t foreign_command_ns_;  ///< t_.foreign_command_s in ns
+  std::int64_t foreign_ulc_ns_;      ///< t_.foreign_ulc_s in ns
 
   struct State {
     bool have_command_count = false;
