@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ulc::sim {
 
@@ -12,7 +13,13 @@ LateralModel::LateralModel(const params::VehicleParams& vehicle,
       wheelbase_m_(vehicle.wheelbase_m),
       mass_kg_(mass_kg),
       p_(p),
-      dt_s_(dt_s) {}
+      dt_s_(dt_s),
+      stiffness_sum_(p.cornering_stiffness_front_npr + p.cornering_stiffness_rear_npr),
+      stiffness_moment_(a_m_ * p.cornering_stiffness_front_npr - b_m_ * p.cornering_stiffness_rear_npr),
+      stiffness_inertia_(a_m_ * a_m_ * p.cornering_stiffness_front_npr +
+                         b_m_ * b_m_ * p.cornering_stiffness_rear_npr),
+      dt_b0_(dt_s * (p.cornering_stiffness_front_npr / mass_kg)),
+      dt_b1_(dt_s * (a_m_ * p.cornering_stiffness_front_npr / p.yaw_inertia_kgm2)) {}
 
 void LateralModel::reset(double x_m, double y_m, double yaw_rad) {
   pose_ << x_m, y_m, yaw_rad;
@@ -28,31 +35,44 @@ double LateralModel::understeer_gradient() const {
 }
 
 void LateralModel::step(double u, double delta) {
-  const double r_kin = u * std::tan(delta) / wheelbase_m_;
-  const Eigen::Vector2d kinematic(b_m_ * r_kin, r_kin);
-
   const double span = p_.dynamic_above_mps - p_.kinematic_below_mps;
   weight_ = span > 0.0 ? std::clamp((u - p_.kinematic_below_mps) / span, 0.0, 1.0)
                        : (u >= p_.dynamic_above_mps ? 1.0 : 0.0);
 
   if (weight_ > 0.0) {
-    const double cf = p_.cornering_stiffness_front_npr;
-    const double cr = p_.cornering_stiffness_rear_npr;
-    const double m = mass_kg_;
-    const double iz = p_.yaw_inertia_kgm2;
-    const double a = a_m_;
-    const double b = b_m_;
-    Eigen::Matrix2d A;
-    A << -(cf + cr) / (m * u), -u - (a * cf - b * cr) / (m * u),  //
-        -(a * cf - b * cr) / (iz * u), -(a * a * cf + b * b * cr) / (iz * u);
-    const Eigen::Vector2d B(cf / m, a * cf / iz);
-    const Eigen::Matrix2d M = Eigen::Matrix2d::Identity() - dt_s_ * A;
-    dynamic_ = M.inverse() * (dynamic_ + dt_s_ * B * delta);
-  } else {
-    dynamic_ = kinematic;
+    // x+ = (I - dt A)^-1 (x + dt B delta), spelled out as Eigen's 2x2 inverse and product
+    // compute it (the same operations in the same order, so the same bits), with the
+    // speed-independent parts of A and B from the constructor.
+    const double mu = mass_kg_ * u;
+    const double izu = p_.yaw_inertia_kgm2 * u;
+    const double a00 = -stiffness_sum_ / mu;
+    const double a01 = -u - stiffness_moment_ / mu;
+    const double a10 = -stiffness_moment_ / izu;
+    const double a11 = -stiffness_inertia_ / izu;
+    const double m00 = 1.0 - dt_s_ * a00;
+    const double m01 = 0.0 - dt_s_ * a01;
+    const double m10 = 0.0 - dt_s_ * a10;
+    const double m11 = 1.0 - dt_s_ * a11;
+    const double inv_det = 1.0 / (m00 * m11 - m10 * m01);
+    const double v0 = dynamic_(0) + dt_b0_ * delta;
+    const double v1 = dynamic_(1) + dt_b1_ * delta;
+    dynamic_(0) = m11 * inv_det * v0 + -m01 * inv_det * v1;
+    dynamic_(1) = -m10 * inv_det * v0 + m00 * inv_det * v1;
   }
 
-  const Eigen::Vector2d next = (1.0 - weight_) * kinematic + weight_ * dynamic_;
+  Eigen::Vector2d next;
+  if (weight_ == 1.0 && u <= std::numeric_limits<double>::max() && dynamic_(0) != 0.0 &&
+      dynamic_(1) != 0.0) {
+    // Fully dynamic: (1 - w) x_k + w x_dyn is x_dyn to the bit (0 x_k is a zero for a finite
+    // u, and a zero added to a non-zero x_dyn leaves it), so the kinematic state and its tan
+    // are not computed.
+    next = dynamic_;
+  } else {
+    const double r_kin = u * std::tan(delta) / wheelbase_m_;
+    const Eigen::Vector2d kinematic(b_m_ * r_kin, r_kin);
+    if (!(weight_ > 0.0)) dynamic_ = kinematic;
+    next = (1.0 - weight_) * kinematic + weight_ * dynamic_;
+  }
   const double vy_dot = (next(0) - state_(0)) / dt_s_;
   state_ = next;
   lat_accel_mps2_ = u * state_(1) + vy_dot;

@@ -55,6 +55,11 @@ class LateralModel {
   double mass_kg_;
   params::SimParams::Lateral p_;
   double dt_s_;
+  double stiffness_sum_;      ///< C_f + C_r
+  double stiffness_moment_;   ///< a C_f - b C_r
+  double stiffness_inertia_;  ///< a^2 C_f + b^2 C_r
+  double dt_b0_;              ///< dt B(0) = dt C_f / m
+  double dt_b1_;              ///< dt B(1) = dt a C_f / I_z
 
   Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();     ///< [X, Y, psi]
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();    ///< blended [v_y, r]
