@@ -148,6 +148,20 @@ else
   gbench scenario bench_scenario "${AGG[@]}"
 fi
 
+# Instructions per core step and per simulated second (callgrind, counted inside the function
+# only: --toggle-collect), the figures a loaded machine does not blur. The step is averaged
+# over the calls of a 0.3 s benchmark run; the simulated second is the first one of a fresh car
+# (one iteration: the car's state, and so the cost, changes from second to second).
+callgrind_calls() {  # NAME BINARY FILTER MIN_TIME FUNCTION
+  note_cmd "$1" "valgrind --tool=callgrind --toggle-collect='$5*' $BUILD/$2 --benchmark_filter=$3 --benchmark_min_time=$4"
+  echo "bench.sh: $1" >&2
+  valgrind --tool=callgrind --callgrind-out-file="$W/$1.callgrind" --toggle-collect="$5*" "$BUILD/$2" \
+    --benchmark_filter="$3" --benchmark_min_time="$4" > /dev/null 2>&1
+  callgrind_annotate --inclusive=yes --tree=caller "$W/$1.callgrind" > "$W/$1.txt"
+}
+callgrind_calls callgrind_step bench/core/bench_core BM_StepCruising 0.3 'ulc::core::Controller::step'
+callgrind_calls callgrind_sim bench/sim/bench_sim BM_SimulatedSecond 0.01 'ulc::sim::VirtualPacifica::advance_to'
+
 # --- simulator ---------------------------------------------------------------------------------
 gbench sim bench_sim "${AGG[@]}"
 # ulc_node --sim --fast: kernel share from time -v, system calls per cycle from strace -c.

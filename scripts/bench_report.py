@@ -105,6 +105,25 @@ def strace_calls(name):
     return total
 
 
+def callgrind_per_call(key, function):
+    """Instructions per call of FUNCTION (bench.sh's callgrind_calls, `callgrind_annotate
+    --inclusive=yes --tree=caller`): its inclusive cost over the calls from its callers (the
+    `< caller (Nx)` lines above it). None when not measured."""
+    if not have(key + ".txt"):
+        return None
+    lines = open(path(key + ".txt")).read().splitlines()
+    for i, line in enumerate(lines):
+        if re.search(r"\*  \S*:%s\(" % re.escape(function), line):
+            calls = 0
+            for above in reversed(lines[:i]):
+                m = re.search(r"^\s*[\d,]+ .*< .*\(([\d,]+)x\)", above)
+                if not m:
+                    break
+                calls += int(m.group(1).replace(",", ""))
+            return int(line.split()[0].replace(",", "")) / calls if calls else None
+    return None
+
+
 def node_thread_calls():
     """System calls per name of bench_node's main thread (the node loop) under strace -ff: the
     file of the lowest thread id, the process's own. None when not measured."""
@@ -352,6 +371,11 @@ for name, what in [("BM_CoreStep", "`core::Controller::step`, 15 m/s in a curve"
     if b:
         rows.append(["`%s`" % name, what, ns(b["cpu_time"]), ""])
 w(table(["benchmark", "what", "CPU per call", "allocations per step"], rows))
+step_ir = callgrind_per_call("callgrind_step", "ulc::core::Controller::step")
+if step_ir:
+    w(header("callgrind_step"))
+    w("Instructions per `BM_StepCruising` step (callgrind, inside `Controller::step` only): %s.\n"
+      % num(step_ir))
 if core_step and base_step:
     w("The ULC's step costs %sx the twist-controller baseline's (%s vs %s, same run). At %s per"
       " 20 ms cycle the step is %s %% of one core in real time.\n" % (
@@ -398,6 +422,12 @@ if lcm_t and have("sim_fast_lcm.json"):
         c = strace_calls("sim_fast_lcm.strace")
         rows.append(["system calls of that run (strace -f -c)", "%s calls" % num(c), "%s per cycle" % num(c / ls["cycles"])])
 w(table(["what", "cost", "rate"], rows))
+sim_ir = callgrind_per_call("callgrind_sim", "ulc::sim::VirtualPacifica::advance_to")
+if sim_ir:
+    w(header("callgrind_sim"))
+    w("Instructions per simulated second (callgrind, inside `VirtualPacifica::advance_to` only, the"
+      " first second of a fresh car as in `BM_SimulatedSecond`): %s M, %s per 1 ms step.\n"
+      % (num(50 * sim_ir / 1e6, 3), num(50 * sim_ir / 1000)))
 
 # --- node -------------------------------------------------------------------------------------
 w("## ulc_node (bench/node)\n")

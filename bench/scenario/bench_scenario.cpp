@@ -44,6 +44,9 @@ const Params& params() {
 }
 
 // Fresh inputs of a car cruising at 15 m/s in a gentle curve, every message just received.
+// The modules report EN=0: a module reporting EN=1 that no frame of this ULC enabled is the
+// sign of a second ULC (supervisor.hpp), which would refuse every axis, and the step measured
+// would be the refusing one.
 ulc::core::Inputs cruising() {
   ulc::core::Inputs in;
   in.command.msg.lin_vel_mps = 15.0;
@@ -57,9 +60,7 @@ ulc::core::Inputs cruising() {
   in.wheel_speed.age_s = 0.0;
   in.steering.msg.speed_kph = 54.0;
   in.steering.msg.angle_deg = 20.0;
-  in.steering.msg.en = true;
   in.steering.age_s = 0.0;
-  in.brake.msg.enabled = in.throttle.msg.enabled = true;
   in.brake.age_s = in.throttle.age_s = 0.0;
   in.brake_info.age_s = in.throttle_info.age_s = 0.0;
   in.gear.msg.state = ulc::dbw::Gear::kDrive;
