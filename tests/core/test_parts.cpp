@@ -516,6 +516,46 @@ TEST(SpeedControl, TheThrottleLeadsThePowertrainLagToTheResponseTime) {
   EXPECT_NEAR(o.throttle_fraction * t_max, x1 + beta / alpha * (want - x1), 1e-6);
 }
 
+// From a settled push at the LIN_ACCEL cut (0.85 of 1.0), the reference turns to slow the car
+// while the force wanted stays positive (throttle side of the coast band). The throttle command
+// clamps at 0, so the powertrain's torque falls only through its own lag, to
+// x0 (1 - alpha); the brake takes the rest of what torque_response_s would have removed:
+//   excess = x0 (1 - alpha) - (x0 + beta (W - x0)),  brake = (beta / alpha_b) excess
+// with alpha_b = 1 - exp(-0.02 / 0.1) the brake's lag.
+TEST(SpeedControl, WhenTheReferenceSlowsTheCarTheBrakeTakesWhatTheReleasedThrottleCannot) {
+  const params::VehicleParams v = test::pacifica();
+  params::ControllerParams p = test::shipped();
+  p.speed_control.feedforward_lead_s = 0.0;
+  SpeedController c(v, p);
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(driving(10.0, 1.0), kDt);
+  const double x0 = o.throttle_fraction * o.drive_torque_max_nm;
+  o = c.update(driving(10.0, -0.1), kDt);
+  const double force = -0.1 * 2242.0 + 0.5 * 1.225 * 0.93 * 100.0 + 0.012 * 2242.0 * kG;
+  ASSERT_GT(force, -p.speed_control.coast_band_n);  // the throttle stays the pedal in use
+  const double want = force * 0.365;
+  const double alpha = 1.0 - std::exp(-0.02 / 0.25);
+  const double beta = 1.0 - std::exp(-0.02 / 0.03);
+  const double alpha_b = 1.0 - std::exp(-0.02 / 0.1);
+  const double excess = x0 * (1.0 - alpha) - (x0 + beta * (want - x0));
+  EXPECT_EQ(o.throttle_fraction, 0.0);
+  EXPECT_FALSE(o.braking);
+  EXPECT_NEAR(o.brake_torque_nm, beta / alpha_b * excess, 1e-6);
+}
+
+TEST(SpeedControl, AReleasedThrottleBrakesOnlyWhileTheReferenceSlowsTheCar) {
+  // The same step down of the wanted torque with a_ref = 0 (a speed error or noise in the
+  // feedback, not the reference): the throttle clamps at 0 and the brake stays off.
+  const params::VehicleParams v = test::pacifica();
+  params::ControllerParams p = test::shipped();
+  p.speed_control.feedforward_lead_s = 0.0;
+  SpeedController c(v, p);
+  for (int i = 0; i < kSettle; ++i) c.update(driving(10.0, 1.0), kDt);
+  const SpeedControlOutput o = c.update(driving(10.0, 0.0), kDt);
+  EXPECT_EQ(o.throttle_fraction, 0.0);
+  EXPECT_EQ(o.brake_torque_nm, 0.0);
+}
+
 TEST(SpeedControl, NoThrottleWhenTheGearCannotDrive) {
   const params::VehicleParams v = test::pacifica();
   SpeedController c(v, test::shipped());

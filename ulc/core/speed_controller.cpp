@@ -37,6 +37,18 @@ double SpeedController::LagInverse::command(double want, double lo, double hi) c
 
 void SpeedController::LagInverse::advance(double applied) noexcept { estimate += alpha * (applied - estimate); }
 
+double SpeedController::decay_excess_nm(double drive_want_nm, double creep_nm, double throttle_nm,
+                                        double response, bool slowing) const noexcept {
+  // Only while the reference slows the car (noise-free) and the throttle is fully released:
+  // wheel-speed noise in the feedback must not put the brake on against a steady push.
+  if (!slowing || throttle_nm > 0.0) return 0.0;
+  const double x = s_.drive.estimate;
+  const double reached = x + s_.drive.alpha * (std::max(creep_nm, throttle_nm) - x);
+  const double wanted = x + response * (drive_want_nm - x);
+  const double excess = reached - wanted;
+  return excess > sc_.coast_band_n * wheel_radius_m_ ? excess : 0.0;
+}
+
 SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double dt) noexcept {
   SpeedControlOutput out;
   if (!in.active) {
@@ -187,7 +199,10 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   }
   const double throttle_nm = in.drive_allowed && !s_.braking ? s_.drive.command(drive_want_nm, 0.0, t_max) : 0.0;
   out.throttle_fraction = t_max > 0.0 ? throttle_nm / t_max : 0.0;
-  double brake_nm = s_.braking ? s_.brake.command(brake_want_nm, 0.0, max_brake_torque_nm_) : 0.0;
+  double brake_nm = s_.braking ? s_.brake.command(brake_want_nm, 0.0, max_brake_torque_nm_)
+                               : s_.brake.command(decay_excess_nm(drive_want_nm, creep_nm, throttle_nm, response,
+                                                                  moving * in.accel_ref_mps2 < 0.0),
+                                                  0.0, max_brake_torque_nm_);
 
   // Launch: the hold lets go as the (modelled) drive torque builds.
   if (s_.state == LonState::kLaunching) {

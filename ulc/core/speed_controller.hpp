@@ -32,6 +32,13 @@
 // moves the torque toward T* as fast as a lag of tau_r would: the pedals lead the actuators'
 // own lags. tau_p and tau_b are set at or below the true lags, so the car never overshoots a_des.
 //   throttle fraction = u_drive / T_max(v);  brake torque = u_brake (and the launch hold below)
+// The throttle cannot take torque away faster than the powertrain's own lag: with the command
+// clamped at 0 the torque falls only to x^ + alpha (T_c - x^), not to x^ + beta (T* - x^).
+// While the reference slows the car (u a_ref < 0, u the direction of travel below) the brake
+// takes that excess, through its own lag inverse:
+//   E = alpha (T_c - x^) - beta (T* - x^),   u_brake = clamp(b^ + (beta / alpha_b) (E - b^), 0, max)
+// when E > coast_band_n r (else 0). Not while the reference does not slow the car: noise in the
+// feedback must not put the brake on against a steady push.
 //
 // Anti-windup: I integrates only while neither pedal is saturated in the direction the error
 // asks for and a_want is not cut by LIN_ACCEL / LIN_DECEL against the error, and is clamped to
@@ -148,6 +155,11 @@ class SpeedController {
     double command(double want, double lo, double hi) const noexcept;
     void advance(double applied) noexcept;
   };
+
+  /// The drive torque the released throttle cannot take away within torque_response_s (the
+  /// powertrain's own lag is slower), for the brake to take instead.
+  double decay_excess_nm(double drive_want_nm, double creep_nm, double throttle_nm,
+                         double response, bool slowing) const noexcept;
 
   struct State {
     LonState state = LonState::kInactive;
