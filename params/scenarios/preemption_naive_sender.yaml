@@ -4,18 +4,13 @@
 # per id (spec 7.1; it cannot tell senders apart), so the first foreign frame breaks the
 # sequence the ULC had armed: the module latches FLTWDC, ignores every command and brakes at
 # 925 N-m (spec 7.2) until the driver acts. The same happens on a real car. The checks assert
-# the fail-safe outcome: the fault is raised, the car is braked to a crawl, the ULC reports PRE_ST,
+# the fail-safe outcome: the fault is raised, the car brakes to a stop, the ULC reports PRE_ST,
 # sends no enabled steering while the other sender is on the bus, and no enabled command to the
-# faulted modules afterwards. The fail-safe of spec 7.2 is "a small amount of braking until the
-# driver takes control", not a stop: on a flat road it stops the car, but on the robustness
-# sweep's 8 % downhill (downhill_8) the 925 N-m and the idle creep in D (400 N-m) leave the car
-# rolling at about 0.16 m/s, and no command can change that (all are ignored). So the scenario
-# lasts 60 s (the 925 N-m needs about 27 s from 12 m/s on that slope) and the check is that the
-# car was braked from 12 m/s to a crawl: final speed <= 0.5 m/s (docs/scenarios.md).
+# faulted modules afterwards.
 scenario:
   description: "Steering preempted by a naive 0x064 sender (own COUNT): FLTWDC, fail-safe stop"
   fail_safe: true                   # judged by the checks below, not by the RMS ratios
-  duration_s: 60
+  duration_s: 40
   commands:
     - {t_s: 0, lin_vel_mps: 0, yaw_rate_radps: 0, steer: true, pedals: true, shift: true, park: true}
     - {t_s: 1, lin_vel_mps: 12}
@@ -27,7 +22,7 @@ scenario:
     - {t_s: 20, type: foreign_steering, angle_deg: 20.0, duration_s: 3.0, counter: own}
   checks:
     watchdog_faults: {min: 1, max: 1}
-    final_speed_mps: {max: 0.5}
+    final_speed_mps: {max: 0.05}
     pre_st_reported_cycles: {min: 100}
     preempted_enabled_cycles: {max: 0}
     faulted_enabled_cycles: {max: 0}
