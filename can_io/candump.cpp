@@ -3,6 +3,9 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#if defined(__SSE2__) && defined(__x86_64__)
+#include <emmintrin.h>
+#endif
 
 #include <array>
 #include <cerrno>
@@ -364,6 +367,32 @@ inline std::size_t iface_length(const char* p) noexcept {
   return leading_unmarked(first8, next8);
 }
 
+/// The data "DDDD..\n" at p: up to 16 hex digits (either case), then the '\n'. Writes the
+/// bytes (those past the length zero) and returns the digit count, or -1 when p does not hold
+/// an even count of digits followed by '\n'.
+#if defined(__SSE2__) && defined(__x86_64__)
+// SSE2 (every x86-64): unsigned comparisons as min-and-compare, the digit mask as one movemask,
+// the pairs joined in their 16-bit lanes and packed to eight bytes at once: half the
+// instructions of the portable form below.
+inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept {
+  const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  const __m128i d = _mm_sub_epi8(c, _mm_set1_epi8('0'));
+  const __m128i digit = _mm_cmpeq_epi8(_mm_min_epu8(d, _mm_set1_epi8(9)), d);  // d <= 9
+  const __m128i l = _mm_sub_epi8(_mm_or_si128(c, _mm_set1_epi8(0x20)), _mm_set1_epi8('a'));
+  const __m128i letter = _mm_cmpeq_epi8(_mm_min_epu8(l, _mm_set1_epi8(5)), l);  // a-f or A-F
+  const auto hex = static_cast<unsigned>(_mm_movemask_epi8(_mm_or_si128(digit, letter)));  // 16 bits
+  const auto count = static_cast<std::size_t>(__builtin_ctz(~hex));  // 0..16
+  if (count % 2 != 0 || p[count] != '\n') return -1;
+  // A digit's value is its low four bits, plus 9 for a letter (0x41 'A' -> 1 + 9); lane i of
+  // the values is value[2i] | value[2i + 1] << 8, its low byte made value[2i] << 4 | value[2i + 1].
+  const __m128i value = _mm_add_epi8(_mm_and_si128(c, _mm_set1_epi8(0x0F)), _mm_and_si128(letter, _mm_set1_epi8(9)));
+  const __m128i pairs = _mm_or_si128(_mm_and_si128(_mm_slli_epi16(value, 4), _mm_set1_epi16(0xF0)), _mm_srli_epi16(value, 8));
+  const auto bytes = static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_packus_epi16(pairs, pairs)));
+  const std::size_t len = count / 2;
+  store8(data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
+  return static_cast<int>(count);
+}
+#else
 /// Sixteen hex-digit values (one per byte, 0..15) as the eight bytes they spell, the first pair
 /// in the lowest byte: byte i = value[2i] << 4 | value[2i + 1]. Each pair is joined in its
 /// 16-bit lane at once; the lanes' low bytes are then gathered from the two words.
@@ -388,9 +417,6 @@ inline std::uint64_t pack_pairs(Bytes16 value) noexcept {
   return gather(first8 >> kLow) | (gather(next8 >> kLow) << 32);
 }
 
-/// The data "DDDD..\n" at p: up to 16 hex digits (either case), then the '\n'. Writes the
-/// bytes (those past the length zero) and returns the digit count, or -1 when p does not hold
-/// an even count of digits followed by '\n'.
 inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept {
   const Bytes16 c = load16(p);
   const auto digit = (c - '0') < 10;
@@ -406,6 +432,7 @@ inline int parse_data(const char* p, std::array<std::uint8_t, 8>& data) noexcept
   store8(data.data(), len == kMaxDataLen ? bytes : bytes & ((std::uint64_t{1} << (8 * len)) - 1));
   return static_cast<int>(count);
 }
+#endif
 
 /// How many bytes scan_canonical may read from its start.
 constexpr std::size_t kCanonicalScan = 64;
@@ -455,24 +482,35 @@ inline std::size_t scan_iface(const char* q, CandumpLineCache& cache) noexcept {
   return len;
 }
 
+/// True when the word w (first character lowest) is ".UUUUUU)": '.', six digits, ')'. Each
+/// byte XOR what it should be: the digits become 0..9, '.' and ')' 0; then a per-byte add
+/// carries into the byte's top bit exactly when it is over 9 (over 0 at the ends).
+inline bool is_fraction(std::uint64_t w) noexcept {
+  const std::uint64_t x = w ^ 0x293030303030302EU;  // ')' '0' x6 '.', the last byte highest
+  constexpr std::uint64_t kOver = 0x7F7676767676767FU;
+  constexpr std::uint64_t kTop = 0x8080808080808080U;
+  return ((x | (x + kOver)) & kTop) == 0;  // a carry into the next byte only adds to a failure
+}
+
 /// One pass over a line exactly as `candump -L` writes it, "(SSSSSSSSSS.UUUUUU) IFACE
 /// III#DD..\n": standard id, data, nothing else, ended by '\n'. Reads at most kCanonicalScan
 /// bytes from p (the caller guarantees they are readable) and returns the position of the
 /// '\n', or nullptr for anything else (other forms, blanks, flags, errors, '\r'): the general
 /// parser then decides, so this accepts exactly what the general parser accepts, with the same
 /// result. The longest line it accepts (10-digit seconds, 15-character interface, 8 bytes) is
-/// 58 bytes with its '\n'. `cache` holds what the last line began with.
-__attribute__((always_inline)) inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
+/// 58 bytes with its '\n'. `cache` holds what the last line began with. The frame goes to
+/// `frame`, the time to `t_ns`, the interface to `iface` (a caller that reads neither the time
+/// nor the interface passes locals, and the inlined scan computes neither).
+__attribute__((always_inline)) inline const char* scan_canonical(const char* p, CanFrame& frame, std::int64_t& t_ns,
+                                                                 std::string_view& iface, CandumpLineCache& cache) noexcept {
   if (*p != '(') return nullptr;
   const char* q = p + 1;  // seconds
   std::uint64_t sec = 0;
   if (!scan_seconds(q, sec, cache)) return nullptr;
-  // ".UUUUUU)" as one word: the six digits between '.' and ')' read with '0' in their place.
   const std::uint64_t w = load8(q);
-  if ((w & 0xFFU) != '.' || (w >> 56) != ')') return nullptr;
-  const std::uint64_t digits = (w & 0x00FFFFFFFFFFFF00U) | 0x3000000000000030U;
-  if (!eight_digits(digits)) return nullptr;
-  const std::uint64_t usec = eight_digits_value(digits) / 10;
+  if (!is_fraction(w)) return nullptr;
+  // The six digits with '0' in place of '.' and ')', as eight digits: ten times the microseconds.
+  const std::uint64_t usec = eight_digits_value((w & 0x00FFFFFFFFFFFF00U) | 0x3000000000000030U) / 10;
   q += 8;
   if (*q++ != ' ') return nullptr;
   const char* const if_begin = q;
@@ -489,13 +527,18 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
   const int hex_count = parse_data(q, f.data);
   if (hex_count < 0) return nullptr;
   q += hex_count;
-  const auto len = static_cast<std::uint8_t>(hex_count / 2);
-  f.len = len;
-  out.frame.t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
-  out.frame.frame = f;
-  out.iface = std::string_view(if_begin, if_len);
-  out.direction = Direction::unspecified;
+  f.len = static_cast<std::uint8_t>(hex_count / 2);
+  t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
+  frame = f;
+  iface = std::string_view(if_begin, if_len);
   return q;
+}
+
+/// scan_canonical into a record.
+__attribute__((always_inline)) inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
+  const char* const nl = scan_canonical(p, out.frame.frame, out.frame.t_ns, out.iface, cache);
+  out.direction = Direction::unspecified;
+  return nl;
 }
 
 /// scan_canonical on a line given alone (without or with its '\n'): copied into a padded
@@ -796,6 +839,31 @@ CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
       return Status::frame;
     }
   }
+  return next_general(out);
+}
+
+std::size_t CandumpReader::next_frames(CanFrame* out, std::size_t max) noexcept {
+  // Locals: the frames' bytes written may alias any member.
+  const char* const base = buf_.data();
+  const std::size_t end = end_;
+  std::size_t at = begin_;
+  std::size_t n = 0;
+  CandumpLineCache cache = cache_;
+  std::int64_t t_ns = 0;   // never read: not computed
+  std::string_view iface;  // never read
+  for (; n < max && end - at >= kCanonicalScan; ++n) {
+    const char* const nl = scan_canonical(base + at, out[n], t_ns, iface, cache);
+    if (nl == nullptr) break;
+    at = static_cast<std::size_t>(nl + 1 - base);
+  }
+  cache_ = cache;
+  begin_ = at;
+  line_no_ += n;
+  frames_ += n;
+  return n;
+}
+
+CandumpReader::Status CandumpReader::next_general(CandumpRecord& out) noexcept {
   std::string_view line;
   bool too_long = false;
   while (next_line(line, too_long)) {

@@ -177,6 +177,13 @@ class CandumpReader {
   /// the input is exhausted; on `read_failed` the stream reported an I/O error.
   Status next(CandumpRecord& out) noexcept;
 
+  /// For a caller that counts frames and reads neither their times nor their interfaces
+  /// (ulc_decode --summary-only): up to `max` frames of the lines ahead, each checked as next()
+  /// checks it, its time and interface not kept. Stops before a line that next() must read (any
+  /// other form, a malformed or ignored line, the end of what is buffered) and returns the
+  /// count; 0 means: call next(). Counted in lines_read() and frames_read() as next() counts.
+  std::size_t next_frames(CanFrame* out, std::size_t max) noexcept;
+
   /// The last malformed line: its 1-based number and what was wrong.
   std::uint64_t error_line() const noexcept { return error_line_; }
   const ParseError& error() const noexcept { return error_; }
@@ -193,6 +200,9 @@ class CandumpReader {
 
  private:
   CandumpReader(int fd, std::string name, bool owned);
+  /// next() for a line the one-pass scan does not take: out of line, so that the scan's
+  /// path saves and restores no more registers than it uses.
+  [[gnu::noinline]] Status next_general(CandumpRecord& out) noexcept;
   bool next_line(std::string_view& line, bool& too_long) noexcept;
   bool fill() noexcept;
 

@@ -1073,7 +1073,7 @@ class OutputBuffer {
   }
 
   std::FILE* out_;
-  std::array<char, std::size_t{256} * 1024> data_{};
+  std::array<char, std::size_t{256} * 1024> data_;  ///< not zeroed: only [0, used_) is ever read
   std::size_t used_ = 0;
   bool failed_ = false;
   int errno_ = 0;
@@ -1084,7 +1084,7 @@ class OutputBuffer {
 namespace {
 
 /// Counts an opened frame (`known`: its id is a message's) in the summary.
-void count_frame(const CanFrame& f, bool known, const OpenedFrame& o, DecodeLogSummary& sum) {
+[[gnu::always_inline]] inline void count_frame(const CanFrame& f, bool known, const OpenedFrame& o, DecodeLogSummary& sum) {
   if (known) {
     ++sum.frames_per_message[o.message];
     if (!o.status.ok()) ++sum.undecodable_per_message[o.message];
@@ -1119,7 +1119,54 @@ std::size_t write_line(const can_io::CandumpRecord& rec, const OpenedFrame& o, O
 
 }  // namespace
 
+namespace {
+
+/// What the loops do on a status other than `frame`: true to go on (a malformed line, reported
+/// on `err`), false to stop (the end, or a read failure, reported).
+bool report_non_frame(const can_io::CandumpReader& reader, can_io::CandumpReader::Status st, DecodeLogSummary& sum, std::FILE* err) {
+  if (st == can_io::CandumpReader::Status::end) return false;
+  (void)std::fprintf(err, st == can_io::CandumpReader::Status::read_failed ? "ulc_decode: %s\n" : "ulc_decode: malformed log line: %s\n",
+                     reader.error_message().c_str());
+  if (st != can_io::CandumpReader::Status::read_failed) return true;
+  sum.read_failed = true;
+  return false;
+}
+
+/// The reader's line counts into the summary, at the end.
+void count_lines(const can_io::CandumpReader& reader, DecodeLogSummary& sum) {
+  sum.lines = reader.lines_read();
+  sum.ignored_lines = reader.lines_ignored();
+  sum.malformed_lines = reader.lines_malformed();
+}
+
+/// decode_log with no per-frame output: frames are opened and counted, nothing is formatted,
+/// and neither the output buffer nor the formatter is made. Frames come in runs from the
+/// reader (next_frames: no times or interfaces made), the lines between runs one by one.
+DecodeLogSummary count_log(can_io::CandumpReader& reader, std::FILE* err) {
+  DecodeLogSummary sum;
+  std::array<CanFrame, 256> run;
+  can_io::CandumpRecord rec;
+  OpenedFrame o;
+  for (;;) {
+    const std::size_t n = reader.next_frames(run.data(), run.size());
+    for (std::size_t i = 0; i < n; ++i) count_frame(run[i], open_by_id(run[i], o), o, sum);
+    sum.frames += n;
+    if (n != 0) continue;
+    if (const can_io::CandumpReader::Status st = reader.next(rec); st != can_io::CandumpReader::Status::frame) {
+      if (!report_non_frame(reader, st, sum, err)) break;
+      continue;
+    }
+    ++sum.frames;
+    count_frame(rec.frame.frame, open_by_id(rec.frame.frame, o), o, sum);
+  }
+  count_lines(reader, sum);
+  return sum;
+}
+
+}  // namespace
+
 DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, std::FILE* out, std::FILE* err) {
+  if (format == OutputFormat::kNone) return count_log(reader, err);
   DecodeLogSummary sum;
   can_io::CandumpRecord rec;
   // Large: on the heap, once per run (the frame loop itself allocates nothing).
@@ -1129,20 +1176,13 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
   LineFormatter formatter;
   for (;;) {
     if (const can_io::CandumpReader::Status st = reader.next(rec); st != can_io::CandumpReader::Status::frame) {
-      if (st == can_io::CandumpReader::Status::end) break;
-      if (st == can_io::CandumpReader::Status::read_failed) {
-        (void)std::fprintf(err, "ulc_decode: %s\n", reader.error_message().c_str());
-        sum.read_failed = true;
-        break;
-      }
-      if (!buffer->flush()) break;  // malformed: the report next to the frames around it on a terminal
-      (void)std::fflush(out);
-      (void)std::fprintf(err, "ulc_decode: malformed log line: %s\n", reader.error_message().c_str());
+      // A malformed line's report goes next to the frames around it on a terminal.
+      if (st == can_io::CandumpReader::Status::malformed && buffer->flush()) (void)std::fflush(out);
+      if (buffer->failed() || !report_non_frame(reader, st, sum, err)) break;
       continue;
     }
     ++sum.frames;
     count_frame(rec.frame.frame, open_by_id(rec.frame.frame, o), o, sum);
-    if (format == OutputFormat::kNone) continue;
     char (&line)[kMaxLine] = *reinterpret_cast<char(*)[kMaxLine]>(buffer->line());
     const std::size_t n = write_line(rec, o, format, formatter, s, line);
     line[n] = '\n';
@@ -1152,9 +1192,7 @@ DecodeLogSummary decode_log(can_io::CandumpReader& reader, OutputFormat format, 
     sum.write_failed = true;
     sum.write_errno = buffer->error();
   }
-  sum.lines = reader.lines_read();
-  sum.ignored_lines = reader.lines_ignored();
-  sum.malformed_lines = reader.lines_malformed();
+  count_lines(reader, sum);
   return sum;
 }
 
