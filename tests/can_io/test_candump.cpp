@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <streambuf>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "can_io/candump.hpp"
@@ -565,6 +567,11 @@ const std::vector<std::string>& one_pass_lines() {
       "(1700000000.00a400) can0 076#00",                // a letter in the fraction
       "(17000a0000.000400) can0 076#00",                // a letter in the seconds
       "(.000400) can0 076#00",                          // no seconds
+      // The fraction ".UUUUUU)" is tested as one word: each neighbour of '.', a digit and ')'.
+      "(1700000000,000400) can0 076#00", "(1700000000/000400) can0 076#00",
+      "(1700000000.0004/0) can0 076#00", "(1700000000.0004:0) can0 076#00",
+      "(1700000000.000400( can0 076#00", "(1700000000.000400* can0 076#00",
+      "(1700000000.\xB0" "0400) can0 076#00",            // '0' with the top bit set
       "(1700000000.000400) abcdefghijklmno 076#00",     // 15-character interface
       "(1700000000.000400) abcdefghijklmnop 076#00",    // 16 characters
       "(1700000000.000400)  can0 076#00",               // two blanks
@@ -631,6 +638,47 @@ void expect_one_pass_agrees(const std::string& before, const std::string& line) 
 
 TEST(CandumpReader, OnePassReadingAgreesWithTheGeneralParserOnEveryLine) {
   for (const std::string& line : one_pass_lines()) expect_one_pass_agrees("", line);
+}
+
+// next_frames (the frames of the lines ahead, for a caller that counts them) reads what next()
+// reads, line for line, and leaves every line it does not take to next().
+TEST(CandumpReader, FramesInRunsAreTheFramesNextReadsAndLeaveEveryOtherLineToIt) {
+  std::string log;
+  for (const std::string& line : one_pass_lines()) {
+    log += "(1700000000.000400) can0 076#00\n" + line + "\n# a comment\n" + line + " \n";
+  }
+  log += "(1700000000.000400) can0 076#0011";  // the last line without its '\n'
+  std::istringstream by_line(log);
+  CandumpReader one(by_line);
+  std::vector<std::pair<CandumpReader::Status, CanFrame>> want;
+  CandumpRecord rec;
+  for (CandumpReader::Status st; (st = one.next(rec)) != CandumpReader::Status::end;) {
+    want.emplace_back(st, st == CandumpReader::Status::frame ? rec.frame.frame : CanFrame{});
+  }
+  std::istringstream in_runs(log);
+  CandumpReader runs(in_runs);
+  std::vector<std::pair<CandumpReader::Status, CanFrame>> got;
+  std::array<CanFrame, 3> run;  // short runs: a run ends at the limit too
+  std::size_t from_runs = 0;
+  for (;;) {
+    const std::size_t n = runs.next_frames(run.data(), run.size());
+    for (std::size_t i = 0; i < n; ++i) got.emplace_back(CandumpReader::Status::frame, run[i]);
+    from_runs += n;
+    if (n != 0) continue;
+    const CandumpReader::Status st = runs.next(rec);
+    if (st == CandumpReader::Status::end) break;
+    got.emplace_back(st, st == CandumpReader::Status::frame ? rec.frame.frame : CanFrame{});
+  }
+  EXPECT_GT(from_runs, one_pass_lines().size() / 2);
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i) {
+    EXPECT_EQ(got[i].first, want[i].first) << i;
+    EXPECT_EQ(got[i].second, want[i].second) << i;
+  }
+  EXPECT_EQ(runs.lines_read(), one.lines_read());
+  EXPECT_EQ(runs.frames_read(), one.frames_read());
+  EXPECT_EQ(runs.lines_ignored(), one.lines_ignored());
+  EXPECT_EQ(runs.lines_malformed(), one.lines_malformed());
 }
 
 // The reader remembers the seconds and the interface of the last line it read in one pass: a

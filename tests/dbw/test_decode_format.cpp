@@ -5,12 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
+#include <cstdio>
 #include <cstdint>
 #include <initializer_list>
+#include <iterator>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "apps/ulc_decode/decode_log.hpp"
+#include "can_io/candump.hpp"
 #include "tests/dbw/frames.hpp"
 #include "ulc/dbw/pacifica.hpp"
 
@@ -174,6 +178,69 @@ TEST(DecodeFormat, TheRememberedShortestTextIsToCharsTextWhateverTheEntriesHeld)
   }
 }
 
+
+/// What a stream written by the code under test holds.
+std::string contents(std::FILE* f) {
+  std::string text;
+  std::rewind(f);
+  char buf[4096];
+  for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, f)) != 0;) text.append(buf, n);
+  return text;
+}
+
+/// decode_log in `format` on `log`: the summary as print_summary prints it, after what the run
+/// wrote to its error stream (the malformed lines' reports).
+std::string summary_of(const std::string& log, OutputFormat format) {
+  std::istringstream in(log);
+  can_io::CandumpReader reader(in);
+  std::FILE* const out = std::tmpfile();
+  std::FILE* const err = std::tmpfile();
+  const DecodeLogSummary s = decode_log(reader, format, out, err);
+  EXPECT_FALSE(s.write_failed);
+  EXPECT_TRUE(print_summary(s, err));
+  std::string text = contents(err);
+  EXPECT_EQ(contents(out).empty(), format == OutputFormat::kNone);
+  (void)std::fclose(out);
+  (void)std::fclose(err);
+  return text;
+}
+
+// --summary-only opens and counts frames without formatting them, its frames read in runs: its
+// summary (and the reports of malformed lines before it) is the text and JSON runs' summary, on
+// a log of every message (decoding or not, short, reserved bits, License pages), unknown,
+// extended and error frames, comments, malformed lines and lines in other spellings.
+TEST(DecodeFormat, TheSummaryOnlyRunCountsWhatTheFormattingRunsCount) {
+  std::mt19937_64 rng(11);
+  std::string log;
+  char line[can_io::kCandumpLineMax];
+  can_io::FormatFault why = can_io::FormatFault::none;
+  for (int i = 0; i < 40000; ++i) {
+    const dbw::MessageSpec& m = *dbw::pacifica::kMessages[rng() % std::size(dbw::pacifica::kMessages)];
+    TimedFrame tf;
+    tf.t_ns = 1'700'000'000'000'000'000 + static_cast<std::int64_t>(i) * 700'000;
+    const std::uint8_t dlc = m.descriptor->length;
+    tf.frame = dbw::test::frame_of(m.descriptor->id, static_cast<std::uint8_t>(i % 16 == 1 ? dlc - 1 : dlc),
+                                   i % 2 == 0 ? rng() : edgy_payload(m, rng));
+    switch (rng() % 64) {
+      case 0: tf.frame.id = 0x06B; break;  // no message has it
+      case 1: tf.frame.extended = true; tf.frame.id = 0x1234567; break;
+      case 2: tf.frame.error = true; tf.frame.id = 0x4; break;
+      case 3: log += "# a comment\n"; break;
+      case 4: log += "(1700000000.000400) can0 076#001\n"; break;  // malformed
+      default: break;
+    }
+    const std::size_t n = can_io::format_candump_line(tf, i % 5 == 0 ? "vcan12" : "can0",
+                                                      i % 7 == 0 ? can_io::Direction::rx : can_io::Direction::unspecified, line, why);
+    ASSERT_NE(n, 0U) << can_io::describe(why);
+    log.append(line, n);
+  }
+  const std::string summary = summary_of(log, OutputFormat::kNone);
+  EXPECT_NE(summary.find("malformed log line"), std::string::npos);
+  EXPECT_NE(summary.find("(error frame)"), std::string::npos);
+  EXPECT_NE(summary.find("license:"), std::string::npos);
+  EXPECT_EQ(summary, summary_of(log, OutputFormat::kText));
+  EXPECT_EQ(summary, summary_of(log, OutputFormat::kJson));
+}
 
 // open_frame is decode_signals without the list, for the counts and the per-message formatters:
 // the same message and status on every frame (all ids 0..0x7FF and a few payload patterns,
