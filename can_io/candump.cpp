@@ -500,7 +500,8 @@ inline bool is_fraction(std::uint64_t w) noexcept {
 /// result. The longest line it accepts (10-digit seconds, 15-character interface, 8 bytes) is
 /// 58 bytes with its '\n'. `cache` holds what the last line began with. The frame goes to
 /// `frame`, the time to `t_ns`, the interface to `iface` (a caller that reads neither the time
-/// nor the interface passes locals, and the inlined scan computes neither).
+/// nor the interface passes locals, and the inlined scan computes neither). When it returns
+/// nullptr, `frame` may hold part of the line's data.
 __attribute__((always_inline)) inline const char* scan_canonical(const char* p, CanFrame& frame, std::int64_t& t_ns,
                                                                  std::string_view& iface, CandumpLineCache& cache) noexcept {
   if (*p != '(') return nullptr;
@@ -521,22 +522,31 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
   const int h1 = hex_value(q[1]);
   const int h2 = hex_value(q[2]);
   if ((h0 | h1 | h2) < 0 || h0 > 7 || q[3] != '#') return nullptr;
-  CanFrame f;
-  f.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
   q += 4;
-  const int hex_count = parse_data(q, f.data);
+  const int hex_count = parse_data(q, frame.data);  // the frame is written only from here on
   if (hex_count < 0) return nullptr;
   q += hex_count;
-  f.len = static_cast<std::uint8_t>(hex_count / 2);
+  frame.id = static_cast<std::uint32_t>((h0 << 8) | (h1 << 4) | h2);
+  frame.len = static_cast<std::uint8_t>(hex_count / 2);
+  frame.extended = false;
+  frame.remote = false;
+  frame.error = false;
   t_ns = static_cast<std::int64_t>(sec) * kNsPerSec + static_cast<std::int64_t>(usec) * kNsPerUs;
-  frame = f;
   iface = std::string_view(if_begin, if_len);
   return q;
 }
 
-/// scan_canonical into a record.
+/// scan_canonical into a record, written only when the line is one (a malformed line leaves
+/// the caller's record as it was).
 __attribute__((always_inline)) inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
-  const char* const nl = scan_canonical(p, out.frame.frame, out.frame.t_ns, out.iface, cache);
+  CanFrame f;
+  std::int64_t t_ns = 0;
+  std::string_view iface;
+  const char* const nl = scan_canonical(p, f, t_ns, iface, cache);
+  if (nl == nullptr) return nullptr;
+  out.frame.frame = f;
+  out.frame.t_ns = t_ns;
+  out.iface = iface;
   out.direction = Direction::unspecified;
   return nl;
 }
@@ -852,7 +862,7 @@ std::size_t CandumpReader::next_frames(CanFrame* out, std::size_t max) noexcept 
   std::int64_t t_ns = 0;   // never read: not computed
   std::string_view iface;  // never read
   for (; n < max && end - at >= kCanonicalScan; ++n) {
-    const char* const nl = scan_canonical(base + at, out[n], t_ns, iface, cache);
+    const char* const nl = scan_canonical(base + at, out[n], t_ns, iface, cache);  // out[n] past the count is not the caller's
     if (nl == nullptr) break;
     at = static_cast<std::size_t>(nl + 1 - base);
   }

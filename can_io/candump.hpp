@@ -182,6 +182,7 @@ class CandumpReader {
   /// checks it, its time and interface not kept. Stops before a line that next() must read (any
   /// other form, a malformed or ignored line, the end of what is buffered) and returns the
   /// count; 0 means: call next(). Counted in lines_read() and frames_read() as next() counts.
+  /// out[count] (when count < max) may have been written.
   std::size_t next_frames(CanFrame* out, std::size_t max) noexcept;
 
   /// The last malformed line: its 1-based number and what was wrong.

@@ -226,6 +226,9 @@ for mult in 1 4 16; do
   timed_out /dev/null "decode_text_${mult}x" "$BUILD/apps/ulc_decode" --no-summary "$W/log_${mult}x.log"
   timed_out /dev/null "decode_summary_${mult}x" "$BUILD/apps/ulc_decode" --summary-only "$W/log_${mult}x.log"
 done
+# The fixed cost (start-up, the file opened, the summary printed): the log's first line alone.
+head -n 1 "$W/log_1x.log" > "$W/log_one.log"
+timed_out /dev/null decode_summary_one "$BUILD/apps/ulc_decode" --summary-only "$W/log_one.log"
 timed_out /dev/null decode_json_1x "$BUILD/apps/ulc_decode" --json --no-summary "$W/log_1x.log"
 # Peers on a smaller slice of the same drive (they are ~100x slower); rates are per frame.
 head -n "$((PEER_REPEATS * $(grep -c '^(' tests/data/sample_drive.log)))" "$W/log_1x.log" > "$W/log_peer.log"
@@ -235,7 +238,6 @@ timed peer_cantools_json python3 bench/peers/decode_peer.py --json "$W/log_peer.
 timed peer_python_can python3 bench/peers/decode_peer.py --reader python-can "$W/log_peer.log"
 # Instructions per frame (callgrind), which a loaded machine does not blur: the peers' slice
 # minus a one-frame log (the start-up), per frame.
-head -n 1 "$W/log_peer.log" > "$W/log_one.log"
 note_cmd decode_callgrind "valgrind --tool=callgrind $BUILD/apps/ulc_decode {--no-summary | --json --no-summary | --summary-only} \$TMP/log_peer.log, and the same on its first line alone"
 echo "bench.sh: decode_callgrind" >&2
 for mode in text json summary; do

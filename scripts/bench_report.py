@@ -533,15 +533,16 @@ for key, what, ref in [("peer_cantools", "cantools, text", ulc_peer_rate),
 w(table(["decoder", "frames", "CPU", "frames/s", "max RSS", "ratio"], rows))
 
 w("Instructions per frame (callgrind, the peers' slice less a one-frame log's start-up): the"
-  " figure a loaded machine does not change, to compare builds by.\n")
+  " figure a loaded machine does not change, to compare builds by. The start-up is the whole"
+  " process on the one-frame log: the fixed cost of a run.\n")
 w(header("decode_callgrind"))
 rows = []
 for mode, what in [("text", "`ulc_decode` text"), ("json", "`ulc_decode --json`"),
                    ("summary", "`ulc_decode --summary-only`")]:
     whole = int(open(path("callgrind_%s_log_peer.txt" % mode)).read().split()[0].replace(",", ""))
     start = int(open(path("callgrind_%s_log_one.txt" % mode)).read().split()[0].replace(",", ""))
-    rows.append([what, num(npeer), num(whole - start), num((whole - start) / max(npeer - 1, 1))])
-w(table(["decoder", "frames", "instructions", "instructions per frame"], rows))
+    rows.append([what, num(npeer), num(whole - start), num((whole - start) / max(npeer - 1, 1)), num(start)])
+w(table(["decoder", "frames", "instructions", "instructions per frame", "start-up instructions"], rows))
 
 w("### Codec (bench/dbw)\n")
 w(header("dbw"))
@@ -584,7 +585,7 @@ w("## Scaling\n")
 w("Cost against work: it should grow linearly (constant cost per unit) with flat memory.\n")
 w("### ulc_decode on 1x, 4x and 16x a log\n")
 w(header("decode_text_1x", ["decode_text_4x", "decode_text_16x", "decode_summary_1x", "decode_summary_4x",
-                            "decode_summary_16x"]))
+                            "decode_summary_16x", "decode_summary_one"]))
 rows = []
 for mode in ("text", "summary"):
     for mult in (1, 4, 16):
@@ -592,6 +593,9 @@ for mode in ("text", "summary"):
         t = timev(key)
         n = lines_of("log_%dx.log" % mult)
         rows.append([mode, "%dx" % mult, num(n), "%s s" % num(t["cpu"]), ns(1e9 * t["cpu"] / n), num(t["rss_mb"]) + " MB"])
+if "decode_summary_one" in COMMANDS:  # the fixed cost: one frame
+    t = timev("decode_summary_one")
+    rows.append(["summary", "its first line", "1", "%s s" % num(t["cpu"]), ns(1e9 * t["cpu"]), num(t["rss_mb"]) + " MB"])
 w(table(["output", "log", "frames", "CPU", "CPU per frame", "max RSS"], rows))
 
 w("### ulc_node over a drive that keeps driving\n")
