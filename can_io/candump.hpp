@@ -38,7 +38,8 @@
 // Real-time and speed: parse_candump_line and format_candump_line are pure, noexcept and
 // allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction;
 // a line exactly as `candump -L` writes it is parsed in one pass straight from the chunk (its
-// end found by parsing it), every other line by the general parser.
+// end found by parsing it), every other line by the general parser. next_frames gives the
+// frames of such lines in runs, without their times and interfaces, to a caller that counts.
 
 #include <cstddef>
 #include <cstdint>
