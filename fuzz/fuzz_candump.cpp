@@ -3,6 +3,8 @@
 // whole input as one line. Every frame it yields is one the wire can carry (check_frame) and
 // survives the round trip: format_candump_line writes it back, and the written line parses to
 // the same frame, interface and direction (negative times aside, which candump cannot write).
+// A second reader takes the frames in runs (next_frames, then next() for the lines between):
+// the same frames and statuses in the same order, and the same counts.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -10,6 +12,8 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "can_io/candump.hpp"
 #include "can_io/frame_check.hpp"
@@ -57,20 +61,45 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   CandumpReader reader(in);
   std::uint64_t frames = 0;
   std::uint64_t malformed = 0;
+  std::vector<std::pair<CandumpReader::Status, CanFrame>> seen;
   for (;;) {
     const CandumpReader::Status s = reader.next(rec);
     if (s == CandumpReader::Status::end) break;
     require(s != CandumpReader::Status::read_failed, "a string stream never fails to read");
     if (s == CandumpReader::Status::malformed) {
       ++malformed;
+      seen.emplace_back(s, CanFrame{});
       require(!reader.error_message().empty(), "a malformed line is described");
       continue;
     }
     ++frames;
+    seen.emplace_back(s, rec.frame.frame);
     check_record(rec);
   }
   require(reader.frames_read() == frames, "frames counted");
   require(reader.lines_malformed() == malformed, "malformed lines counted");
   require(reader.lines_read() == frames + malformed + reader.lines_ignored(), "lines add up");
+
+  std::istringstream again(text);
+  CandumpReader runs(again);
+  CanFrame run[4];
+  std::size_t k = 0;
+  for (;;) {
+    const std::size_t n = runs.next_frames(run, 4);
+    for (std::size_t i = 0; i < n; ++i, ++k) {
+      require(k < seen.size() && seen[k].first == CandumpReader::Status::frame && seen[k].second == run[i],
+              "a run's frame is the frame next() reads there");
+    }
+    if (n != 0) continue;
+    const CandumpReader::Status s = runs.next(rec);
+    if (s == CandumpReader::Status::end) break;
+    require(k < seen.size() && seen[k].first == s, "between runs, next() reads what it reads alone");
+    if (s == CandumpReader::Status::frame) require(seen[k].second == rec.frame.frame, "the same frame");
+    ++k;
+  }
+  require(k == seen.size(), "no line lost or added by the runs");
+  require(runs.lines_read() == reader.lines_read() && runs.frames_read() == frames &&
+              runs.lines_ignored() == reader.lines_ignored() && runs.lines_malformed() == malformed,
+          "the runs count as next() counts");
   return 0;
 }
