@@ -38,7 +38,8 @@
 // Real-time and speed: parse_candump_line and format_candump_line are pure, noexcept and
 // allocate nothing. CandumpReader reads in 64 KiB chunks and allocates only at construction;
 // a line exactly as `candump -L` writes it is parsed in one pass straight from the chunk (its
-// end found by parsing it), every other line by the general parser.
+// end found by parsing it), every other line by the general parser. next_frames gives the
+// frames of such lines in runs, without their times and interfaces, to a caller that counts.
 
 #include <cstddef>
 #include <cstdint>
@@ -177,6 +178,14 @@ class CandumpReader {
   /// the input is exhausted; on `read_failed` the stream reported an I/O error.
   Status next(CandumpRecord& out) noexcept;
 
+  /// For a caller that counts frames and reads neither their times nor their interfaces
+  /// (ulc_decode --summary-only): up to `max` frames of the lines ahead, each checked as next()
+  /// checks it, its time and interface not kept. Stops before a line that next() must read (any
+  /// other form, a malformed or ignored line, the end of what is buffered) and returns the
+  /// count; 0 means: call next(). Counted in lines_read() and frames_read() as next() counts.
+  /// out[count] (when count < max) may have been written.
+  std::size_t next_frames(CanFrame* out, std::size_t max) noexcept;
+
   /// The last malformed line: its 1-based number and what was wrong.
   std::uint64_t error_line() const noexcept { return error_line_; }
   const ParseError& error() const noexcept { return error_; }
@@ -193,6 +202,9 @@ class CandumpReader {
 
  private:
   CandumpReader(int fd, std::string name, bool owned);
+  /// next() for a line the one-pass scan does not take: out of line, so that the scan's
+  /// path saves and restores no more registers than it uses.
+  [[gnu::noinline]] Status next_general(CandumpRecord& out) noexcept;
   bool next_line(std::string_view& line, bool& too_long) noexcept;
   bool fill() noexcept;
 
