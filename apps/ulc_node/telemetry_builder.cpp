@@ -142,6 +142,12 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   sc.integrator_mps2 = dg.speed.integrator_mps2;
   sc.grade_accel_mps2 = dg.grade.grade_accel_mps2;
   sc.grade_known = lcm_bool(dg.grade.known);
+  sc.accel_gain = dg.load.accel_gain;
+  sc.accel_gain_sigma = dg.load.gain_sigma;
+  sc.accel_gain_applied = dg.load.applied_gain;
+  sc.effective_mass_kg = dg.load.mass_kg;
+  sc.extra_drag_kgpm = dg.load.extra_drag_kgpm;
+  sc.load_learning = lcm_bool(dg.load.learning);
   sc.accel_trim_up_mps2 = dg.speed.accel_trim_up_mps2;
   sc.accel_trim_down_mps2 = dg.speed.accel_trim_down_mps2;
   sc.accel_cut_share = dg.speed.accel_cut_share;

@@ -129,6 +129,7 @@ RunResult run_closed_loop(const scenario::Scenario& sc, core::LatLonController& 
       row.accel_feedback_mps2 = out.diag.speed.feedback_mps2;
       row.integrator_mps2 = out.diag.speed.integrator_mps2;
       row.grade_accel_mps2 = out.diag.grade.grade_accel_mps2;
+      row.accel_gain = out.diag.load.accel_gain;
       result.trace.push_back(row);
     }
   }

@@ -56,6 +56,7 @@ struct TraceRow {
   double accel_feedback_mps2 = 0.0;  ///< kp e + I
   double integrator_mps2 = 0.0;
   double grade_accel_mps2 = 0.0;     ///< its grade estimate, g sin(theta)
+  double accel_gain = 1.0;           ///< its acceleration gain k = m / m_t (LoadEstimator)
 };
 
 struct RunResult {

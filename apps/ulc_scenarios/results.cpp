@@ -275,7 +275,7 @@ void write_trace_csv(std::ostream& os, const RunResult& run) {
         "throttle_cmd,brake_cmd_nm,gear,lin_accel_mps2,lin_decel_mps2,lat_accel_limit_mps2,"
         "ang_accel_limit_radps2,mode_tight,tmout,pedals,steer,override,pre_st,pre_pd,speed_scored,"
         "yaw_scored,violation,steering_enabled,brake_enabled,throttle_enabled,diag_lon_state,"
-        "diag_loose_reason,diag_accel_feedback_mps2,diag_integrator_mps2,diag_grade_accel_mps2\n";
+        "diag_loose_reason,diag_accel_feedback_mps2,diag_integrator_mps2,diag_grade_accel_mps2,diag_accel_gain\n";
   for (const TraceRow& row : run.trace) {
     const scenario::Sample& s = row.sample;
     const scenario::Reference& r = row.reference;
@@ -293,7 +293,7 @@ void write_trace_csv(std::ostream& os, const RunResult& run) {
        << ',' << s.steering_enabled << ',' << s.brake_enabled << ',' << s.throttle_enabled << ','
        << static_cast<int>(row.lon_state) << ',' << static_cast<int>(row.loose_reason) << ','
        << num(row.accel_feedback_mps2) << ',' << num(row.integrator_mps2) << ','
-       << num(row.grade_accel_mps2) << '\n';
+       << num(row.grade_accel_mps2) << ',' << num(row.accel_gain) << '\n';
   }
 }
 

@@ -80,6 +80,7 @@ py::dict trace_arrays(const std::vector<TraceRow>& t) {
   num("diag_accel_feedback_mps2", [](R r) { return r.accel_feedback_mps2; });
   num("diag_integrator_mps2", [](R r) { return r.integrator_mps2; });
   num("diag_grade_accel_mps2", [](R r) { return r.grade_accel_mps2; });
+  num("diag_accel_gain", [](R r) { return r.accel_gain; });
   return d;
 }
 

@@ -135,5 +135,23 @@ TEST(TelemetryBuilder, CarriesTheLinAccelCutsShare) {
   EXPECT_EQ(m.speed_control.accel_trim_up_mps2, 0.2);
 }
 
+TEST(TelemetryBuilder, CarriesTheLoadEstimate) {
+  core::Outputs out;
+  out.diag.load.accel_gain = 1.15;
+  out.diag.load.gain_sigma = 0.02;
+  out.diag.load.applied_gain = 1.15;
+  out.diag.load.mass_kg = 1950.0;
+  out.diag.load.extra_drag_kgpm = 0.25;
+  out.diag.load.learning = true;
+  TelemetryBuilder builder;
+  const ulc_lcm::telemetry_t& m = builder.build(0, 0, core::Inputs{}, out, CycleTiming{}, BusCounts{}, CommandCounts{});
+  EXPECT_EQ(m.speed_control.accel_gain, 1.15);
+  EXPECT_EQ(m.speed_control.accel_gain_sigma, 0.02);
+  EXPECT_EQ(m.speed_control.accel_gain_applied, 1.15);
+  EXPECT_EQ(m.speed_control.effective_mass_kg, 1950.0);
+  EXPECT_EQ(m.speed_control.extra_drag_kgpm, 0.25);
+  EXPECT_EQ(m.speed_control.load_learning, 1);
+}
+
 }  // namespace
 }  // namespace ulc::node

@@ -275,6 +275,26 @@ TEST(GradeEstimator, ComparesTheMeasuredAccelerationWithTheLaggedAxleTorque) {
   EXPECT_NEAR(g.grade_accel_mps2(), 0.0, 1e-9);
 }
 
+TEST(GradeEstimator, WithTheAppliedGainALighterCarsBrakingReadsAsFlat) {
+  // A car 13 % lighter than the model (k = 1.15) braking at 1500 N-m on the flat shows 1.15 times
+  // the model's deceleration: without the gain the estimator reads the extra deceleration as
+  // uphill, with k_a = 1.15 it reads the flat road.
+  const params::VehicleParams v = test::pacifica();
+  const params::SpeedControlParams p;
+  const ResistanceModel model(v, p);
+  const double push = (-1500.0 / v.wheel_radius_m - model.force_n(10.0)) / v.mass_kg;
+  GradeEstimator::Input in = moving_at(10.0, 1.15 * push, 0.0);
+  in.brake_torque_nm = 1500.0;
+  GradeEstimator without(v, p);
+  GradeEstimator with(v, p);
+  for (int i = 0; i < 1000; ++i) without.update(in, kDt);
+  in.accel_gain = 1.15;
+  for (int i = 0; i < 1000; ++i) with.update(in, kDt);
+  EXPECT_NEAR(without.grade_accel_mps2(), -0.15 * push, 1e-9);
+  EXPECT_GT(without.grade_accel_mps2(), 0.2);
+  EXPECT_NEAR(with.grade_accel_mps2(), 0.0, 1e-9);
+}
+
 TEST(GradeEstimator, IsClampedToMaxGrade) {
   const params::VehicleParams v = test::pacifica();
   GradeEstimator g(v, params::SpeedControlParams{});
@@ -332,6 +352,25 @@ TEST(SpeedControl, DecelerationBrakesWithTheInverseModel) {
   EXPECT_NEAR(o.brake_torque_nm, -force * 0.365, 1e-9);
   EXPECT_EQ(o.throttle_fraction, 0.0);
   EXPECT_TRUE(o.braking);
+}
+
+TEST(SpeedControl, ALearntLighterCarGetsTheForceOfItsOwnMass) {
+  // 10 m/s, a_ref = 1, a slope of 0.5 estimated: F = m / k_a (1 + 0.5) + drag + roll + D v^2.
+  const params::VehicleParams v = test::pacifica();
+  params::ControllerParams p = test::shipped();
+  p.speed_control.feedforward_lead_s = 0.0;
+  SpeedController c(v, p);
+  SpeedControlInput in = driving(10.0, 1.0);
+  in.lin_accel_mps2 = 2.0;
+  in.grade_accel_mps2 = 0.5;
+  const double road = 0.5 * 1.225 * 0.93 * 100.0 + 0.012 * 2242.0 * kG;
+  EXPECT_NEAR(c.wheel_force_n(1.0, in), 2242.0 * 1.5 + road, 1e-9);
+  in.accel_gain = 1.15;
+  in.extra_drag_kgpm = 0.2;
+  EXPECT_NEAR(c.wheel_force_n(1.0, in), 2242.0 / 1.15 * 1.5 + road + 0.2 * 100.0, 1e-9);
+  SpeedControlOutput o;
+  for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
+  EXPECT_NEAR(o.wheel_force_n, c.wheel_force_n(1.0, in), 1e-9);
 }
 
 TEST(SpeedControl, SmallNegativeForceCoastsInsideTheBand) {

@@ -6,6 +6,7 @@ add_library(ulc_core
   controller.cpp
   gear_manager.cpp
   grade_estimator.cpp
+  load_estimator.cpp
   speed_controller.cpp
   speed_estimator.cpp
   speed_reference.cpp

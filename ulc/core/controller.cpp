@@ -164,6 +164,7 @@ Controller::Controller(const params::VehicleParams& vehicle, const params::Contr
       supervisor_(params_),
       estimator_(vehicle_, params_.speed_control),
       grade_(vehicle_, params_.speed_control),
+      load_(vehicle_.mass_kg),
       gear_(params_.shift),
       tracking_(params_.tracking),
       speed_(vehicle_, params_),
@@ -175,6 +176,7 @@ void Controller::reset() noexcept {
   supervisor_.reset();
   estimator_.reset();
   grade_.reset();
+  load_.reset();
   gear_.reset();
   tracking_.reset();
   reference_.reset(0.0, 0.0);
@@ -199,9 +201,10 @@ Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
   d.intake = take_in(in, sup, lim);
   d.gear = select_gear(in, sup, d.intake, d.measurements, dt, lim);
   d.grade = estimate_grade(in, sup, d.measurements, d.gear, dt, lim);
+  d.load = estimate_load(in, sup, d.measurements, d.grade, dt);
   d.reference = track_and_reference(sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
-  d.speed = control_speed(in, sup, engaged, d.measurements, d.intake, d.gear, d.grade, d.reference,
-                          dt, lim);
+  d.speed = control_speed(in, sup, engaged, d.measurements, d.intake, d.gear, d.grade, d.load,
+                          d.reference, dt, lim);
   d.steering = control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
   make_frames(in, d, out);
   d.guard = guard(d.speed, out, lim);
@@ -295,9 +298,25 @@ GradeEstimator::Result Controller::estimate_grade(const Inputs& in, const Superv
   gi.in_gear = gear.drive_allowed;
   gi.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
   gi.valid = meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  gi.accel_gain = load_.applied_gain();
+  gi.extra_drag_kgpm = load_.extra_drag_kgpm();
   const GradeEstimator::Result grade = grade_.update(gi, dt);
   lim.set(Limit::kGradeClamp, grade.clamped);
   return grade;
+}
+
+// --- 5b. Effective mass and road load, from the settled pushes of the grade estimator's model.
+LoadEstimator::Result Controller::estimate_load(const Inputs& in, const SupervisorResult& sup, const Measurements& meas,
+                                                const GradeEstimator::Result& grade, double dt) noexcept {
+  LoadEstimator::Input li;
+  li.push_mps2 = grade.push_mps2;
+  li.drag_per_mass = grade.drag_per_mass;
+  li.accel_meas_mps2 = meas.speed.accel_mps2;
+  li.speed_mps = meas.speed.speed_mps;
+  li.torque_settled = grade.torque_settled;
+  li.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
+  li.valid = meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  return load_.update(li, dt);
 }
 
 // --- 6. Tracking mode and speed reference.
@@ -335,7 +354,8 @@ Reference Controller::track_and_reference(const SupervisorResult& sup, const Eng
 SpeedControlOutput Controller::control_speed(const Inputs& in, const SupervisorResult& sup,
                                              const Engagement& engaged, const Measurements& meas,
                                              const Intake& intake, const GearOutput& gear,
-                                             const GradeEstimator::Result& grade, const Reference& ref,
+                                             const GradeEstimator::Result& grade,
+                                             const LoadEstimator::Result& load, const Reference& ref,
                                              double dt, LimitFlags& lim) noexcept {
   SpeedControlInput sci;
   sci.active = sup.pedals.active;
@@ -348,6 +368,8 @@ SpeedControlOutput Controller::control_speed(const Inputs& in, const SupervisorR
   sci.grade_accel_mps2 = grade.grade_accel_mps2;
   sci.grade_change_mps2 = grade.grade_accel_mps2 - s_.grade_before_mps2;
   sci.grade_known = grade.known;
+  sci.accel_gain = load.applied_gain;
+  sci.extra_drag_kgpm = load.extra_drag_kgpm;
   sci.direction = gear.direction;
   sci.drive_allowed = gear.drive_allowed;
   sci.brake_actual_nm = meas.brake_actual_nm;

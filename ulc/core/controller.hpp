@@ -137,14 +137,16 @@ class Controller final : public LatLonController {
   GradeEstimator::Result estimate_grade(const Inputs& in, const SupervisorResult& sup,
                                         const Measurements& meas, const GearOutput& gear, double dt,
                                         LimitFlags& lim) noexcept;
+  LoadEstimator::Result estimate_load(const Inputs& in, const SupervisorResult& sup, const Measurements& meas,
+                                      const GradeEstimator::Result& grade, double dt) noexcept;
   Reference track_and_reference(const SupervisorResult& sup, const Engagement& engaged,
                                 const Measurements& meas, const Intake& intake,
                                 const GearOutput& gear, double dt, LimitFlags& lim) noexcept;
   SpeedControlOutput control_speed(const Inputs& in, const SupervisorResult& sup,
                                    const Engagement& engaged, const Measurements& meas,
                                    const Intake& intake, const GearOutput& gear,
-                                   const GradeEstimator::Result& grade, const Reference& ref,
-                                   double dt, LimitFlags& lim) noexcept;
+                                   const GradeEstimator::Result& grade, const LoadEstimator::Result& load,
+                                   const Reference& ref, double dt, LimitFlags& lim) noexcept;
   SteeringOutput control_steering(const Inputs& in, const SupervisorResult& sup,
                                   const Engagement& engaged, const Measurements& meas,
                                   const Intake& intake, const GearOutput& gear, double dt,
@@ -160,6 +162,7 @@ class Controller final : public LatLonController {
   Supervisor supervisor_;
   SpeedEstimator estimator_;
   GradeEstimator grade_;
+  LoadEstimator load_;
   GearManager gear_;
   TrackingModeSelector tracking_;
   SpeedReference reference_;

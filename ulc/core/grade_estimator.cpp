@@ -40,7 +40,8 @@ GradeEstimator::GradeEstimator(const params::VehicleParams& v,
 
 void GradeEstimator::reset() noexcept {
   have_model_ = false;
-  model_accel_f_mps2_ = 0.0;
+  push_f_mps2_ = 0.0;
+  drag_f_ = 0.0;
   grade_mps2_ = 0.0;
   moving_s_ = 0.0;
   for (Band& b : bands_) b = Band{};
@@ -71,21 +72,30 @@ GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexce
   const double force_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_ -
                          sign_of(speed_mps) * brake_torque_nm / wheel_radius_m_ -
                          model_.force_n(speed_mps);
-  const double a_model = force_n / model_.mass_kg;
+  const double push = force_n / model_.mass_kg;
+  const double drag = speed_mps * std::fabs(speed_mps) / model_.mass_kg;
   if (!have_model_) {
-    model_accel_f_mps2_ = accel_meas_mps2;  // start level with the measurement, not at a jump
+    // Start level with the measurement, not at a jump.
+    push_f_mps2_ = (accel_meas_mps2 + in.extra_drag_kgpm * drag) / in.accel_gain;
+    drag_f_ = drag;
     have_model_ = true;
   } else if (dt > 0.0) {
-    model_accel_f_mps2_ += dt / (accel_filter_s_ + dt) * (a_model - model_accel_f_mps2_);
+    const double w = dt / (accel_filter_s_ + dt);
+    push_f_mps2_ += w * (push - push_f_mps2_);
+    drag_f_ += w * (drag - drag_f_);
   }
+  const double model_accel_f_mps2 = in.accel_gain * push_f_mps2_ - in.extra_drag_kgpm * drag_f_;
+  r.push_mps2 = push_f_mps2_;
+  r.drag_per_mass = drag_f_;
   // While the axle torque is far from its demand the residual mostly measures the error of the
   // assumed lag; the estimate waits until the torque has (nearly) settled.
   const bool settled = std::fabs(axle_torque_nm - axle_torque_lagged_nm_) <= kSettledNm;
+  r.torque_settled = settled;
   // Moving: fast enough for the wheel speeds' noise, or slower with the brake released (then
   // the sign of the measured speed does not matter to the model).
   const bool moving = !in.stationary && (std::fabs(speed_mps) >= min_speed_mps_ || brake_torque_nm <= kReleasedNm);
   if (dt > 0.0 && moving && settled) {
-    const double residual = model_accel_f_mps2_ - accel_meas_mps2;
+    const double residual = model_accel_f_mps2 - accel_meas_mps2;
     grade_mps2_ += dt / (grade_filter_s_ + dt) * (residual - grade_mps2_);
     moving_s_ = std::min(moving_s_ + dt, grade_filter_s_);
   }
@@ -98,7 +108,8 @@ GradeEstimator::Result GradeEstimator::update(const Input& in, double dt) noexce
   const bool standing = in.in_gear && in.stationary;
   const double drive_n = direction * axle_torque_lagged_nm_ / wheel_radius_m_;
   const double friction_n = brake_torque_nm / wheel_radius_m_ + model_.roll_force_n;
-  const Band band{(drive_n - friction_n) / model_.mass_kg, (drive_n + friction_n) / model_.mass_kg};
+  const double mass_kg = model_.mass_kg / in.accel_gain;  // the effective mass
+  const Band band{(drive_n - friction_n) / mass_kg, (drive_n + friction_n) / mass_kg};
   // Breakaway (header): the bound of the band the car broke away from.
   if (standing_steps_ > kBandDelay && !standing && dt > 0.0) {
     breakaway_ = bands_[(band_next_ + kBandDelay - 1) % kBandDelay];  // the step before

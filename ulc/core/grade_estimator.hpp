@@ -9,6 +9,11 @@
 // the gear's direction d (R: d = -1); the axle torque follows it through the assumed first-order
 // lag powertrain_lag_s, T += (1 - exp(-dt / tau_p)) (AXLTRQ - T). T_brake: BRKTRQA of 0x074
 // (held at its last valid value when the module flags it invalid).
+// With the load estimate (load_estimator.hpp), a_model = k_a p - D q, the model's flat-ground
+// acceleration p = (d T_axle / r - sgn(v) T_brake / r - F_drag(v) - F_roll(v)) / m scaled by the
+// applied gain k_a = max(1, m / m_t), less the extra drag D v |v| / m: the slope is what is
+// left, not the mass error of a car lighter than the model (whose hard braking read 0.28 m/s^2
+// uphill on the flat without it). The static band below divides by m / k_a likewise.
 // a_model passes through the same first-order lag (accel_filter_s) as ACCEL_MEAS, so the two
 // are compared like with like; the difference is low-pass filtered (grade_filter_s) while the
 // car moves (STATNRY clear, and |v| >= grade_min_speed_mps or the brake released below 50 N-m)
@@ -88,6 +93,9 @@ class GradeEstimator {
     bool known = false;  ///< the residual has been filtered while moving for grade_filter_s since
                          ///< reset(), or a breakaway put it on the band's edge
     bool breakaway = false;  ///< a breakaway's bound moved the estimate this step
+    double push_mps2 = 0.0;      ///< p: the model's flat-ground acceleration (mass m), filtered
+    double drag_per_mass = 0.0;  ///< q = v |v| / m, filtered likewise (load_estimator.hpp)
+    bool torque_settled = false; ///< AXLTRQ within 150 N-m of its lagged model
   };
 
   struct Input {
@@ -99,6 +107,8 @@ class GradeEstimator {
     bool in_gear = false;     ///< D, L or R engaged (in P or N the powertrain does not push)
     bool stationary = false;  ///< STATNRY (0x074): the brake module says the car is at rest
     bool valid = false;       ///< wheel speeds, brake info and throttle info fresh this step
+    double accel_gain = 1.0;       ///< k_a of LoadEstimator: max(1, the model's mass over the car's)
+    double extra_drag_kgpm = 0.0;  ///< D of LoadEstimator
   };
   Result update(const Input& in, double dt) noexcept;
 
@@ -114,7 +124,8 @@ class GradeEstimator {
   double max_grade_mps2_;
 
   bool have_model_ = false;
-  double model_accel_f_mps2_ = 0.0;  // a_model through the ACCEL_MEAS lag
+  double push_f_mps2_ = 0.0;  // p through the ACCEL_MEAS lag
+  double drag_f_ = 0.0;       // q through the ACCEL_MEAS lag
   double grade_mps2_ = 0.0;
   LagStep powertrain_lag_;
   double axle_torque_lagged_nm_ = 0.0;  // AXLTRQ through the assumed powertrain lag

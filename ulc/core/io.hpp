@@ -12,6 +12,7 @@
 #include "ulc/core/command_intake.hpp"
 #include "ulc/core/gear_manager.hpp"
 #include "ulc/core/grade_estimator.hpp"
+#include "ulc/core/load_estimator.hpp"
 #include "ulc/core/output_guard.hpp"
 #include "ulc/core/speed_controller.hpp"
 #include "ulc/core/speed_estimator.hpp"
@@ -47,6 +48,7 @@ struct Diagnostics {
   Intake intake;                 ///< 4 LIN_VEL and the config in force
   GearOutput gear;               ///< 5 the target after gating; shifting
   GradeEstimator::Result grade;  ///< 5 g sin(theta) estimate
+  LoadEstimator::Result load;    ///< 5 effective mass (acceleration gain) and road load
   Reference reference;           ///< 6 tracking mode, SPEED_REF, ACCEL_REF
   SpeedControlOutput speed;      ///< 7 pedal commands and the speed law's terms
   SteeringOutput steering;       ///< 8 curvature through each limit, SCMD, MAX_ANG, MAX_RATE

@@ -37,6 +37,12 @@ double SpeedController::LagInverse::command(double want, double lo, double hi) c
 
 void SpeedController::LagInverse::advance(double applied) noexcept { estimate += alpha * (applied - estimate); }
 
+double SpeedController::wheel_force_n(double accel_mps2, const SpeedControlInput& in) const noexcept {
+  const double v_ref = in.speed_ref_mps;
+  return model_.mass_kg / in.accel_gain * (accel_mps2 + in.grade_accel_mps2) + model_.force_n(v_ref) +
+         in.extra_drag_kgpm * v_ref * std::fabs(v_ref);
+}
+
 SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double dt) noexcept {
   SpeedControlOutput out;
   if (!in.active) {
@@ -158,7 +164,7 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   out.accel_trim_up_mps2 = lo.trim_up_mps2;
   out.accel_trim_down_mps2 = lo.trim_down_mps2;
   out.accel_cut_share = lo.scale_up;
-  const double force = model_.mass_kg * (a_lim.value + in.grade_accel_mps2) + model_.force_n(in.speed_ref_mps);
+  const double force = wheel_force_n(a_lim.value, in);
   const double force_d = in.direction * force;
   out.speed_error_mps = e;
   out.feedback_mps2 = feedback;

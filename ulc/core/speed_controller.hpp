@@ -11,7 +11,10 @@
 //   (t_lead covers the residual lag below, J = max(onset, approach jerk))
 // then the inverse longitudinal model to the wheel force, the grade estimate outside the cut
 // (it is a force that does not accelerate the car):
-//   F     = m (a_des + g sin(theta_est)) + 0.5 rho CdA v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
+//   F     = m_e (a_des + g sin(theta_est)) + (0.5 rho CdA + D) v_ref |v_ref| + Crr m g sat(v_ref / v_roll)
+// with the effective mass m_e = m / k_a, k_a = max(1, k) >= 1, and the extra drag D learnt
+// online (load_estimator.hpp; k_a = 1, D = 0 until then): a car learnt lighter gets less force,
+// one learnt heavier never more than the model's mass asks (wheel_force_n).
 // F is along +x (forward); along the gear's direction d (D: +1, R: -1) it is F_d = d F.
 //
 // Idle creep: in a drive gear the powertrain gives at least T_c(v) = T_creep max(0, 1 - |v| /
@@ -64,6 +67,7 @@
 
 #include "ulc/core/accel_limiter.hpp"
 #include "ulc/core/grade_estimator.hpp"
+#include "ulc/core/load_estimator.hpp"
 #include "ulc/core/types.hpp"
 #include "ulc/params/controller.hpp"
 #include "ulc/params/vehicle.hpp"
@@ -88,6 +92,8 @@ struct SpeedControlInput {
   double lin_decel_mps2 = 1.5;  ///< LIN_DECEL in force: bound on a_cmd while |v| shrinks
   double accel_meas_mps2 = 0.0; ///< ACCEL_MEAS, for the closed-loop limit (AccelLimiter)
   bool accel_meas_valid = false;  ///< ... from fresh wheel speeds
+  double accel_gain = 1.0;        ///< k_a = max(1, k) (LoadEstimator): the force's mass is m / k_a
+  double extra_drag_kgpm = 0.0;   ///< D (LoadEstimator): drag beyond 0.5 rho CdA
 };
 
 struct SpeedControlOutput {
@@ -119,6 +125,8 @@ class SpeedController {
   SpeedController(const params::VehicleParams& v, const params::ControllerParams& p) noexcept;
 
   SpeedControlOutput update(const SpeedControlInput& in, double dt) noexcept;
+  /// F of the inverse model (header) for a_des = accel_mps2.
+  double wheel_force_n(double accel_mps2, const SpeedControlInput& in) const noexcept;
   void reset() noexcept { s_ = State{}; }
   LonState state() const noexcept { return s_.state; }
 
