@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (fuzz preset: clang, ASan + UBSan) and runs each for SECONDS
-# on its committed seed corpus (fuzz/corpus/<harness>/, read only: new inputs go to a scratch
-# directory). A crash, a sanitizer report, a timeout or an OOM fails the run; the input that
-# caused it is kept in build/fuzz/findings/<harness>/.
+# (as many at once as the machine has cores) on its committed seed corpus (fuzz/corpus/<harness>/,
+# read only: new inputs go to a scratch directory). A crash, a sanitizer report, a timeout or an
+# OOM fails the run; the input that caused it is kept in build/fuzz/findings/<harness>/.
 # Usage: scripts/fuzz.sh [SECONDS] [--markdown FILE]
 #   SECONDS      per harness (default 10: what CI runs)
 #   --markdown   put the figures (execs, new corpus entries, crashes) between the
@@ -33,15 +33,26 @@ declare -A max_len=([fuzz_dbw_codec]=16 [fuzz_candump]=4096 [fuzz_load_vehicle]=
 harnesses=(fuzz_dbw_codec fuzz_candump fuzz_load_vehicle fuzz_load_controller fuzz_load_sim
            fuzz_load_scenario fuzz_controller)
 rows=()
+# One harness per core at a time (each is one process on one core; its SECONDS are wall
+# time), then the figures in the order above.
+run_harness() {
+  local h="$1" status=0
+  mkdir -p "$scratch/$h" "$findings/$h"
+  "$bin/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${max_len[$h]}" \
+    -print_final_stats=1 -artifact_prefix="$findings/$h/" "$scratch/$h" "fuzz/corpus/$h" \
+    >"$scratch/$h.log" 2>&1 || status=$?
+  echo "$status" >"$scratch/$h.status"
+}
+for h in "${harnesses[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  run_harness "$h" &
+done
+wait
 failed=0
 total_execs=0
 for h in "${harnesses[@]}"; do
-  mkdir -p "$scratch/$h" "$findings/$h"
   log="$scratch/$h.log"
-  status=0
-  "$bin/$h" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len="${max_len[$h]}" \
-    -print_final_stats=1 -artifact_prefix="$findings/$h/" "$scratch/$h" "fuzz/corpus/$h" \
-    >"$log" 2>&1 || status=$?
+  status="$(cat "$scratch/$h.status")"
   execs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)"
   rate="$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)"
   seeds="$(find "fuzz/corpus/$h" -type f | wc -l)"

@@ -22,7 +22,7 @@ APT_PACKAGES=(
   pybind11-dev python3-dev         # the ulc Python package (python/)
   clang libclang-rt-14-dev         # libFuzzer harnesses (fuzz preset, scripts/fuzz.sh)
   gcovr                            # coverage report and floors (scripts/coverage.sh)
-  clang-tidy cppcheck              # static analysis (scripts/static_analysis.sh)
+  clang-tidy-22 cppcheck           # static analysis (scripts/static_analysis.sh; clang-tidy-22: docs/reliability.md)
 )
 PIP_PACKAGES=(cantools matplotlib numpy "dask[distributed]" pytest python-can)   # python-can: the decoding peer of scripts/bench.sh
 

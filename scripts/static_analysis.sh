@@ -3,12 +3,17 @@
 # or fuzz harnesses): clang-tidy with the repository's .clang-tidy (warnings are errors) and
 # cppcheck; both must be clean. A suppression sits on the line it concerns, with its reason
 # (`// NOLINT(check): why` or `// cppcheck-suppress id ; why`).
+# clang-tidy is Debian's clang-tidy-22 (CLANG_TIDY=... for another): since LLVM 21 it does not
+# run its checks' matchers over the system headers (Eigen, CLI11, yaml-cpp, the standard
+# library), whose findings it never reports; clang-tidy 14 matched all of them and discarded the
+# results, about two thirds of a unit's time (docs/reliability.md, "CI and its budget").
 # Usage: scripts/static_analysis.sh [BUILD_DIR]   (a configured build with compile_commands.json;
 #        default build/dev, configured here if missing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh >/dev/null   # clang, libFuzzer, clang-tidy, cppcheck
+bash scripts/setup.sh >/dev/null   # clang, libFuzzer, clang-tidy-22, cppcheck
 build="${1:-build/dev}"
+clang_tidy="${CLANG_TIDY:-clang-tidy-22}"
 if [ ! -f "$build/compile_commands.json" ]; then
   cmake --preset "$(basename "$build")" >/dev/null
 fi
@@ -42,9 +47,9 @@ echo "static analysis: ${#files[@]} translation units"
 start=$(date +%s)
 tidy="$build/clang-tidy"
 rm -rf "$tidy" && mkdir -p "$tidy"
-printf '%s\n' "${files[@]}" | TIDY="$tidy" BUILD="$build" SRC="$src" xargs -P 2 -n 1 bash -c '
+printf '%s\n' "${files[@]}" | CLANG_TIDY="$clang_tidy" TIDY="$tidy" BUILD="$build" SRC="$src" xargs -P 2 -n 1 bash -c '
   rel="${1#"$SRC"/}"; log="$TIDY/${rel//\//_}"
-  if /usr/bin/time -f "%U %S" -o "$log.cpu" clang-tidy -p "$BUILD" --quiet "$1" >"$log.log" 2>&1; then
+  if /usr/bin/time -f "%U %S" -o "$log.cpu" "$CLANG_TIDY" -p "$BUILD" --quiet "$1" >"$log.log" 2>&1; then
     touch "$log.clean"
   fi
   echo "$rel" >"$log.name"' _
@@ -57,7 +62,7 @@ for name in "$tidy"/*.name; do
   fi
 done
 cpu="$(cat "$tidy"/*.cpu | awk '{ s += $1 + $2 } END { printf "%.0f", s }')"
-echo "clang-tidy: ${#files[@]} units, $failed with findings, $(( $(date +%s) - start )) s, CPU $cpu s; the slowest (CPU s):"
+echo "$clang_tidy: ${#files[@]} units, $failed with findings, $(( $(date +%s) - start )) s, CPU $cpu s; the slowest (CPU s):"
 for name in "$tidy"/*.name; do
   printf '%s %s\n' "$(tail -n 1 "${name%.name}.cpu" | awk '{ printf "%.1f", $1 + $2 }')" "$(cat "$name")"
 done | sort -rn | head -5 | sed 's/^/  /'

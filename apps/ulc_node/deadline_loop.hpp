@@ -42,7 +42,7 @@ class DeadlineSchedule {
   std::int64_t period_ns_;
 };
 
-enum class Wake {
+enum class Wake : std::uint8_t {
   kDeadline,  ///< the deadline has passed; no descriptor was readable when it did
   kReadable,  ///< one or more descriptors are readable (see their revents); deadline not reached
 };

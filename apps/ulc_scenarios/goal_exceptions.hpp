@@ -12,6 +12,7 @@
 //        reason: "one line"}
 // metric: speed_rms_ratio or yaw_rate_rms_ratio (ULC RMS error / baseline RMS error).
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ namespace ulc::runner {
 
 struct GoalException {
   std::string scenario;
-  enum class Metric { kSpeedRmsRatio, kYawRateRmsRatio } metric = Metric::kSpeedRmsRatio;
+  enum class Metric : std::uint8_t { kSpeedRmsRatio, kYawRateRmsRatio } metric = Metric::kSpeedRmsRatio;
   double measured = 0.0;  ///< the ratio when the entry was written
   double bound = 0.0;     ///< fails above this (a regression)
   std::string reason;

@@ -133,7 +133,8 @@ void validate(const params::VehicleParams& v, const params::ControllerParams& p)
 const params::VehicleParams& validated(const params::VehicleParams& v,
                                        const params::ControllerParams& p) {
   validate(v, p);
-  return v;
+  // Its one call, Controller's member initializer, copies the result while the argument lives.
+  return v;  // NOLINT(bugprone-return-const-ref-from-parameter): the line above says why
 }
 
 bool is_stale(AxisReason r) noexcept {

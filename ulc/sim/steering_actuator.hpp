@@ -18,13 +18,14 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 
 #include "ulc/params/sim.hpp"
 #include "ulc/params/vehicle.hpp"
 
 namespace ulc::sim {
 
-enum class SteerMode { kManual, kAngle, kTorque };
+enum class SteerMode : std::uint8_t { kManual, kAngle, kTorque };
 
 struct SteeringInput {
   SteerMode mode = SteerMode::kManual;
