@@ -8,6 +8,7 @@ namespace ulc::node {
 
 can_io::IdFilter controller_id_filter() {
   std::vector<can_io::CanId> ids;
+  ids.reserve(bridge::kSlotCount);
   for (std::size_t i = 0; i < bridge::kSlotCount; ++i) {
     ids.push_back({bridge::slot_id(static_cast<bridge::Slot>(i)), false});
   }

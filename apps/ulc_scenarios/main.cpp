@@ -147,7 +147,7 @@ int run(const Options& o) {
       runs.push_back(ulc::runner::run_closed_loop(s, *c, setup));
       ulc::runner::RunResult& r = runs.back();
       if (!o.quiet) {
-        std::cout << ulc::runner::summary_line(r) << std::endl;
+        std::cout << ulc::runner::summary_line(r) << '\n' << std::flush;
         ulc::apps::require_stdout();
       }
       if (!o.trace_dir.empty()) {

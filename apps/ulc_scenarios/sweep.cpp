@@ -73,6 +73,7 @@ SweepResult run_sweep(const SweepSetup& setup, const std::vector<scenario::Scena
   SweepResult out;
   for (const scenario::Scenario& s : scenarios) out.scenarios.push_back(s.name);
   std::vector<std::unique_ptr<core::LatLonController>> controllers;
+  controllers.reserve(setup.controllers.size());
   for (const std::string& c : setup.controllers) controllers.push_back(make(c));
   for (const Car& car : setup.cars) {
     RunSetup rs = setup.base;
@@ -109,8 +110,8 @@ SweepResult run_sweep(const SweepSetup& setup, const std::vector<scenario::Scena
     if (setup.progress) {
       std::size_t met = 0;
       for (const GoalResult& g : cr.goal) met += g.ok() ? 1 : 0;
-      std::cout << "car " << car.name << ": goal met on " << met << " of " << cr.goal.size() << " scenarios"
-                << std::endl;
+      std::cout << "car " << car.name << ": goal met on " << met << " of " << cr.goal.size() << " scenarios\n"
+                << std::flush;
     }
     out.cars.push_back(std::move(cr));
   }
