@@ -104,6 +104,7 @@ std::size_t VirtualBus::Endpoint::receive(TimedFrame* out, std::size_t capacity)
   counters_.rx_frames += n;
   if (signalled_ && count_ == 0) {
     std::uint64_t value = 0;
+    // NOLINTNEXTLINE(clang-analyzer-unix.BlockInCriticalSection): the eventfd is EFD_NONBLOCK
     [[maybe_unused]] const ssize_t r = ::read(event_fd_, &value, sizeof value);  // resets to 0
     signalled_ = false;
   }
