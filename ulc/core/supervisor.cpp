@@ -33,20 +33,20 @@ std::int64_t add_ns(std::int64_t now_ns, std::int64_t d_ns) noexcept {
 // Sums of 20 ms steps are not exact in binary: 10 steps are 0.2 s, not 0.19999999999999998.
 constexpr double kTimeEps_s = 1e-9;
 
-// llround(s * 1e9): rounded half away from zero. Inside +-2^62 ns by the exact split into the
-// truncated integer and the fraction (both exact in a double), which costs a few instructions
-// instead of libm's llround (~130, three times a step while the modules report EN=1).
+// llround(s * 1e9): rounded half away from zero, by the exact split into the truncated integer
+// and the fraction (both exact in a double), which costs a few instructions instead of libm's
+// llround (~130, three times a step while the modules report EN=1). Beyond +-2^62 ns (146
+// years: no window or age of the controller is that long) it saturates, and NaN reads as the
+// longest time.
 std::int64_t seconds_to_ns(double s) noexcept {
-  constexpr double kSplitLimit_ns = static_cast<double>(std::int64_t{1} << 62);
+  constexpr double kLimit_ns = static_cast<double>(std::int64_t{1} << 62);
   const double ns = s * 1e9;
-  if (ns > -kSplitLimit_ns && ns < kSplitLimit_ns) {
-    auto whole = static_cast<std::int64_t>(ns);  // toward zero
-    const double fraction = ns - static_cast<double>(whole);
-    if (fraction >= 0.5) ++whole;
-    if (fraction <= -0.5) --whole;
-    return whole;
-  }
-  return static_cast<std::int64_t>(std::llround(ns));
+  const double bounded = ns < kLimit_ns ? (ns > -kLimit_ns ? ns : -kLimit_ns) : kLimit_ns;
+  auto whole = static_cast<std::int64_t>(bounded);  // toward zero
+  const double fraction = bounded - static_cast<double>(whole);
+  if (fraction >= 0.5) ++whole;
+  if (fraction <= -0.5) --whole;
+  return whole;
 }
 
 // One foreign id: extends its preemption window while its latest frame is enabled and fresh;
