@@ -473,8 +473,10 @@ inline char* put_piece(char* p, const Piece& piece, std::size_t from, std::size_
   return p + (len - from);
 }
 
+// Called only for a frame whose message was found, so descriptor points into kDescriptors;
+// clang-tidy-22's analyzer cannot see that through the callers and flags a null subtraction.
 inline const MessageText& texts_of(const dbw::FrameSignals& s) {
-  return kTexts[static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data())];
+  return kTexts[static_cast<std::size_t>(s.descriptor - dbw::kDescriptors.data())];  // NOLINT(clang-analyzer-core.NullPointerArithm)
 }
 /// The pieces of signal x of a frame of m's message (spec: the message's description).
 inline const FieldText& text_of(const MessageText& m, const dbw::MessageSpec& spec, const dbw::Signal& x) {
