@@ -146,6 +146,16 @@ bool is_module_fault(AxisReason r) noexcept {
   return r >= AxisReason::kSteeringFault && r <= AxisReason::kThrottleModuleTimeout;
 }
 
+// What the grade and the load estimator both read: the car stands (BRAKE_INFO's STATNRY, fresh),
+// and the longitudinal model's inputs (wheel speeds, brake and throttle reports) are fresh.
+bool reported_stationary(const Inputs& in, const SupervisorResult& sup) noexcept {
+  return sup.brake_info_fresh && in.brake_info.msg.statnry;
+}
+
+bool model_inputs_valid(const Measurements& meas, const SupervisorResult& sup) noexcept {
+  return meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -298,8 +308,8 @@ GradeEstimator::Result Controller::estimate_grade(const Inputs& in, const Superv
   gi.brake_torque_nm = meas.brake_actual_nm;
   gi.direction = gear.direction;
   gi.in_gear = gear.drive_allowed;
-  gi.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
-  gi.valid = meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  gi.stationary = reported_stationary(in, sup);
+  gi.valid = model_inputs_valid(meas, sup);
   gi.accel_gain = load_.applied_gain();
   gi.extra_drag_kgpm = load_.extra_drag_kgpm();
   const GradeEstimator::Result grade = grade_.update(gi, dt);
@@ -316,8 +326,8 @@ LoadEstimator::Result Controller::estimate_load(const Inputs& in, const Supervis
   li.accel_meas_mps2 = meas.speed.accel_mps2;
   li.speed_mps = meas.speed.speed_mps;
   li.torque_settled = grade.torque_settled;
-  li.stationary = sup.brake_info_fresh && in.brake_info.msg.statnry;
-  li.valid = meas.speed.from_wheels && sup.brake_info_fresh && sup.throttle_info_fresh;
+  li.stationary = reported_stationary(in, sup);
+  li.valid = model_inputs_valid(meas, sup);
   return load_.update(li, dt);
 }
 
