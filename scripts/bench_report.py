@@ -377,6 +377,10 @@ if step_ir:
     w(header("callgrind_step"))
     w("Instructions per `BM_StepCruising` step (callgrind, inside `Controller::step` only): %s.\n"
       % num(step_ir))
+w("`bench_core`, `bench_scenario`, `ulc_node` and `ulc_scenarios` link the core link-time optimised"
+  " (GCC's LTO over ulc::core's files: the step's stages inline across them; `ULC_CORE_LTO`,"
+  " ulc/core/CMakeLists.txt). A program that links `libulc_core.a` gets the same step with"
+  " `-flto` on its link line (the same GCC), and the step's plain machine code without it.\n")
 if core_step and base_step:
     w("The ULC's step costs %sx the twist-controller baseline's (%s vs %s, same run). At %s per"
       " 20 ms cycle the step is %s %% of one core in real time.\n" % (

@@ -29,6 +29,7 @@ target_link_libraries(ulc_node_lib PUBLIC
 
 add_executable(ulc_node main.cpp)
 ulc_project_options(ulc_node)
+ulc_link_core_lto(ulc_node)
 ulc_lcm_target(ulc_node)
 target_link_libraries(ulc_node PRIVATE ulc_node_lib)
 # The program is build/<preset>/apps/ulc_node, as scripts/demo.sh runs it.

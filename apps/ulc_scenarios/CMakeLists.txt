@@ -8,6 +8,7 @@ target_link_libraries(ulc_scenario_runner PUBLIC
 
 add_executable(ulc_scenarios main.cpp)
 ulc_project_options(ulc_scenarios)
+ulc_link_core_lto(ulc_scenarios)
 target_link_libraries(ulc_scenarios PRIVATE ulc_scenario_runner ulc::baseline ulc::core ulc_app_common
                       CLI11::CLI11)
 ulc_install_program(ulc_scenarios)
