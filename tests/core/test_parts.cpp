@@ -807,6 +807,16 @@ TEST(BicycleModel, CurvatureLowerBoundIsBelowTheStopsCurvatureAtEverySpeed) {
   }
 }
 
+// bounds() uses the division-free forms (the step's cost): the same bits as the general ones.
+TEST(BicycleModel, StraightLineSlopeAndRadianBoundEqualTheGeneralFormsBitForBit) {
+  const BicycleModel m(test::pacifica());
+  const double stop_deg = test::pacifica().max_steering_wheel_angle_deg;
+  for (double v = -45.0; v <= 60.0; v += 0.37) {
+    EXPECT_EQ(m.swa_per_curvature_straight(v), m.swa_per_curvature(0.0, v)) << v;
+    EXPECT_EQ(m.curvature_lower_bound_rad(stop_deg / kDegPerRad, v), m.curvature_lower_bound(stop_deg, v)) << v;
+  }
+}
+
 // bounds() skips Newton's method where LAT_ACCEL's curvature is below the stop's lower bound:
 // its result must be the full computation's, bit for bit, on both sides of the switch.
 TEST(Steering, BoundsEqualTheFullStopComputationOnBothSidesOfTheShortcut) {

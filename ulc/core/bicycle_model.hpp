@@ -39,6 +39,12 @@ class BicycleModel {
            kDegPerRad;
   }
 
+  /// swa_per_curvature(0, v), the slope on a straight line: ratio (L + K v^2) deg/rad (the same
+  /// bits: L / (1 + 0) is L), without its division.
+  double swa_per_curvature_straight(double speed_mps) const noexcept {
+    return ratio_ * (wheelbase_m_ + understeer_ * speed_mps * speed_mps) * kDegPerRad;
+  }
+
   /// The curvature whose steering-wheel angle is swa_deg at speed v (Newton's method, at most
   /// 8 iterations from the kinematic guess, fewer once an iteration stops moving it; converges
   /// to double precision for |swa| <= 550 deg on the Pacifica).
@@ -61,7 +67,11 @@ class BicycleModel {
   /// reaches swa_deg is at least swa_deg / (ratio (L + K v^2)) (rad). Within a relative 1e-9
   /// of it (rounding) it is not a strict bound: callers keep that margin.
   double curvature_lower_bound(double swa_deg_in, double speed_mps) const noexcept {
-    return swa_deg_in / kDegPerRad / (ratio_ * (wheelbase_m_ + understeer_ * speed_mps * speed_mps));
+    return curvature_lower_bound_rad(swa_deg_in / kDegPerRad, speed_mps);
+  }
+  /// The same for swa_rad = swa_deg / kDegPerRad (a caller with a fixed angle divides once).
+  double curvature_lower_bound_rad(double swa_rad, double speed_mps) const noexcept {
+    return swa_rad / (ratio_ * (wheelbase_m_ + understeer_ * speed_mps * speed_mps));
   }
 
   double wheelbase_m() const noexcept { return wheelbase_m_; }

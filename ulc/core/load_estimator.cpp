@@ -57,15 +57,21 @@ LoadEstimator::Result LoadEstimator::update(const Input& in, double dt) noexcept
   p_[2][2] += kOffsetWalk * dt;
   const double phi[3] = {in.push_mps2, -in.drag_per_mass, -1.0};
   double p_phi[3];
+  // The update's loops are unrolled (GCC's -O2 keeps loops of 3 as loops, whose counters and
+  // indexing cost as much as the arithmetic): the same operations in the same order.
+  #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) p_phi[i] = p_[i][0] * phi[0] + p_[i][1] * phi[1] + p_[i][2] * phi[2];
   const double s = kNoiseVar + phi[0] * p_phi[0] + phi[1] * p_phi[1] + phi[2] * p_phi[2];
   const double innovation = in.accel_meas_mps2 - (phi[0] * theta_[0] + phi[1] * theta_[1] + phi[2] * theta_[2]);
   double k[3];
+  #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) {
     k[i] = p_phi[i] / s;
     theta_[i] += k[i] * innovation;
   }
+  #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) {
+    #pragma GCC unroll 3
     for (int j = 0; j < 3; ++j) p_[i][j] -= k[i] * p_phi[j];  // P phi = (phi^T P)^T: P symmetric
   }
   // Bounds, and P no larger than at reset in any state (scaled as a whole: it stays positive).
@@ -74,8 +80,10 @@ LoadEstimator::Result LoadEstimator::update(const Input& in, double dt) noexcept
   theta_[1] = std::clamp(theta_[1], -kDragMax_kgpm, kDragMax_kgpm);
   const double var0[3] = {kGainVar0, kDragVar0, kOffsetVar0};
   double scale = 1.0;
+  #pragma GCC unroll 3
   for (int i = 0; i < 3; ++i) scale = std::min(scale, var0[i] / std::max(p_[i][i], 1e-12));
   if (scale < 1.0) {
+    #pragma GCC unroll 3
     for (auto& row : p_) std::transform(std::begin(row), std::end(row), std::begin(row), [scale](double x) { return x * scale; });
   }
   gain_sigma_ = std::sqrt(std::max(0.0, p_[0][0]));

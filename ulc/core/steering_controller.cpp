@@ -18,6 +18,7 @@ SteeringController::SteeringController(const params::VehicleParams& v,
                                        const params::SteeringParams& p) noexcept
     : model_(v),
       max_swa_deg_(v.max_steering_wheel_angle_deg),
+      max_swa_rad_(v.max_steering_wheel_angle_deg / kDegPerRad),
       max_rate_degps_(std::min(v.max_steering_wheel_rate_degps, kSteeringRateCap_degps)),
       p_(p) {}
 
@@ -33,7 +34,7 @@ SteeringBounds SteeringController::bounds(double speed_mps, double direction,
   // The physical stop's curvature (Newton's method, 8 atan) only where it can be the tighter
   // bound: kappa_lat at or below its lower bound (less the bound's rounding margin) is
   // kappa_max whatever the stop's exact value (the common case at speed).
-  if (kappa_lat <= kStopBoundMargin * model_.curvature_lower_bound(max_swa_deg_, v)) {
+  if (kappa_lat <= kStopBoundMargin * model_.curvature_lower_bound_rad(max_swa_rad_, v)) {
     b.curvature_max_is_stop = false;
     b.curvature_max_1pm = kappa_lat;
   } else {
@@ -42,7 +43,7 @@ SteeringBounds SteeringController::bounds(double speed_mps, double direction,
     b.curvature_max_1pm = b.curvature_max_is_stop ? kappa_stop : kappa_lat;
   }
   b.max_ang_deg = std::min(max_swa_deg_, model_.swa_deg(b.curvature_max_1pm, v));
-  const double rate = model_.swa_per_curvature(0.0, v) * ang_accel_radps2 / std::fabs(b.speed_eff_mps);
+  const double rate = model_.swa_per_curvature_straight(v) * ang_accel_radps2 / std::fabs(b.speed_eff_mps);
   b.max_rate_degps = std::min(rate, max_rate_degps_);
   return b;
 }

@@ -106,6 +106,7 @@ class SteeringController {
  private:
   BicycleModel model_;
   double max_swa_deg_;
+  double max_swa_rad_;  // max_swa_deg_ / kDegPerRad, for the bound on curvature (bounds())
   double max_rate_degps_;
   params::SteeringParams p_;
 
