@@ -234,6 +234,42 @@ TEST(Lateral, BlendIsContinuousThroughTheBlendBand) {
   EXPECT_LT(max_jump, 1e-4);
 }
 
+TEST(Lateral, SameAngleTellsTheZerosApartAndNeverHoldsANaN) {
+  // The sin/cos kept for a repeated angle must be those of the very bits: sin(-0) is -0.
+  EXPECT_TRUE(same_angle(0.25, 0.25));
+  EXPECT_TRUE(same_angle(-0.0, -0.0));
+  EXPECT_FALSE(same_angle(0.0, -0.0));
+  EXPECT_FALSE(same_angle(-0.0, 0.0));
+  EXPECT_FALSE(same_angle(0.25, std::nextafter(0.25, 1.0)));
+  EXPECT_FALSE(same_angle(std::nan(""), std::nan("")));
+}
+
+TEST(Lateral, StraightAndCurvedStretchesMoveThePoseByTheMidpointHeading) {
+  // Kinematic (below the blend): r = u tan(delta) / L, psi_mid = psi + r dt / 2; the wheel is
+  // held, then turned, then held again, so the kept sin/cos are both reused and refreshed.
+  const params::VehicleParams v = vehicle_params();
+  const params::SimParams sp = quiet_sim_params();
+  LateralModel lat(v, sp.lateral, sp.longitudinal.mass_kg, kDt);
+  lat.reset(1.0, 2.0, 0.3);
+  double x = 1.0;
+  double y = 2.0;
+  double psi = 0.3;
+  const double u = 0.5 * sp.lateral.kinematic_below_mps;
+  for (int k = 0; k < 300; ++k) {
+    const double delta = k < 100 ? 0.0 : (k < 200 ? 0.001 * (k - 100) : 0.1);
+    lat.step(u, delta);
+    const double r = u * std::tan(delta) / v.wheelbase_m;
+    const double vy = (v.wheelbase_m - v.cg_to_front_axle_m) * r;
+    const double psi_mid = psi + 0.5 * r * kDt;
+    x += (u * std::cos(psi_mid) - vy * std::sin(psi_mid)) * kDt;
+    y += (u * std::sin(psi_mid) + vy * std::cos(psi_mid)) * kDt;
+    psi += r * kDt;
+    ASSERT_EQ(lat.x_m(), x) << "step " << k;
+    ASSERT_EQ(lat.y_m(), y) << "step " << k;
+    ASSERT_EQ(lat.yaw_rad(), psi) << "step " << k;
+  }
+}
+
 TEST(Lateral, DrivesACircleOfTheSteadyStateRadius) {
   const params::VehicleParams v = vehicle_params();
   const params::SimParams sp = quiet_sim_params();

@@ -41,6 +41,12 @@ class Driver {
   void press_ok(std::int64_t t_ns);
 
   DriverInputs inputs_at(std::int64_t t_ns) const;
+  /// No input, shift or OK press scripted (the common case): inputs_at() is always zero and
+  /// nothing happens between any two times, so a step can skip the driver.
+  bool idle() const {
+    return steering_.empty() && brake_.empty() && throttle_.empty() && shifts_.empty() &&
+           ok_presses_.empty();
+  }
 
   /// Calls f(gear) for every shift with t0_ns < t <= t1_ns, in time order.
   template <class F>

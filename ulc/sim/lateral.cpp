@@ -35,9 +35,18 @@ double LateralModel::understeer_gradient() const {
 }
 
 void LateralModel::step(double u, double delta) {
+  // Rounding is monotonic, so u >= u_d gives (u - u_k) / span >= 1 and u <= u_k gives <= 0:
+  // the clamp's ends without the division (a NaN u still takes the division).
   const double span = p_.dynamic_above_mps - p_.kinematic_below_mps;
-  weight_ = span > 0.0 ? std::clamp((u - p_.kinematic_below_mps) / span, 0.0, 1.0)
-                       : (u >= p_.dynamic_above_mps ? 1.0 : 0.0);
+  if (!(span > 0.0)) {
+    weight_ = u >= p_.dynamic_above_mps ? 1.0 : 0.0;
+  } else if (u >= p_.dynamic_above_mps) {
+    weight_ = 1.0;
+  } else if (u <= p_.kinematic_below_mps) {
+    weight_ = 0.0;
+  } else {
+    weight_ = std::clamp((u - p_.kinematic_below_mps) / span, 0.0, 1.0);
+  }
 
   if (weight_ > 0.0) {
     // x+ = (I - dt A)^-1 (x + dt B delta), spelled out as Eigen's 2x2 inverse and product
@@ -68,7 +77,11 @@ void LateralModel::step(double u, double delta) {
     // are not computed.
     next = dynamic_;
   } else {
-    const double r_kin = u * std::tan(delta) / wheelbase_m_;
+    if (!same_angle(delta, tan_angle_rad_)) {
+      tan_angle_rad_ = delta;
+      tan_ = std::tan(delta);
+    }
+    const double r_kin = u * tan_ / wheelbase_m_;
     const Eigen::Vector2d kinematic(b_m_ * r_kin, r_kin);
     if (!(weight_ > 0.0)) dynamic_ = kinematic;
     next = (1.0 - weight_) * kinematic + weight_ * dynamic_;
@@ -79,8 +92,13 @@ void LateralModel::step(double u, double delta) {
 
   const double vy = state_(0);
   const double psi_mid = pose_(2) + 0.5 * state_(1) * dt_s_;
-  pose_(0) += (u * std::cos(psi_mid) - vy * std::sin(psi_mid)) * dt_s_;
-  pose_(1) += (u * std::sin(psi_mid) + vy * std::cos(psi_mid)) * dt_s_;
+  if (!same_angle(psi_mid, heading_.angle_rad)) {
+    heading_ = AngleTrig{psi_mid, std::cos(psi_mid), std::sin(psi_mid)};
+  }
+  const double c = heading_.cos;
+  const double s = heading_.sin;
+  pose_(0) += (u * c - vy * s) * dt_s_;
+  pose_(1) += (u * s + vy * c) * dt_s_;
   pose_(2) += state_(1) * dt_s_;
 }
 

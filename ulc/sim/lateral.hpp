@@ -20,12 +20,25 @@
 //               dpsi/dt = r (midpoint heading over the step)
 //   outputs     lateral acceleration a_y = u r + dv_y/dt.
 
+#include <cmath>
+
 #include <Eigen/Dense>
 
 #include "ulc/params/sim.hpp"
 #include "ulc/params/vehicle.hpp"
 
 namespace ulc::sim {
+
+/// An angle with its cosine and sine, kept so that the same angle again costs no sin or cos
+/// (a straight heading, a held steering wheel).
+struct AngleTrig {
+  double angle_rad = 0.0;
+  double cos = 1.0;
+  double sin = 0.0;
+};
+
+/// a and b are the same angle to the bit, sign of zero included (sin(-0) is -0); a NaN never.
+inline bool same_angle(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
 
 class LateralModel {
  public:
@@ -66,6 +79,9 @@ class LateralModel {
   Eigen::Vector2d dynamic_ = Eigen::Vector2d::Zero();  ///< dynamic model's own [v_y, r]
   double lat_accel_mps2_ = 0.0;
   double weight_ = 0.0;
+  AngleTrig heading_;  ///< the last midpoint heading of the pose update
+  double tan_angle_rad_ = 0.0;  ///< the last road-wheel angle of the kinematic model
+  double tan_ = 0.0;            ///< tan(tan_angle_rad_)
 };
 
 }  // namespace ulc::sim

@@ -12,21 +12,6 @@ double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 }  // namespace
 
-int gear_direction(dbw::Gear gear) {
-  switch (gear) {
-    case dbw::Gear::kDrive:
-    case dbw::Gear::kLow:
-      return 1;
-    case dbw::Gear::kReverse:
-      return -1;
-    case dbw::Gear::kNone:
-    case dbw::Gear::kPark:
-    case dbw::Gear::kNeutral:
-      return 0;
-  }
-  return 0;
-}
-
 LongitudinalModel::LongitudinalModel(const params::VehicleParams& vehicle,
                                      const params::SimParams::Longitudinal& p, double dt_s)
     : vehicle_(vehicle),
@@ -51,20 +36,6 @@ void LongitudinalModel::reset(double speed_mps) {
   stopped_ = speed_mps == 0.0;
   axle_nm_ = axle_dem_nm_ = 0.0;
   brake_nm_ = brake_dem_nm_ = 0.0;
-}
-
-double LongitudinalModel::drive_torque_demand(double throttle, double speed_mps,
-                                              dbw::Gear gear) const {
-  if (gear_direction(gear) == 0) {
-    return 0.0;
-  }
-  const double v = std::abs(speed_mps);
-  const double q = std::clamp(throttle, 0.0, 1.0);
-  const double power_limited = v > 0.0 ? vehicle_.max_drive_power_w * vehicle_.wheel_radius_m / v
-                                       : vehicle_.max_drive_torque_nm;
-  const double available = std::min(vehicle_.max_drive_torque_nm, power_limited);
-  const double creep = p_.creep_torque_nm * std::max(0.0, 1.0 - v / p_.creep_fade_speed_mps);
-  return std::max(q * available, creep);
 }
 
 void LongitudinalModel::step(const LongitudinalInput& in) {

@@ -18,11 +18,30 @@
 // discretised exactly for a piecewise-constant demand, x += (1 - exp(-dt/tau)) (x_dem - x);
 // the speed by explicit Euler at the fixed step dt.
 
+#include <algorithm>
+#include <cmath>
+
 #include "ulc/dbw/messages.hpp"
 #include "ulc/params/sim.hpp"
 #include "ulc/params/vehicle.hpp"
 
 namespace ulc::sim {
+
+/// +1 in D and L, -1 in R, 0 in N, P and none: the direction the powertrain pushes.
+inline int gear_direction(dbw::Gear gear) {
+  switch (gear) {
+    case dbw::Gear::kDrive:
+    case dbw::Gear::kLow:
+      return 1;
+    case dbw::Gear::kReverse:
+      return -1;
+    case dbw::Gear::kNone:
+    case dbw::Gear::kPark:
+    case dbw::Gear::kNeutral:
+      return 0;
+  }
+  return 0;
+}
 
 struct LongitudinalInput {
   double throttle = 0.0;         ///< accelerator fraction 0..1 (share of available torque)
@@ -77,7 +96,19 @@ class LongitudinalModel {
   bool stopped_ = true;
 };
 
-/// +1 in D and L, -1 in R, 0 in N, P and none: the direction the powertrain pushes.
-int gear_direction(dbw::Gear gear);
+// Inline: once per 1 ms step of the simulator.
+inline double LongitudinalModel::drive_torque_demand(double throttle, double speed_mps,
+                                                     dbw::Gear gear) const {
+  if (gear_direction(gear) == 0) {
+    return 0.0;
+  }
+  const double v = std::abs(speed_mps);
+  const double q = std::clamp(throttle, 0.0, 1.0);
+  const double power_limited = v > 0.0 ? vehicle_.max_drive_power_w * vehicle_.wheel_radius_m / v
+                                       : vehicle_.max_drive_torque_nm;
+  const double available = std::min(vehicle_.max_drive_torque_nm, power_limited);
+  const double creep = p_.creep_torque_nm * std::max(0.0, 1.0 - v / p_.creep_fade_speed_mps);
+  return std::max(q * available, creep);
+}
 
 }  // namespace ulc::sim

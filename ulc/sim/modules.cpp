@@ -22,27 +22,6 @@ void CommandGate::command(std::int64_t t_ns, const GateCommand& c, bool blocked)
   ignore_ = c.ignore;
 }
 
-GateEvents CommandGate::update(std::int64_t t_ns, bool driver_active, bool blocked) {
-  GateEvents ev;
-  if (have_cmd_ && t_ns - last_cmd_ns_ > kCommandTimeoutNs) {
-    have_cmd_ = false;
-    fresh_ = false;
-    en_ = false;
-    ignore_ = false;
-    timed_out_ = true;
-    ev.timed_out = true;
-  }
-  if (driver_active && !ignoring()) {
-    override_ = true;
-  }
-  const bool was_enabled = enabled_;
-  enabled_ = fresh_ && en_ && !override_ && !blocked;
-  // A fresh command with EN=0 is the sender's own choice; anything else is unintended.
-  const bool commanded_off = fresh_ && !en_;
-  ev.unintended = was_enabled && !enabled_ && !commanded_off;
-  return ev;
-}
-
 // ---------------------------------------------------------------------------------------------
 bool CounterCheck::check(std::uint8_t count) {
   if (!have_last_) {
@@ -74,30 +53,6 @@ bool Watchdog::raise(WatchdogSource source, std::int64_t t_ns, bool vehicle_acti
   source_ = source;
   alert_until_ns_ = t_ns + kAlertNs;
   return true;
-}
-
-bool Watchdog::blocks(Axis axis) const {
-  if (!faulted_) {
-    return false;
-  }
-  if (axis != Axis::kSteering) {
-    return true;
-  }
-  switch (source_) {
-    case WatchdogSource::kOtherBrake:
-    case WatchdogSource::kOtherThrottle:
-    case WatchdogSource::kBrakeCounter:
-    case WatchdogSource::kBrakeDisabled:
-    case WatchdogSource::kBrakeCommand:
-    case WatchdogSource::kBrakeReport:
-    case WatchdogSource::kThrottleCounter:
-    case WatchdogSource::kThrottleDisabled:
-    case WatchdogSource::kThrottleCommand:
-    case WatchdogSource::kThrottleReport:
-      return false;  // spec 7.2: steering keeps responding to a brake/throttle fault
-    default:
-      return true;
-  }
 }
 
 // ---------------------------------------------------------------------------------------------

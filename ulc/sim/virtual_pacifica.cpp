@@ -34,13 +34,11 @@ SteeringInput steering_input(const dbw::SteeringCmd& c, bool enabled, double dri
 
 /// Wheel speeds FL, FR, RL, RR (rad/s): the velocity of each wheel centre along its own
 /// heading, over the rolling radius, for speed u, yaw rate r, lateral velocity vy and road
-/// wheel angle delta (front wheels).
+/// wheel angle delta (front wheels), given as cd = cos(delta) and sd = sin(delta).
 std::array<double, 4> wheel_speeds(const params::VehicleParams& v, double u, double r, double vy,
-                                   double delta) {
+                                   double cd, double sd) {
   const double half_track = 0.5 * v.track_width_m;
   const double front_lat = vy + v.cg_to_front_axle_m * r;
-  const double cd = std::cos(delta);
-  const double sd = std::sin(delta);
   const double radius = v.wheel_radius_m;
   return {((u - r * half_track) * cd + front_lat * sd) / radius,
           ((u + r * half_track) * cd + front_lat * sd) / radius, (u - r * half_track) / radius,
@@ -57,18 +55,7 @@ VirtualPacifica::VirtualPacifica(const params::VehicleParams& vehicle,
       steering_(vehicle, sim.steering, kStepS),
       lon_(vehicle, sim.longitudinal, kStepS),
       lat_(vehicle, sim.lateral, sim.longitudinal.mass_kg, kStepS),
-      gear_(sim.modules, dbw::Gear::kPark),
-      reports_{{{dbw::id::kSteeringReport, 20, 1},
-                {dbw::id::kWheelSpeedReport, 10, 2},
-                {dbw::id::kBrakeReport, 20, 3},
-                {dbw::id::kThrottleInfoReport, 10, 4},
-                {dbw::id::kThrottleReport, 20, 5},
-                {dbw::id::kGearReport, 20, 7},
-                {dbw::id::kWheelPositionReport, 20, 9},
-                {dbw::id::kBrakeInfoReport, 20, 11},
-                {dbw::id::kMiscReport, 50, 13},
-                {dbw::id::kLicense, 250, 17},
-                {dbw::id::kVersion, 1000, 19}}} {
+      gear_(sim.modules, dbw::Gear::kPark) {
   if (sim.identity.vin.size() != 17 || sim.identity.build_date.size() != 10) {
     throw std::invalid_argument("sim identity: the VIN needs 17 and the build date 10 characters");
   }
@@ -219,11 +206,15 @@ void VirtualPacifica::step(FrameSink& out) {
   const std::int64_t t = now_ns_;
 
   // 1. Driver.
-  driver_now_ = driver_.inputs_at(t);
-  const ShiftConditions cond = shift_conditions();
-  driver_.shifts_between(t - kStepNs, t, [&](dbw::Gear g) { gear_.driver_shift(t, g, cond); });
-  if (driver_.ok_pressed_between(t - kStepNs, t)) {
-    watchdog_.clear();  // spec 7: the OK button clears a watchdog counter event
+  if (driver_.idle()) {
+    driver_now_ = DriverInputs{};
+  } else {
+    driver_now_ = driver_.inputs_at(t);
+    const ShiftConditions cond = shift_conditions();
+    driver_.shifts_between(t - kStepNs, t, [&](dbw::Gear g) { gear_.driver_shift(t, g, cond); });
+    if (driver_.ok_pressed_between(t - kStepNs, t)) {
+      watchdog_.clear();  // spec 7: the OK button clears a watchdog counter event
+    }
   }
 
   // 2. Frames due, seen by modules with the faults they have now.
@@ -376,7 +367,11 @@ void VirtualPacifica::step_plant(const DriverInputs& d) {
   const double delta = steering_.angle_deg() * kPi / 180.0 / vehicle_.steering_ratio;
   lat_.step(u, delta);
 
-  wheel_radps_ = wheel_speeds(vehicle_, u, lat_.yaw_rate_radps(), lat_.lateral_velocity_mps(), delta);
+  if (!same_angle(delta, wheel_delta_.angle_rad)) {  // a held wheel keeps its cos and sin
+    wheel_delta_ = AngleTrig{delta, std::cos(delta), std::sin(delta)};
+  }
+  wheel_radps_ = wheel_speeds(vehicle_, u, lat_.yaw_rate_radps(), lat_.lateral_velocity_mps(),
+                              wheel_delta_.cos, wheel_delta_.sin);
   for (std::size_t i = 0; i < 4; ++i) {
     wheel_revs_[i] += wheel_radps_[i] * kStepS / (2.0 * kPi);
   }

@@ -185,15 +185,6 @@ class VirtualPacifica {
     return kThrottlePedalMin + (kThrottlePedalMax - kThrottlePedalMin) * fraction;
   }
 
-  /// A periodic report, sent at the steps t_ms = next_ms, next_ms + period_ms, ... (each
-  /// step advances t_ms by exactly 1, the first is 1): the phases spread the reports over the
-  /// milliseconds, with no division per report per step.
-  struct Report {
-    std::uint32_t id;
-    std::int64_t period_ms;
-    std::int64_t next_ms;
-  };
-
   void step(FrameSink& out);
   void dispatch(const CanFrame& frame, std::int64_t t_ns);
   /// A module command's watchdog counter and enable gate; true when the module takes the
@@ -252,9 +243,9 @@ class VirtualPacifica {
   double brake_demand_nm_ = 0.0;
 
   std::array<double, 4> wheel_radps_{};  ///< FL, FR, RL, RR
+  AngleTrig wheel_delta_;                ///< the last road-wheel angle and its cos and sin
   std::array<double, 4> wheel_revs_{};   ///< revolutions since power-up
 
-  std::array<Report, 11> reports_;
   std::size_t license_page_ = 0;
 
   TimedQueue<kQueueCapacity> inbox_;   ///< received frames not yet due

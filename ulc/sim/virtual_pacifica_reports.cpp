@@ -1,7 +1,9 @@
 // Stage 5 of VirtualPacifica::step(): the reports due, built from the state after the step,
 // noised, encoded and sent through the link faults (delayed ones wait in the transmit queue).
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include "ulc/dbw/codec.hpp"
@@ -17,6 +19,51 @@ constexpr std::array<std::uint8_t, 7> kLicensePages{
      dbw::license_mux::kVin2}};
 
 std::size_t index(Axis a) { return static_cast<std::size_t>(a); }
+
+/// A periodic report, sent at the steps t_ms = phase_ms + k period_ms (the first step is
+/// t_ms = 1): the phases spread the reports over the milliseconds.
+struct Report {
+  std::uint32_t id;
+  std::int64_t period_ms;
+  std::int64_t phase_ms;
+};
+/// In transmit order within a millisecond.
+constexpr std::array<Report, 11> kReports{{{dbw::id::kSteeringReport, 20, 1},
+                                           {dbw::id::kWheelSpeedReport, 10, 2},
+                                           {dbw::id::kBrakeReport, 20, 3},
+                                           {dbw::id::kThrottleInfoReport, 10, 4},
+                                           {dbw::id::kThrottleReport, 20, 5},
+                                           {dbw::id::kGearReport, 20, 7},
+                                           {dbw::id::kWheelPositionReport, 20, 9},
+                                           {dbw::id::kBrakeInfoReport, 20, 11},
+                                           {dbw::id::kMiscReport, 50, 13},
+                                           {dbw::id::kLicense, 250, 17},
+                                           {dbw::id::kVersion, 1000, 19}}};
+
+/// Every period divides kScheduleMs, so the reports due at t_ms are those due at
+/// t_ms mod kScheduleMs: bit i of kSchedule[t_ms mod kScheduleMs] is kReports[i].
+constexpr std::int64_t kScheduleMs = 1000;
+using Schedule = std::array<std::uint16_t, kScheduleMs>;
+constexpr Schedule make_schedule() {
+  Schedule s{};
+  for (std::size_t i = 0; i < kReports.size(); ++i) {
+    for (std::int64_t t = kReports[i].phase_ms; t < kScheduleMs; t += kReports[i].period_ms) {
+      s[static_cast<std::size_t>(t)] = static_cast<std::uint16_t>(s[static_cast<std::size_t>(t)] | (1U << i));
+    }
+  }
+  return s;
+}
+constexpr Schedule kSchedule = make_schedule();
+constexpr bool schedule_repeats() {
+  for (const Report& r : kReports) {
+    if (r.period_ms <= 0 || kScheduleMs % r.period_ms != 0 || r.phase_ms < 1 ||
+        r.phase_ms >= r.period_ms) {
+      return false;
+    }
+  }
+  return kReports.size() <= 16;
+}
+static_assert(schedule_repeats(), "each period divides kScheduleMs, each phase in [1, period)");
 
 /// Wraps a count to the int16 the wheel position report carries.
 std::int16_t wrap_counts(double revolutions) {
@@ -34,10 +81,10 @@ void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
   });
 
   const std::int64_t t_ms = t_ns / kStepNs;
-  for (Report& r : reports_) {
-    if (t_ms == r.next_ms) {
-      r.next_ms += r.period_ms;
-      transmit(r.id, t_ns, out);
+  std::uint32_t due = kSchedule[static_cast<std::size_t>(t_ms % kScheduleMs)];
+  for (std::size_t i = 0; due != 0; ++i, due >>= 1U) {
+    if ((due & 1U) != 0) {
+      transmit(kReports[i].id, t_ns, out);
     }
   }
   // A module's firmware ULC, when the fault runs it, reports in 0x078 every 20 ms.
