@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "harness.hpp"
@@ -244,9 +245,38 @@ TEST(Lateral, SameAngleTellsTheZerosApartAndNeverHoldsANaN) {
   EXPECT_FALSE(same_angle(std::nan(""), std::nan("")));
 }
 
+TEST(Lateral, SinCosTrackerStaysWithin1e14OfLibmOverTenMinutesOfSteps) {
+  // Ten minutes of 1 ms steps of a heading that turns both ways at up to 1 rad/s.
+  SinCosTracker tracker;
+  double psi = 0.0;
+  double worst = 0.0;
+  for (int k = 0; k < 600'000; ++k) {
+    psi += 1e-3 * std::sin(1e-4 * k);
+    const AngleTrig& t = tracker.at(psi);
+    ASSERT_EQ(t.angle_rad, psi);
+    worst = std::max({worst, std::abs(t.cos - std::cos(psi)), std::abs(t.sin - std::sin(psi))});
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+TEST(Lateral, SinCosTrackerIsExactAfterAJumpAndEveryThousandthStep) {
+  SinCosTracker tracker;
+  const AngleTrig& jump = tracker.at(2.0);  // a step above 1/64 rad: libm's own values
+  EXPECT_EQ(jump.cos, std::cos(2.0));
+  EXPECT_EQ(jump.sin, std::sin(2.0));
+  double psi = 2.0;
+  for (int k = 1; k < SinCosTracker::kExactEvery; ++k) {
+    tracker.at(psi += 1e-4);
+  }
+  psi += 1e-4;
+  const AngleTrig& resync = tracker.at(psi);
+  EXPECT_EQ(resync.cos, std::cos(psi));
+  EXPECT_EQ(resync.sin, std::sin(psi));
+}
+
 TEST(Lateral, StraightAndCurvedStretchesMoveThePoseByTheMidpointHeading) {
   // Kinematic (below the blend): r = u tan(delta) / L, psi_mid = psi + r dt / 2; the wheel is
-  // held, then turned, then held again, so the kept sin/cos are both reused and refreshed.
+  // held, then turned, then held again, so the kept sin/cos are reused, rotated and refreshed.
   const params::VehicleParams v = vehicle_params();
   const params::SimParams sp = quiet_sim_params();
   LateralModel lat(v, sp.lateral, sp.longitudinal.mass_kg, kDt);
@@ -264,8 +294,8 @@ TEST(Lateral, StraightAndCurvedStretchesMoveThePoseByTheMidpointHeading) {
     x += (u * std::cos(psi_mid) - vy * std::sin(psi_mid)) * kDt;
     y += (u * std::sin(psi_mid) + vy * std::cos(psi_mid)) * kDt;
     psi += r * kDt;
-    ASSERT_EQ(lat.x_m(), x) << "step " << k;
-    ASSERT_EQ(lat.y_m(), y) << "step " << k;
+    ASSERT_NEAR(lat.x_m(), x, 1e-13) << "step " << k;
+    ASSERT_NEAR(lat.y_m(), y, 1e-13) << "step " << k;
     ASSERT_EQ(lat.yaw_rad(), psi) << "step " << k;
   }
 }

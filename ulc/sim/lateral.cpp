@@ -92,11 +92,9 @@ void LateralModel::step(double u, double delta) {
 
   const double vy = state_(0);
   const double psi_mid = pose_(2) + 0.5 * state_(1) * dt_s_;
-  if (!same_angle(psi_mid, heading_.angle_rad)) {
-    heading_ = AngleTrig{psi_mid, std::cos(psi_mid), std::sin(psi_mid)};
-  }
-  const double c = heading_.cos;
-  const double s = heading_.sin;
+  const AngleTrig& h = heading_.at(psi_mid);
+  const double c = h.cos;
+  const double s = h.sin;
   pose_(0) += (u * c - vy * s) * dt_s_;
   pose_(1) += (u * s + vy * c) * dt_s_;
   pose_(2) += state_(1) * dt_s_;

@@ -40,6 +40,40 @@ struct AngleTrig {
 /// a and b are the same angle to the bit, sign of zero included (sin(-0) is -0); a NaN never.
 inline bool same_angle(double a, double b) { return a == b && std::signbit(a) == std::signbit(b); }
 
+/// cos and sin of an angle that moves in small steps (a heading, a road-wheel angle), by an
+/// exact rotation per step instead of a sin and a cos:
+///   d = angle - angle_last,  [c s] <- [c cos d - s sin d,  s cos d + c sin d]
+/// with cos d and sin d from their Taylor series to d^6 and d^7 (|d| <= 1/64: truncation
+/// below 1e-19). Each rotation rounds (about 1e-16), so every kExactEvery-th call, and every
+/// step larger than 1/64 rad, takes std::cos and std::sin afresh: the error stays below
+/// ~1e-14 (a 0.1 um position error per km).
+class SinCosTracker {
+ public:
+  static constexpr int kExactEvery = 1000;
+  static constexpr double kMaxStepRad = 1.0 / 64.0;
+
+  const AngleTrig& at(double angle_rad) {
+    if (same_angle(angle_rad, t_.angle_rad)) {
+      return t_;
+    }
+    const double d = angle_rad - t_.angle_rad;
+    if (++since_exact_ >= kExactEvery || !(std::abs(d) <= kMaxStepRad)) {
+      since_exact_ = 0;
+      t_ = AngleTrig{angle_rad, std::cos(angle_rad), std::sin(angle_rad)};
+      return t_;
+    }
+    const double d2 = d * d;
+    const double cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0 - d2 * (1.0 / 720.0)));
+    const double sd = d * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0 - d2 * (1.0 / 5040.0))));
+    t_ = AngleTrig{angle_rad, t_.cos * cd - t_.sin * sd, t_.sin * cd + t_.cos * sd};
+    return t_;
+  }
+
+ private:
+  AngleTrig t_;
+  int since_exact_ = 0;
+};
+
 class LateralModel {
  public:
   LateralModel(const params::VehicleParams& vehicle, const params::SimParams::Lateral& p,
@@ -79,7 +113,7 @@ class LateralModel {
   Eigen::Vector2d dynamic_ = Eigen::Vector2d::Zero();  ///< dynamic model's own [v_y, r]
   double lat_accel_mps2_ = 0.0;
   double weight_ = 0.0;
-  AngleTrig heading_;  ///< the last midpoint heading of the pose update
+  SinCosTracker heading_;  ///< cos and sin of the midpoint heading of the pose update
   double tan_angle_rad_ = 0.0;  ///< the last road-wheel angle of the kinematic model
   double tan_ = 0.0;            ///< tan(tan_angle_rad_)
 };

@@ -367,11 +367,9 @@ void VirtualPacifica::step_plant(const DriverInputs& d) {
   const double delta = steering_.angle_deg() * kPi / 180.0 / vehicle_.steering_ratio;
   lat_.step(u, delta);
 
-  if (!same_angle(delta, wheel_delta_.angle_rad)) {  // a held wheel keeps its cos and sin
-    wheel_delta_ = AngleTrig{delta, std::cos(delta), std::sin(delta)};
-  }
+  const AngleTrig& wheel = wheel_delta_.at(delta);
   wheel_radps_ = wheel_speeds(vehicle_, u, lat_.yaw_rate_radps(), lat_.lateral_velocity_mps(),
-                              wheel_delta_.cos, wheel_delta_.sin);
+                              wheel.cos, wheel.sin);
   for (std::size_t i = 0; i < 4; ++i) {
     wheel_revs_[i] += wheel_radps_[i] * kStepS / (2.0 * kPi);
   }

@@ -243,7 +243,7 @@ class VirtualPacifica {
   double brake_demand_nm_ = 0.0;
 
   std::array<double, 4> wheel_radps_{};  ///< FL, FR, RL, RR
-  AngleTrig wheel_delta_;                ///< the last road-wheel angle and its cos and sin
+  SinCosTracker wheel_delta_;            ///< cos and sin of the road-wheel angle
   std::array<double, 4> wheel_revs_{};   ///< revolutions since power-up
 
   std::size_t license_page_ = 0;
