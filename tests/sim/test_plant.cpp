@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "harness.hpp"
@@ -232,6 +233,71 @@ TEST(Lateral, BlendIsContinuousThroughTheBlendBand) {
   }
   // Pure kinematic growth is tan(delta)/L * du = 1.6e-5 rad/s per step; allow a few times that.
   EXPECT_LT(max_jump, 1e-4);
+}
+
+TEST(Lateral, SameAngleTellsTheZerosApartAndNeverHoldsANaN) {
+  // The sin/cos kept for a repeated angle must be those of the very bits: sin(-0) is -0.
+  EXPECT_TRUE(same_angle(0.25, 0.25));
+  EXPECT_TRUE(same_angle(-0.0, -0.0));
+  EXPECT_FALSE(same_angle(0.0, -0.0));
+  EXPECT_FALSE(same_angle(-0.0, 0.0));
+  EXPECT_FALSE(same_angle(0.25, std::nextafter(0.25, 1.0)));
+  EXPECT_FALSE(same_angle(std::nan(""), std::nan("")));
+}
+
+TEST(Lateral, SinCosTrackerStaysWithin1e14OfLibmOverTenMinutesOfSteps) {
+  // Ten minutes of 1 ms steps of a heading that turns both ways at up to 1 rad/s.
+  SinCosTracker tracker;
+  double psi = 0.0;
+  double worst = 0.0;
+  for (int k = 0; k < 600'000; ++k) {
+    psi += 1e-3 * std::sin(1e-4 * k);
+    const AngleTrig& t = tracker.at(psi);
+    ASSERT_EQ(t.angle_rad, psi);
+    worst = std::max({worst, std::abs(t.cos - std::cos(psi)), std::abs(t.sin - std::sin(psi))});
+  }
+  EXPECT_LT(worst, 1e-14);
+}
+
+TEST(Lateral, SinCosTrackerIsExactAfterAJumpAndEveryThousandthStep) {
+  SinCosTracker tracker;
+  const AngleTrig& jump = tracker.at(2.0);  // a step above 1/64 rad: libm's own values
+  EXPECT_EQ(jump.cos, std::cos(2.0));
+  EXPECT_EQ(jump.sin, std::sin(2.0));
+  double psi = 2.0;
+  for (int k = 1; k < SinCosTracker::kExactEvery; ++k) {
+    tracker.at(psi += 1e-4);
+  }
+  psi += 1e-4;
+  const AngleTrig& resync = tracker.at(psi);
+  EXPECT_EQ(resync.cos, std::cos(psi));
+  EXPECT_EQ(resync.sin, std::sin(psi));
+}
+
+TEST(Lateral, StraightAndCurvedStretchesMoveThePoseByTheMidpointHeading) {
+  // Kinematic (below the blend): r = u tan(delta) / L, psi_mid = psi + r dt / 2; the wheel is
+  // held, then turned, then held again, so the kept sin/cos are reused, rotated and refreshed.
+  const params::VehicleParams v = vehicle_params();
+  const params::SimParams sp = quiet_sim_params();
+  LateralModel lat(v, sp.lateral, sp.longitudinal.mass_kg, kDt);
+  lat.reset(1.0, 2.0, 0.3);
+  double x = 1.0;
+  double y = 2.0;
+  double psi = 0.3;
+  const double u = 0.5 * sp.lateral.kinematic_below_mps;
+  for (int k = 0; k < 300; ++k) {
+    const double delta = k < 100 ? 0.0 : (k < 200 ? 0.001 * (k - 100) : 0.1);
+    lat.step(u, delta);
+    const double r = u * std::tan(delta) / v.wheelbase_m;
+    const double vy = (v.wheelbase_m - v.cg_to_front_axle_m) * r;
+    const double psi_mid = psi + 0.5 * r * kDt;
+    x += (u * std::cos(psi_mid) - vy * std::sin(psi_mid)) * kDt;
+    y += (u * std::sin(psi_mid) + vy * std::cos(psi_mid)) * kDt;
+    psi += r * kDt;
+    ASSERT_NEAR(lat.x_m(), x, 1e-13) << "step " << k;
+    ASSERT_NEAR(lat.y_m(), y, 1e-13) << "step " << k;
+    ASSERT_EQ(lat.yaw_rad(), psi) << "step " << k;
+  }
 }
 
 TEST(Lateral, DrivesACircleOfTheSteadyStateRadius) {
