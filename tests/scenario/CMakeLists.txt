@@ -10,11 +10,17 @@ ulc_add_test(NAME test_scenario_runner SOURCES test_closed_loop.cpp
 # LIN_ACCEL / LIN_DECEL + 0.15 m/s^2, and passes the scenario's checks; except for the
 # comparisons listed in params/goal_exceptions.yaml (out of reach without breaking a limit),
 # which must stay within their bounds, and fail the test once they meet the goal (remove them).
+# Its traces and JSON (build/scenario_suite/) are the ULC runs behaviour_golden checks: the
+# fixture scenario_suite runs the suite once for both tests (under coverage it is the longest
+# test), and `ctest -R behaviour_golden` runs this test first.
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/scenario_suite)
 add_test(NAME scenario_suite_goal
   COMMAND ulc_scenarios --goal --goal-exceptions params/goal_exceptions.yaml --quiet
-          --json ${PROJECT_BINARY_DIR}/scenario_results.json
+          --json ${PROJECT_BINARY_DIR}/scenario_suite/results.json
+          --trace-dir ${PROJECT_BINARY_DIR}/scenario_suite/trace
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900 COST 240)
+set_tests_properties(scenario_suite_goal PROPERTIES LABELS "scenario;suite" TIMEOUT 900 COST 240
+  FIXTURES_SETUP scenario_suite)
 
 # Every write of ulc_scenarios is checked (issue 10): exit 2 naming the file or stdout.
 add_test(NAME ulc_scenarios_unwritable_outputs
