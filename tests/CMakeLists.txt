@@ -31,5 +31,5 @@ add_test(NAME behaviour_golden
 # COST (here and on the other long tests: the seconds they took in CI's coverage step): ctest -j
 # starts the longest tests first even on a fresh clone, which has no CTestCostData.txt yet, so
 # no long test starts last and ends the run alone on one core.
-set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600 COST 200
+set_tests_properties(behaviour_golden PROPERTIES LABELS "behaviour;e2e" TIMEOUT 600 COST 80
   FIXTURES_REQUIRED scenario_suite)
