@@ -170,11 +170,12 @@ TEST(GradeEstimator, StandingWithTheBrakeReleasedTheSlopeIsAtLeastTheDriveMinusF
   GradeEstimator g(v, p);
   // 1000 N-m holds the car still with no brake: g sin(theta) >= (1000 / 0.365 - 0.012 m g) / m
   // = (2739.73 - 263.93) / 2242 = 1.10428 m/s^2. The band moves the estimate at 10 m/s^3,
-  // i.e. 0.2 per 20 ms step, using the band of three steps before (STATNRY may lag a
-  // breakaway, and a band from the breakaway itself would read a flat road as a hill).
+  // i.e. 0.2 per 20 ms step, using the band of two steps before (STATNRY, reported every 20 ms,
+  // may lag a breakaway by a report period and a step, and a band from the breakaway itself
+  // would read a flat road as a hill).
   const double bound = (1000.0 / v.wheel_radius_m - v.rolling_resistance * v.mass_kg * kG) / v.mass_kg;
   EXPECT_NEAR(bound, 1.10432, 1e-5);
-  for (int i = 0; i < 3; ++i) {
+  for (int i = 0; i < 2; ++i) {
     g.update(standing_with(1000.0, 0.0), kDt);
     EXPECT_EQ(g.grade_accel_mps2(), 0.0);
   }

@@ -23,7 +23,9 @@
 // slope: |d T_axle / r - m g sin(theta)| <= T_brake / r + F_roll, so g sin(theta) lies in
 //   [(d T_axle / r - T_brake / r - F_roll) / m, (d T_axle / r + T_brake / r + F_roll) / m].
 // While the slope is not yet known (below), the estimate moves into that band at up to
-// 6 m/s^3, using the band of the step before (STATNRY may show a breakaway a period late): on
+// 10 m/s^3, using the band of kBandDelay = 2 steps before (STATNRY, in 0x074 every 20 ms, may
+// show a breakaway a report period and a step late; three steps cost the nominal hill start
+// 0.157 m/s RMS against the ideal reference instead of 0.139, and the sweep two pairs): on
 // a hill launch it rises with the drive torque until the car moves.
 // Breakaway: with the slope not yet known, when a car that stood in gear for kBandDelay steps
 // starts to roll (STATNRY clears), static friction was at its limit, so the slope is past the
@@ -131,7 +133,7 @@ class GradeEstimator {
   double axle_torque_lagged_nm_ = 0.0;  // AXLTRQ through the assumed powertrain lag
   double moving_s_ = 0.0;               // time the residual has been filtered since reset()
   // The static band of the last kBandDelay steps (ring buffer) and how long the car has stood.
-  static constexpr int kBandDelay = 3;
+  static constexpr int kBandDelay = 2;
   struct Band {
     double lo = 0.0;
     double hi = 0.0;
