@@ -140,5 +140,39 @@ TEST(AccelLimiter, OnTheLightestCarTheCutKeepsItsShareAndTheCarItsLimit) {
   EXPECT_NEAR(l.update(forward(3.0, 1.0), kDt).scale_up, 0.85, 1e-3);
 }
 
+// ACCEL_MEAS alternating +-amp around `mean` for n steps, the command below the cut.
+AccelLimitOutput noisy_cruise(AccelLimiter& l, double mean, double amp, int n) {
+  AccelLimitOutput o;
+  for (int i = 0; i < n; ++i) o = l.update(forward(0.8, mean + (i % 2 == 0 ? amp : -amp)), kDt);
+  return o;
+}
+
+TEST(AccelLimiter, TheSpecsSensorNoiseLeavesTheProportionalCorrectionUnbanded) {
+  // Step-to-step change 2 x 0.03 = 0.06 m/s^2, below n_0: no band.
+  AccelLimiter l;
+  EXPECT_DOUBLE_EQ(noisy_cruise(l, 0.9, 0.03, 1000).noise_band_mps2, 0.0);
+}
+
+TEST(AccelLimiter, NoisierSensorsWidenTheBandSoNoiseAroundAMeanBelowTheLimitIsNotCorrected) {
+  // Step-to-step change 2 x 0.08 = 0.16 m/s^2 (the sweep's x3 noise): band 2 (0.16 - 0.07) =
+  // 0.18, held at b_max = 0.15; the car averages 0.95 (below LIN_ACCEL 1.0) and its noise peaks
+  // at 1.03 are not taken off the command.
+  AccelLimiter l;
+  const AccelLimitOutput o = noisy_cruise(l, 0.95, 0.08, 1000);
+  EXPECT_NEAR(o.noise_band_mps2, AccelLimiter::kNoiseBandMax_mps2, 1e-6);
+  const AccelLimitOutput peak = l.update(forward(0.8, 1.03), kDt);
+  EXPECT_DOUBLE_EQ(peak.accel_mps2, 0.8);
+  // Beyond the band the correction acts as before.
+  const AccelLimitOutput over = l.update(forward(0.8, 1.35), kDt);
+  EXPECT_LT(over.accel_mps2, 0.8);
+}
+
+TEST(AccelLimiter, WithoutTheBandTheSameNoiseWouldBeCorrected) {
+  // The same peak on a quiet sensor is taken off: the band is what makes the difference.
+  AccelLimiter l;
+  noisy_cruise(l, 0.95, 0.01, 1000);
+  EXPECT_LT(l.update(forward(0.8, 1.03), kDt).accel_mps2, 0.8);
+}
+
 }  // namespace
 }  // namespace ulc::core

@@ -1,6 +1,7 @@
 #include "ulc/core/accel_limiter.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ulc::core {
 
@@ -17,10 +18,22 @@ AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noex
     scale_up_ = std::clamp(in.light_scale, 0.1, 1.0);
     have_scale_ = true;
   }
+  // The noise level of ACCEL_MEAS, from its step-to-step change (header).
+  if (in.meas_valid && dt > 0.0) {
+    if (have_meas_) {
+      const double step = std::min(std::fabs(in.accel_meas_mps2 - last_meas_), kNoiseStepMax_mps2);
+      noise_ += std::min(1.0, dt / kNoiseTau_s) * (step - noise_);
+    }
+    last_meas_ = in.accel_meas_mps2;
+    have_meas_ = true;
+  } else if (!in.meas_valid) {
+    have_meas_ = false;
+  }
+  const double band = std::min(kNoiseBand * std::max(0.0, noise_ - kNoiseFloor_mps2), kNoiseBandMax_mps2);
   const double up_cut = scale_up_ * up;
   double a = std::clamp(want, -down, up_cut);
-  a = std::max(a - (trim_up_ + kProportional * std::max(0.0, x_up)), -down);
-  a = std::min(a + (trim_down_ + kProportional * std::max(0.0, x_down)), up_cut);
+  a = std::max(a - (trim_up_ + kProportional * std::max(0.0, x_up - band)), -down);
+  a = std::min(a + (trim_down_ + kProportional * std::max(0.0, x_down - band)), up_cut);
   out.acted = a != want;
   if (dt > 0.0) {
     at_cut_s_ = want >= up_cut ? at_cut_s_ + dt : 0.0;
@@ -38,6 +51,7 @@ AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noex
   out.trim_up_mps2 = trim_up_;
   out.trim_down_mps2 = trim_down_;
   out.scale_up = scale_up_;
+  out.noise_band_mps2 = band;
   return out;
 }
 

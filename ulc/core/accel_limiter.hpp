@@ -10,13 +10,25 @@
 // by up to 0.03 m/s^2 to make the deficit up (k_e = kp of the speed loop), else a lag from the
 // launch would last the whole ramp:
 //   x+ = a_m - A+,   x- = -a_m - A-                       how far the car is beyond each limit
-//   c+ = T+ + k_p max(0, x+),   c- = T- + k_p max(0, x-)  the corrections
+//   c+ = T+ + k_p max(0, x+ - b),   c- = T- + k_p max(0, x- - b)   the corrections
 //   a  = clamp(a_w, -A-, s+ A+)                           the open-loop cut
 //   a  = max(a - c+, -A-),  then  a = min(a + c-, s+ A+)  the closed-loop corrections
 //   a_des = u a
 //   T+ += k_i x+ dt  while the car is beyond A+ (x+ > 0) or the command is at the cut
 //         (a_w >= s+ A+: T+ then settles where the car is at the limit), else T+ -= r_leak dt;
 //         0 <= T+ <= T_max.  T- likewise.
+// The noise band b: k_p max(0, x) rectifies the noise of ACCEL_MEAS (its mean is positive while
+// the car is on average below the limit), so a noisier sensor would hold the car below the limit
+// (sensor noise x3: 0.25 instead of 0.33 m/s^2 at LIN_ACCEL 0.3). The noise level is measured
+// online, as the mean step-to-step change of ACCEL_MEAS (each step's change clipped at d_max, so
+// a jerk of the car is not read as noise):
+//   n += min(1, dt / tau_n) (min(|a_m - a_m,prev|, d_max) - n)        while ACCEL_MEAS is valid
+//   b  = min(b_max, k_b max(0, n - n_0))
+// n_0 is above the level of the spec's sensors (n = 0.049 to 0.066 m/s^2 on every car of the
+// robustness sweep with the simulator's nominal noise), so with those the correction is as
+// without a band (the car the gains were tuned on); x3 noise (n = 0.14 to 0.17) gets the full
+// band. The trims integrate x+ and x- unbanded: the integral of zero-mean noise is unbiased.
+//   k_b = 2, n_0 = 0.07 m/s^2, tau_n = 2 s, d_max = 0.5 m/s^2, b_max = 0.15 m/s^2
 // The mass behind the cut: the force of a_des is computed with the model's mass m, and a car of
 // mass m_t shows (m / m_t) a_des, before the measurement (delayed by the actuators' lags and
 // the ACCEL_MEAS filter) can take the excess back. So the LIN_ACCEL cut starts at the share
@@ -51,6 +63,7 @@ struct AccelLimitOutput {
   double trim_up_mps2 = 0.0;    ///< T+
   double trim_down_mps2 = 0.0;  ///< T-
   double scale_up = 1.0;        ///< s+
+  double noise_band_mps2 = 0.0; ///< b: the proportional corrections' noise band
 };
 
 class AccelLimiter {
@@ -60,6 +73,11 @@ class AccelLimiter {
   static constexpr double kLeak_mps3 = 0.5;
   static constexpr double kTrimMax_mps2 = 1.5;
   static constexpr double kCatchUpMax_mps2 = 0.03;
+  static constexpr double kNoiseBand = 2.0;            ///< k_b
+  static constexpr double kNoiseFloor_mps2 = 0.07;     ///< n_0
+  static constexpr double kNoiseTau_s = 2.0;           ///< tau_n
+  static constexpr double kNoiseStepMax_mps2 = 0.5;    ///< d_max
+  static constexpr double kNoiseBandMax_mps2 = 0.15;   ///< b_max
 
   AccelLimitOutput update(const AccelLimitInput& in, double dt) noexcept;
   static constexpr double kRaise_per_s = 3.0;
@@ -73,6 +91,9 @@ class AccelLimiter {
   double at_cut_s_ = 0.0;
   double trim_up_ = 0.0;
   double trim_down_ = 0.0;
+  double last_meas_ = 0.0;
+  bool have_meas_ = false;
+  double noise_ = 0.0;  // n
 };
 
 }  // namespace ulc::core
