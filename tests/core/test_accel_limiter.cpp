@@ -83,7 +83,16 @@ TEST(AccelLimiter, ACarBehindItsReferenceMayCatchUpBySlightlyMoreThanTheLimit) {
   AccelLimiter l;
   AccelLimitInput in = forward(2.0, 0.5);
   in.catch_up_mps2 = 1.0;  // far behind: the margin is capped
-  EXPECT_DOUBLE_EQ(l.update(in, kDt).accel_mps2, 1.0 + AccelLimiter::kCatchUpMax_mps2);
+  EXPECT_DOUBLE_EQ(l.update(in, kDt).accel_mps2, 1.0 + AccelLimiter::kCatchUpWide_mps2);
+}
+
+TEST(AccelLimiter, ACarThatHasOvershotTheLimitCatchesUpOnlyByTheNarrowMargin) {
+  AccelLimiter l;
+  const double trim = l.update(forward(2.0, 1.5), kDt).trim_up_mps2;  // beyond LIN_ACCEL
+  ASSERT_GT(trim, 0.0);
+  AccelLimitInput in = forward(2.0, 0.5);
+  in.catch_up_mps2 = 1.0;
+  EXPECT_NEAR(l.update(in, kDt).accel_mps2, 1.0 + AccelLimiter::kCatchUpNarrow_mps2 - trim, 1e-12);
 }
 
 TEST(AccelLimiter, WithoutAMeasurementOnlyTheOpenLoopCutActs) {

@@ -483,9 +483,9 @@ TEST(SpeedControl, IntegratorHoldsWhileTheThrottleIsSaturated) {
 
 TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   // 1 m/s behind at 10 m/s with a_ref = 1.0: a_ref + kp e = 1 + 3 * 1 = 4 m/s^2, cut to LIN_ACCEL
-  // 1.5 plus the catch-up margin 0.03 (the car is behind, AccelLimiter), times the share s+ =
+  // 1.5 plus the catch-up margin 0.07 (the car is behind and untrimmed, AccelLimiter), times the share s+ =
   // light_mass_ratio 0.85 while no measurement has shown the car heavier than the lightest:
-  // F = 0.85 * 1.53 * 2242 + 68.92 + 263.84 = 3248.5 N.
+  // F = 0.85 * 1.57 * 2242 + 68.92 + 263.84 = 3324.7 N.
   const params::VehicleParams v = test::pacifica();
   params::ControllerParams p = test::shipped();
   SpeedController c(v, p);
@@ -495,19 +495,19 @@ TEST(SpeedControl, TheAccelerationAskedForIsCutToLinAccel) {
   in.lin_accel_mps2 = 1.5;
   SpeedControlOutput o;
   for (int i = 0; i < kSettle; ++i) o = c.update(in, kDt);
-  const double force = 0.85 * 1.53 * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
+  const double force = 0.85 * (1.5 + AccelLimiter::kCatchUpWide_mps2) * 2242.0 + 0.5 * 1.225 * 0.93 * 121.0 + 0.012 * 2242.0 * kG;
   EXPECT_TRUE(o.accel_clamped);
   EXPECT_NEAR(o.wheel_force_n, force, 1e-9);
   EXPECT_EQ(o.integrator_mps2, 0.0) << "no windup against the cut";
   EXPECT_TRUE(o.saturated_against_error) << "the car cannot make up the error: loose tracking";
-  // Slowing down, LIN_DECEL bounds it the same way: -1 - 3 * 1 = -4, cut to -(2 + 0.03).
+  // Slowing down, LIN_DECEL bounds it the same way: -1 - 3 * 1 = -4, cut to -(2 + 0.07).
   SpeedController d(v, p);
   in = driving(10.0, -1.0);
   in.speed_ref_mps = 9.0;
   in.lin_decel_mps2 = 2.0;
   for (int i = 0; i < kSettle; ++i) o = d.update(in, kDt);
   EXPECT_TRUE(o.accel_clamped);
-  EXPECT_NEAR(o.wheel_force_n, -2.03 * 2242.0 + 0.5 * 1.225 * 0.93 * 81.0 + 0.012 * 2242.0 * kG, 1e-9);
+  EXPECT_NEAR(o.wheel_force_n, -(2.0 + AccelLimiter::kCatchUpWide_mps2) * 2242.0 + 0.5 * 1.225 * 0.93 * 81.0 + 0.012 * 2242.0 * kG, 1e-9);
 }
 
 TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
@@ -526,7 +526,7 @@ TEST(SpeedControl, InReverseLinAccelBoundsTheBackwardAcceleration) {
   const ResistanceModel model(v, params::SpeedControlParams{});
   // LIN_ACCEL plus the catch-up margin of a car behind its reference, at the lightest car's
   // share 0.85 (AccelLimiter).
-  EXPECT_NEAR(o.wheel_force_n, -0.85 * 1.03 * 2242.0 + model.force_n(-4.0), 1e-9);
+  EXPECT_NEAR(o.wheel_force_n, -0.85 * (1.0 + AccelLimiter::kCatchUpWide_mps2) * 2242.0 + model.force_n(-4.0), 1e-9);
 }
 
 TEST(SpeedControl, TheThrottleLeadsThePowertrainLagToTheResponseTime) {

@@ -10,8 +10,10 @@ AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noex
   const double u = in.direction < 0.0 ? -1.0 : 1.0;
   const double want = u * in.accel_want_mps2;
   const double a_m = in.meas_valid ? u * in.accel_meas_mps2 : 0.0;
-  const double up = in.lin_accel_mps2 + std::clamp(in.catch_up_mps2, 0.0, kCatchUpMax_mps2);
-  const double down = in.lin_decel_mps2 + std::clamp(-in.catch_up_mps2, 0.0, kCatchUpMax_mps2);
+  const double margin_up = trim_up_ > 0.0 ? kCatchUpNarrow_mps2 : kCatchUpWide_mps2;
+  const double margin_down = trim_down_ > 0.0 ? kCatchUpNarrow_mps2 : kCatchUpWide_mps2;
+  const double up = in.lin_accel_mps2 + std::clamp(in.catch_up_mps2, 0.0, margin_up);
+  const double down = in.lin_decel_mps2 + std::clamp(-in.catch_up_mps2, 0.0, margin_down);
   const double x_up = in.meas_valid ? a_m - up : -up;
   const double x_down = in.meas_valid ? -a_m - down : -down;
   if (!have_scale_) {

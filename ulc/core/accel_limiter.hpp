@@ -5,10 +5,14 @@
 //
 // Along the direction of travel u (+1 forward, -1 backward), with a_w = u a_want, a_m = u
 // ACCEL_MEAS, A+ = LIN_ACCEL + m+ (|v| grows) and A- = LIN_DECEL + m- (|v| shrinks), where
-// m+ = min(0.03, max(0, c)) and m- = min(0.03, max(0, -c)), c = k_e (u e - 0.05 sgn(u e)) with
+// m+ = min(M+, max(0, c)) and m- = min(M-, max(0, -c)), c = k_e (u e - 0.05 sgn(u e)) with
 // e = v_ref - v: a car more than 0.05 m/s behind (ahead of) its reference may exceed the limit
-// by up to 0.03 m/s^2 to make the deficit up (k_e = kp of the speed loop), else a lag from the
-// launch would last the whole ramp:
+// by up to M to make the deficit up (k_e = kp of the speed loop), else a lag from the launch
+// would last the whole ramp. The catch-up margin is wide only while the car has shown it holds
+// the limit (its trim is 0: no excess since the trim leaked away), narrow while it is trimmed:
+//   M+ = M_wide if T+ = 0, else M_narrow;  M- likewise with T-
+// (a slow car whose launch overshoots the cut keeps the narrow margin on top of its overshoot;
+// the heavy car's launch deficit is made up at LIN_ACCEL + M_wide):
 //   x+ = a_m - A+,   x- = -a_m - A-                       how far the car is beyond each limit
 //   c+ = T+ + k_p max(0, x+ - b),   c- = T- + k_p max(0, x- - b)   the corrections
 //   a  = clamp(a_w, -A-, s+ A+)                           the open-loop cut
@@ -42,7 +46,8 @@
 // The correction acts on whatever force the command implies, so a model error or a grade
 // estimate that makes the car faster than asked is taken back, and the trims hold the car at
 // the limit (the integral of the excess) whatever force that needs. They reset with the axis.
-//   k_p = 2.0, k_i = 10 /s, r_leak = 0.5 m/s^3, T_max = 1.5 m/s^2, k_s = 3 /s, t_s = 0.4 s
+//   k_p = 2.0, k_i = 10 /s, r_leak = 0.5 m/s^3, T_max = 1.5 m/s^2, k_s = 3 /s, t_s = 0.4 s,
+//   M_narrow = 0.03 m/s^2, M_wide = 0.07 m/s^2
 
 namespace ulc::core {
 
@@ -72,7 +77,8 @@ class AccelLimiter {
   static constexpr double kIntegral_per_s = 10.0;
   static constexpr double kLeak_mps3 = 0.5;
   static constexpr double kTrimMax_mps2 = 1.5;
-  static constexpr double kCatchUpMax_mps2 = 0.03;
+  static constexpr double kCatchUpNarrow_mps2 = 0.03;  ///< M_narrow
+  static constexpr double kCatchUpWide_mps2 = 0.07;    ///< M_wide
   static constexpr double kNoiseBand = 2.0;            ///< k_b
   static constexpr double kNoiseFloor_mps2 = 0.07;     ///< n_0
   static constexpr double kNoiseTau_s = 2.0;           ///< tau_n
