@@ -582,7 +582,11 @@ namespace {
 // value names being constants, with no signal listing in between. They write what the listing
 // formatters (text() and json() of a FrameSignals) write, byte for byte; tests/dbw's
 // test_decode_format compares the two on random frames of every message. The License pages,
-// whose characters are listed as runs, keep the listing path.
+// whose characters are listed as runs, keep the listing path. The description's properties
+// are read as dbw::detail::kConst constants, never as local `constexpr` variables, so that
+// clang's static analyzer sees numbers and does not split its paths on them (frame_rules.hpp).
+
+using dbw::detail::kConst;
 
 /// The kDescriptors index of S.
 template <const dbw::MessageSpec& S>
@@ -646,7 +650,7 @@ inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestM
     }
     return put_decimal_k<0>(p, raw);
   } else if constexpr (f.decimal_digits >= 0) {
-    return put_decimal_k<f.decimal_digits>(p, raw * f.decimal_mult);
+    return put_decimal_k<f.decimal_digits>(p, raw * kConst<f.decimal_mult>);
   } else {
     return memo.put(p, f.scale.value(raw));
   }
@@ -656,15 +660,15 @@ inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestM
 template <const dbw::MessageSpec& S, std::size_t I>
 inline char* put_field_readable(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
-  constexpr bool kValue = f.kind == dbw::FieldKind::kValue;
-  if (!kValue || f.decimal_digits >= 0 || special) {
+  constexpr bool kValue = kConst<f.kind == dbw::FieldKind::kValue>;
+  if (!kValue || kConst<(f.decimal_digits >= 0)> || special) {
     char* const end = put_field_number<S, I>(p, raw, special, memo);
     if (end - p <= 10) return end;
   }
   if (!special) {
-    if (char* const end = put_general6(p, kValue ? raw * f.scale.num : raw, kValue ? f.scale.den : 1)) return end;
+    if (char* const end = put_general6(p, kValue ? raw * kConst<f.scale.num> : raw, kValue ? kConst<f.scale.den> : 1)) return end;
   }
-  const double value = special && f.special == dbw::Special::kNoLimit ? f.special_value
+  const double value = special && kConst<f.special == dbw::Special::kNoLimit> ? f.special_value
                        : kValue                                       ? f.scale.value(raw)
                                                                       : static_cast<double>(raw);
   return std::to_chars(p, p + 32, value, std::chars_format::general, 6).ptr;
@@ -710,14 +714,14 @@ inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
   if constexpr (f.kind == dbw::FieldKind::kEnum) {
     if (const Label& l = kLabels<S, I>[static_cast<std::size_t>(raw)]; l.name != nullptr) return put(p, l.name, l.len);
   }
-  const bool special = f.special != dbw::Special::kNone && raw == f.special_raw;
-  constexpr std::size_t kNoteLen = f.special_note == nullptr ? 0 : std::min(text_length(f.special_note), kMaxWord);
+  const bool special = kConst<f.special != dbw::Special::kNone> && raw == kConst<f.special_raw>;
+  constexpr std::size_t kNoteLen = kConst<f.special_note == nullptr ? 0 : std::min(text_length(f.special_note), kMaxWord)>;
   if constexpr (f.special == dbw::Special::kInvalid) {
     if (special) return put(p, f.special_note, kNoteLen);
   }
   p = put_field_readable<S, I>(p, raw, special, memo);
   constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
-  if constexpr (t.unit_len != 0) p = put_piece(p, t.unit, 0, t.unit_len);
+  if constexpr (t.unit_len != 0) p = put_piece(p, t.unit, 0, kConst<t.unit_len>);
   if constexpr (f.special != dbw::Special::kNone) {
     if (special) {
       p = put_lit(p, " (");
@@ -737,12 +741,12 @@ inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, s
     return p;  // listed after the values
   } else {
     if constexpr (f.mode != dbw::kAnyMode) {
-      if (mode != f.mode) return p;
+      if (mode != kConst<std::int64_t{f.mode}>) return p;
     }
     constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
-    p = put_piece(p, t.text, from, t.text_len);
+    p = put_piece(p, t.text, from, kConst<t.text_len>);
     from = 0;
-    return put_field_text<S, I>(p, f.raw(payload), memo);
+    return put_field_text<S, I>(p, dbw::detail::raw_at<S, I>(payload), memo);
   }
 }
 
@@ -752,11 +756,11 @@ inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bo
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.kind == dbw::FieldKind::kFlag) {
     if constexpr (f.mode != dbw::kAnyMode) {
-      if (mode != f.mode) return p;
+      if (mode != kConst<std::int64_t{f.mode}>) return p;
     }
-    if (f.raw(payload) == 0) return p;
+    if (dbw::detail::raw_at<S, I>(payload) == 0) return p;
     constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
-    p = listed ? put_piece(p, t.text, 1, t.text_len - 1u) : put_piece(put_lit(p, "  ["), t.text, 2, t.text_len - 1u);
+    p = listed ? put_piece(p, t.text, 1, kConst<t.text_len - 1u>) : put_piece(put_lit(p, "  ["), t.text, 2, kConst<t.text_len - 1u>);
     listed = true;
   }
   return p;
@@ -781,13 +785,13 @@ template <const dbw::MessageSpec& S, std::size_t I>
 inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.mode != dbw::kAnyMode) {
-    if (mode != f.mode) return p;
+    if (mode != kConst<std::int64_t{f.mode}>) return p;
   }
   constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
-  p = put_piece(p, t.json, from, t.json_len);
+  p = put_piece(p, t.json, from, kConst<t.json_len>);
   from = 0;
-  const std::int64_t raw = f.raw(payload);
-  return put_field_number<S, I>(p, raw, f.special != dbw::Special::kNone && raw == f.special_raw, memo);
+  const std::int64_t raw = dbw::detail::raw_at<S, I>(payload);
+  return put_field_number<S, I>(p, raw, kConst<f.special != dbw::Special::kNone> && raw == kConst<f.special_raw>, memo);
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>

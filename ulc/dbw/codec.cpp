@@ -184,13 +184,16 @@ ULC_DBW_BINDING(Version, kVersion, bind(&Version::module, "MODULE"), bind(&Versi
 template <class Msg>
 constexpr std::size_t kMemberCount = std::tuple_size_v<std::decay_t<decltype(Binding<Msg>::kMembers)>>;
 
+/// Member I of Msg's binding, and the fields of its name: variable templates, not local
+/// `constexpr` variables, so the static analyzer never explores their search as code
+/// (detail::kConst).
 template <class Msg, std::size_t I>
-constexpr auto member_at() {
-  return std::get<I>(Binding<Msg>::kMembers);
-}
+inline constexpr auto kMember = std::get<I>(Binding<Msg>::kMembers);
+template <class Msg, std::size_t I>
+inline constexpr FieldSet kFieldsOf = fields_named(Binding<Msg>::kSpec, kMember<Msg, I>.name);
 
 template <class Msg, std::size_t I>
-using MemberType = std::decay_t<decltype(std::declval<Msg&>().*(member_at<Msg, I>().member))>;
+using MemberType = std::decay_t<decltype(std::declval<Msg&>().*(kMember<Msg, I>.member))>;
 
 /// The binding (index) of the member with `name` and `role`, or kMemberCount when none.
 template <class Msg, std::size_t I = 0>
@@ -198,8 +201,7 @@ constexpr std::size_t member_named(const char* name, Role role) {
   if constexpr (I == kMemberCount<Msg>) {
     return I;
   } else {
-    constexpr auto b = member_at<Msg, I>();
-    return same(b.name, name) && b.role == role ? I : member_named<Msg, I + 1>(name, role);
+    return same(kMember<Msg, I>.name, name) && kMember<Msg, I>.role == role ? I : member_named<Msg, I + 1>(name, role);
   }
 }
 
@@ -227,41 +229,44 @@ constexpr std::int64_t raw_of(T v) {
 /// Every member's binding names a field of the description, once per mode at most.
 template <class Msg, std::size_t... I>
 constexpr bool bindings_complete(std::index_sequence<I...>) {
-  return ((fields_named(Binding<Msg>::kSpec, member_at<Msg, I>().name).count > 0) && ...);
+  return ((kFieldsOf<Msg, I>.count > 0) && ...);
 }
 
 // ---------------------------------------------------------------------------------------------
 // Decoding
 
+using detail::kConst;
+
 template <class Msg, std::size_t F, Role R, class T>
 inline void read_field(T& dst, std::uint64_t p) {
   constexpr const FieldSpec& f = Binding<Msg>::kSpec.fields[F];
-  const std::int64_t raw = f.raw(p);
+  const std::int64_t raw = detail::raw_at<Binding<Msg>::kSpec, F>(p);
   if constexpr (std::is_same_v<T, double>) {
     if constexpr (f.special == Special::kNone) {
       dst = f.scale.value(raw);
     } else if constexpr (f.special == Special::kNoLimit) {
-      dst = raw == f.special_raw ? f.special_value : f.scale.value(raw);
+      dst = raw == kConst<f.special_raw> ? f.special_value : f.scale.value(raw);
     } else {
-      dst = raw == f.special_raw ? 0.0 : f.scale.value(raw);
+      dst = raw == kConst<f.special_raw> ? 0.0 : f.scale.value(raw);
     }
   } else if constexpr (std::is_same_v<T, bool>) {
     if constexpr (R == Role::kValid) {
-      dst = raw != f.special_raw;
+      dst = raw != kConst<f.special_raw>;
     } else {
       dst = raw != 0;
     }
   } else {
+    // NOLINTNEXTLINE(clang-analyzer-optin.core.EnumCastOutOfRange): open_frame has rejected every raw value outside a closed field's value set; the analyzer cannot read that set's bitmap (kDefinedBits)
     dst = static_cast<T>(raw);
   }
 }
 
 template <class Msg, std::size_t I, std::size_t... K>
 inline void read_in_mode(Msg& m, std::uint64_t p, std::int64_t mode, std::index_sequence<K...>) {
-  constexpr auto b = member_at<Msg, I>();
-  constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
+  constexpr const auto& b = kMember<Msg, I>;
+  constexpr const FieldSet& set = kFieldsOf<Msg, I>;
   // The field of the frame's mode; none (the member keeps its default) when the mode has none.
-  (void)((mode == Binding<Msg>::kSpec.fields[set.index[K]].mode
+  (void)((mode == kConst<std::int64_t{Binding<Msg>::kSpec.fields[set.index[K]].mode}>
               ? (read_field<Msg, set.index[K], b.role>(m.*(b.member), p), true)
               : false) ||
          ...);
@@ -269,12 +274,12 @@ inline void read_in_mode(Msg& m, std::uint64_t p, std::int64_t mode, std::index_
 
 template <class Msg, std::size_t I>
 inline void read_member(Msg& m, std::uint64_t p, std::int64_t mode) {
-  constexpr auto b = member_at<Msg, I>();
-  constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, b.name);
+  constexpr const auto& b = kMember<Msg, I>;
+  constexpr const FieldSet& set = kFieldsOf<Msg, I>;
   if constexpr (set.count == 1 && Binding<Msg>::kSpec.fields[set.index[0]].mode == kAnyMode) {
     read_field<Msg, set.index[0], b.role>(m.*(b.member), p);
   } else {
-    read_in_mode<Msg, I>(m, p, mode, std::make_index_sequence<set.count>{});
+    read_in_mode<Msg, I>(m, p, mode, std::make_index_sequence<kFieldsOf<Msg, I>.count>{});
   }
 }
 
@@ -321,8 +326,10 @@ class Writer {
   bool ok() const { return status_.ok(); }
 
   /// An engineering value: NaN is refused; otherwise value / step, rounded, saturated to the
-  /// field's encode range.
-  [[gnu::always_inline]] void scaled(const FieldSpec& f, double value) {
+  /// field's encode range. The field is field F of S, its properties constants (detail::kConst).
+  template <const MessageSpec& S, std::size_t F>
+  [[gnu::always_inline]] void scaled(double value) {
+    constexpr const FieldSpec& f = S.fields[F];
     if (!status_.ok()) return;
     if (std::isnan(value)) {
       refuse(EncodeError::kNotANumber, f, value);
@@ -330,49 +337,48 @@ class Writer {
     }
     const double ratio = value / f.scale.step();
     const double r = options_.rounding == Rounding::kNearest ? std::round(ratio) : std::trunc(ratio);
-    std::int64_t raw = 0;
-    if (r < static_cast<double>(f.raw_min)) {
-      raw = f.raw_min;
-      saturated(f, value);
-    } else if (r > static_cast<double>(f.raw_max)) {
-      raw = f.raw_max;
-      saturated(f, value);
-    } else {
-      raw = static_cast<std::int64_t>(r);
-    }
-    put(f, raw);
+    // Clamped first, then one test of whether that moved it: the bookkeeping is one branch,
+    // not one per bound (each branch doubles the paths the static analyzer explores).
+    constexpr double kLow = static_cast<double>(kConst<f.raw_min>);
+    constexpr double kHigh = static_cast<double>(kConst<f.raw_max>);
+    const double clamped = r < kLow ? kLow : (r > kHigh ? kHigh : r);
+    if (clamped != r) saturated(f, value);
+    put<S, F>(static_cast<std::int64_t>(clamped));
   }
 
-  /// An integer or enum value: refused when the field's value set is closed and lacks it,
-  /// otherwise saturated to the encode range. The caller says at compile time whether the
-  /// value set is closed and which bound the member's C++ type can cross (a uint8_t COUNT
-  /// cannot leave an 8-bit unsigned field), so only the checks that can act are emitted.
-  template <bool kClosed, bool kCanBeLow, bool kCanBeHigh>
-  [[gnu::always_inline]] void integer(const FieldSpec& f, std::int64_t raw) {
+  /// An integer or enum value for field F of S: refused when the field's value set is closed
+  /// and lacks it, otherwise saturated to the encode range. The caller says at compile time
+  /// which bound the member's C++ type can cross (a uint8_t COUNT cannot leave an 8-bit
+  /// unsigned field), so only the checks that can act are emitted.
+  template <const MessageSpec& S, std::size_t F, bool kCanBeLow, bool kCanBeHigh>
+  [[gnu::always_inline]] void integer(std::int64_t raw) {
+    constexpr const FieldSpec& f = S.fields[F];
     if (!status_.ok()) return;
-    if constexpr (kClosed) {
-      if (!f.defined(raw)) {
+    if constexpr (f.closed) {
+      if (!detail::defined_at<S, F>(raw)) {
         refuse(EncodeError::kUndefinedValue, f, static_cast<double>(raw));
         return;
       }
     }
     if constexpr (kCanBeLow) {
-      if (raw < f.raw_min) {
+      if (raw < kConst<f.raw_min>) {
         saturated(f, static_cast<double>(raw));
-        raw = f.raw_min;
+        raw = kConst<f.raw_min>;
       }
     }
     if constexpr (kCanBeHigh) {
-      if (raw > f.raw_max) {
+      if (raw > kConst<f.raw_max>) {
         saturated(f, static_cast<double>(raw));
-        raw = f.raw_max;
+        raw = kConst<f.raw_max>;
       }
     }
-    put(f, raw);
+    put<S, F>(raw);
   }
 
-  [[gnu::always_inline]] void put(const FieldSpec& f, std::int64_t raw) {
-    payload_ |= (static_cast<std::uint64_t>(raw) << f.start) & f.mask();
+  /// `raw` into field F of S's bits.
+  template <const MessageSpec& S, std::size_t F>
+  [[gnu::always_inline]] void put(std::int64_t raw) {
+    payload_ |= (static_cast<std::uint64_t>(raw) << kConst<S.fields[F].start>) & kConst<S.fields[F].mask()>;
   }
   void put_bits(unsigned start, std::uint64_t bits) { payload_ |= bits << start; }
 
@@ -418,46 +424,47 @@ class Writer {
 
 template <class Msg, std::size_t F, std::size_t I>
 inline void write_field(const Msg& m, Writer& w) {
-  constexpr const FieldSpec& f = Binding<Msg>::kSpec.fields[F];
-  constexpr auto b = member_at<Msg, I>();
+  constexpr const MessageSpec& spec = Binding<Msg>::kSpec;
+  constexpr const FieldSpec& f = spec.fields[F];
+  constexpr const auto& b = kMember<Msg, I>;
   using T = MemberType<Msg, I>;
   if constexpr (b.role == Role::kValid) {
     return;  // written with its value
   } else if constexpr (f.special == Special::kInvalid) {
-    constexpr std::size_t valid = member_named<Msg>(b.name, Role::kValid);
-    static_assert(valid < kMemberCount<Msg>, "a field with an invalid value needs a valid flag");
-    if (!(m.*(member_at<Msg, valid>().member))) {
-      w.put(f, f.special_raw);
+    constexpr std::size_t kValid = kConst<member_named<Msg>(b.name, Role::kValid)>;
+    static_assert(kValid < kMemberCount<Msg>, "a field with an invalid value needs a valid flag");
+    if (!(m.*(kMember<Msg, kValid>.member))) {
+      w.put<spec, F>(kConst<f.special_raw>);
       return;
     }
-    w.scaled(f, m.*(b.member));
+    w.scaled<spec, F>(m.*(b.member));
   } else if constexpr (std::is_same_v<T, double>) {
-    w.scaled(f, m.*(b.member));
+    w.scaled<spec, F>(m.*(b.member));
   } else if constexpr (std::is_same_v<T, bool>) {
-    if (m.*(b.member)) w.put_bits(f.start, 1);
+    w.put_bits(kConst<f.start>, std::uint64_t{m.*(b.member)});  // 0 or 1, no branch
   } else {
     using Limits = std::numeric_limits<RawType<T>>;
-    constexpr bool kCanBeLow = Limits::min() < f.raw_min;
-    constexpr bool kCanBeHigh = Limits::max() > f.raw_max;
-    w.template integer<f.closed, kCanBeLow, kCanBeHigh>(f, raw_of(m.*(b.member)));
+    constexpr bool kCanBeLow = kConst<(Limits::min() < f.raw_min)>;
+    constexpr bool kCanBeHigh = kConst<(Limits::max() > f.raw_max)>;
+    w.integer<spec, F, kCanBeLow, kCanBeHigh>(raw_of(m.*(b.member)));
   }
 }
 
 template <class Msg, std::size_t I, std::size_t... K>
 inline void write_in_mode(const Msg& m, Writer& w, std::int64_t mode, std::index_sequence<K...>) {
-  constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, member_at<Msg, I>().name);
-  (void)((mode == Binding<Msg>::kSpec.fields[set.index[K]].mode ? (write_field<Msg, set.index[K], I>(m, w), true)
+  constexpr const FieldSet& set = kFieldsOf<Msg, I>;
+  (void)((mode == kConst<std::int64_t{Binding<Msg>::kSpec.fields[set.index[K]].mode}> ? (write_field<Msg, set.index[K], I>(m, w), true)
                                                                  : false) ||
          ...);
 }
 
 template <class Msg, std::size_t I>
 inline void write_member(const Msg& m, Writer& w, std::int64_t mode) {
-  constexpr FieldSet set = fields_named(Binding<Msg>::kSpec, member_at<Msg, I>().name);
+  constexpr const FieldSet& set = kFieldsOf<Msg, I>;
   if constexpr (set.count == 1 && Binding<Msg>::kSpec.fields[set.index[0]].mode == kAnyMode) {
     write_field<Msg, set.index[0], I>(m, w);
   } else {
-    write_in_mode<Msg, I>(m, w, mode, std::make_index_sequence<set.count>{});
+    write_in_mode<Msg, I>(m, w, mode, std::make_index_sequence<kFieldsOf<Msg, I>.count>{});
   }
 }
 
@@ -473,9 +480,9 @@ inline std::int64_t mode_of(const Msg& m) {
   if constexpr (spec.mode_field < 0) {
     return kAnyMode;
   } else {
-    constexpr std::size_t i = member_named<Msg>(spec.fields[spec.mode_field].name, Role::kValue);
-    static_assert(i < kMemberCount<Msg>, "the mode field needs a member");
-    return raw_of(m.*(member_at<Msg, i>().member));
+    constexpr std::size_t kMode = kConst<member_named<Msg>(spec.fields[spec.mode_field].name, Role::kValue)>;
+    static_assert(kMode < kMemberCount<Msg>, "the mode field needs a member");
+    return raw_of(m.*(kMember<Msg, kMode>.member));
   }
 }
 

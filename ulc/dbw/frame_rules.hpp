@@ -5,6 +5,7 @@
 // (signals.cpp) and by ulc_decode's per-message formatters, so all accept and reject exactly
 // the same frames. Internal to ulc::dbw and ulc_decode.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -43,22 +44,93 @@ inline std::uint64_t load(const CanFrame& f) {
 #endif
 }
 
-/// The first closed field of S whose raw value is not defined, or nullptr.
+/// A value known at compile time as a constant of its own: `kConst<f.start>` for a field `f`
+/// of a description. The compiler folds `f.start` either way; clang's static analyzer does
+/// not: it cannot evaluate the descriptions' constexpr initializers, so to it `f.len` is an
+/// unknown number and every branch on one (FieldSpec::raw's `len >= 64`, its sign, a mode
+/// comparison) split each path of a per-message function in two. Those functions ran to the
+/// analyzer's step budget (clang-tidy's CPU time, docs/reliability.md); a template argument is
+/// a number to it. Used wherever the per-message code reads its description at run time. For
+/// the same reason a value computed from the description is a variable template or a kConst,
+/// never a local `constexpr` variable: the analyzer explores a local's initializer as code
+/// (a search over the unknown description splits its paths at every comparison).
+template <auto V>
+inline constexpr decltype(V) kConst = V;
+
+/// Field I of S's raw value in `payload` (FieldSpec::raw, its bits and sign as constants).
+template <const MessageSpec& S, std::size_t I>
+inline std::int64_t raw_at(std::uint64_t payload) {
+  constexpr const FieldSpec& f = S.fields[I];
+  const std::uint64_t u = (payload & kConst<f.mask()>) >> kConst<f.start>;
+  if constexpr (f.sign == Sign::kUnsigned) {
+    return static_cast<std::int64_t>(u);
+  } else {
+    return static_cast<std::int64_t>(u ^ kConst<std::uint64_t{1} << (f.len - 1)>) - kConst<std::int64_t{1} << (f.len - 1)>;
+  }
+}
+
+/// FieldSpec::defined_bits of field I of S.
+template <const MessageSpec& S, std::size_t I>
+inline constexpr std::array<std::uint64_t, 4> kDefinedBits = {S.fields[I].defined_bits[0], S.fields[I].defined_bits[1],
+                                                               S.fields[I].defined_bits[2], S.fields[I].defined_bits[3]};
+
+/// Whether raw value v of field I of S is defined (FieldSpec::defined, its bitmap a constant).
+template <const MessageSpec& S, std::size_t I>
+inline bool defined_at(std::int64_t v) {
+  if constexpr (!S.fields[I].closed) {
+    return true;
+  } else {
+    return v >= 0 && v < 256 && ((kDefinedBits<S, I>[static_cast<std::size_t>(v >> 6)] >> (v & 63)) & 1u) != 0;
+  }
+}
+
+/// Field I of S's value names by raw value: slot r holds FieldSpec::value_name(r) (the first
+/// name of r in the value table), the table one past the largest raw value named.
+template <const MessageSpec& S, std::size_t I, std::size_t N>
+constexpr std::array<const char*, N> names_by_raw() {
+  std::array<const char*, N> names{};
+  const FieldSpec& f = S.fields[I];
+  for (std::uint8_t i = f.value_count; i-- > 0;) names[static_cast<std::size_t>(f.values[i].raw)] = f.values[i].name;
+  return names;
+}
+template <const MessageSpec& S, std::size_t I>
+constexpr std::size_t name_slots() {
+  std::int64_t hi = -1;
+  const FieldSpec& f = S.fields[I];
+  for (std::uint8_t i = 0; i < f.value_count; ++i) {
+    if (f.values[i].raw < 0 || f.values[i].raw > 255) return 0;  // not a small table: refused below
+    hi = f.values[i].raw > hi ? f.values[i].raw : hi;
+  }
+  return static_cast<std::size_t>(hi + 1);
+}
+
+template <const MessageSpec& S, std::size_t I>
+inline constexpr auto kNamesByRaw = names_by_raw<S, I, name_slots<S, I>()>();
+
+/// FieldSpec::value_name of field I of S, looked up by the raw value instead of searched for.
+template <const MessageSpec& S, std::size_t I>
+inline const char* value_name_at(std::int64_t v) {
+  static_assert(name_slots<S, I>() > 0, "an enum names raw values 0..255");
+  return v >= 0 && v < kConst<static_cast<std::int64_t>(name_slots<S, I>())> ? kNamesByRaw<S, I>[static_cast<std::size_t>(v)]
+                                                                              : nullptr;
+}
+
+/// The index of the first closed field of S whose raw value is not defined, or S.field_count.
 template <const MessageSpec& S, std::size_t... K>
-inline const FieldSpec* first_undefined(std::uint64_t p, std::index_sequence<K...>) {
-  const FieldSpec* bad = nullptr;
-  (void)((S.fields[S.closed_fields[K]].defined(S.fields[S.closed_fields[K]].raw(p))
+inline std::size_t first_undefined(std::uint64_t p, std::index_sequence<K...>) {
+  std::size_t bad = kConst<std::size_t{S.field_count}>;
+  (void)((defined_at<S, S.closed_fields[K]>(raw_at<S, S.closed_fields[K]>(p))
               ? false
-              : (bad = &S.fields[S.closed_fields[K]], true)) ||
+              : (bad = kConst<std::size_t{S.closed_fields[K]}>, true)) ||
          ...);
   return bad;
 }
 
 /// S.used_bits(mode), unrolled over the message's modes.
 template <const MessageSpec& S, std::size_t... K>
-inline std::uint64_t used_bits(std::int64_t mode, std::index_sequence<K...>) {
-  std::uint64_t used = S.mode_field < 0 ? S.always_used : S.any_used;
-  (void)((mode == S.modes[K].mode ? (used = S.modes[K].used, true) : false) || ...);
+inline std::uint64_t used_bits([[maybe_unused]] std::int64_t mode, std::index_sequence<K...>) {
+  std::uint64_t used = kConst<S.mode_field < 0 ? S.always_used : S.any_used>;
+  (void)((mode == kConst<std::int64_t{S.modes[K].mode}> ? (used = kConst<S.modes[K].used>, true) : false) || ...);
   return used;
 }
 
@@ -76,23 +148,24 @@ inline DecodeStatus open_frame(const CanFrame& f, std::uint64_t& payload, std::i
     s.error = DecodeError::kExtendedFrame;
   } else if (f.remote) {
     s.error = DecodeError::kRemoteFrame;
-  } else if (f.id != d.id) {
+  } else if (f.id != kConst<d.id>) {
     s.error = DecodeError::kWrongId;
   } else if (f.len > 8) {
     s.error = DecodeError::kBadDlc;
-  } else if (f.len < d.length) {
+  } else if (f.len < kConst<d.length>) {
     s.error = DecodeError::kShortLength;
   }
   if (!s.ok()) return s;
   const std::uint64_t p = load(f);
   std::int64_t m = kAnyMode;
-  if constexpr (S.mode_field >= 0) m = S.fields[S.mode_field].raw(p);
+  if constexpr (S.mode_field >= 0) m = raw_at<S, S.mode_field>(p);
   s.reserved_bits = p & ~used_bits<S>(m, std::make_index_sequence<S.mode_count>{});
   if constexpr (S.closed_count > 0) {
-    if (const FieldSpec* bad = first_undefined<S>(p, std::make_index_sequence<S.closed_count>{})) {
-      const bool page = S.mode_is_page && bad == &S.fields[S.mode_field < 0 ? 0 : S.mode_field];
+    const std::size_t bad = first_undefined<S>(p, std::make_index_sequence<S.closed_count>{});
+    if (bad != kConst<std::size_t{S.field_count}>) {
+      const bool page = kConst<S.mode_is_page> && bad == kConst<static_cast<std::size_t>(S.mode_field)>;
       s.error = page ? DecodeError::kUnknownMux : DecodeError::kUndefinedValue;
-      s.field = bad->name;
+      s.field = S.fields[bad].name;
       return s;
     }
   }

@@ -47,11 +47,13 @@ static_assert(closed_fields_fit_their_bitmap(), "FieldSpec::defined_bits covers 
 
 template <const MessageSpec& S, std::size_t I>
 inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
+  // The description's properties as constants (detail::kConst), so the static analyzer does
+  // not split its paths on them.
   constexpr const FieldSpec& f = S.fields[I];
   if constexpr (f.mode != kAnyMode) {
-    if (mode != f.mode) return;
+    if (mode != detail::kConst<std::int64_t{f.mode}>) return;
   }
-  const std::int64_t raw = f.raw(p);
+  const std::int64_t raw = detail::raw_at<S, I>(p);
   Signal& s = out.signals[out.count++];
   // Every member set once (no zeroing first: a listing fills up to 16 of them per frame).
   s.name = f.name;
@@ -63,20 +65,24 @@ inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
     s.unit = f.unit;
   } else {
     s.value = static_cast<double>(raw);
-    s.unit = f.kind == FieldKind::kChar ? "char" : "";
+    if constexpr (f.kind == FieldKind::kChar) {
+      s.unit = "char";
+    } else {
+      s.unit = "";
+    }
   }
-  s.flag = f.kind == FieldKind::kFlag;
+  s.flag = detail::kConst<f.kind == FieldKind::kFlag>;
   s.special = false;
   s.note = nullptr;
   s.label = nullptr;
   if constexpr (f.special != Special::kNone) {
-    if (raw == f.special_raw) {
+    if (raw == detail::kConst<f.special_raw>) {
       s.special = true;
       s.note = f.special_note;
       if constexpr (f.special == Special::kNoLimit) s.value = f.special_value;  // invalid keeps raw * scale
     }
   }
-  if constexpr (f.kind == FieldKind::kEnum) s.label = f.value_name(raw);
+  if constexpr (f.kind == FieldKind::kEnum) s.label = detail::value_name_at<S, I>(raw);
 }
 
 template <const MessageSpec& S, std::size_t... I>
