@@ -741,7 +741,7 @@ inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, s
     return p;  // listed after the values
   } else {
     if constexpr (f.mode != dbw::kAnyMode) {
-      if (mode != kConst<std::int64_t{f.mode}>) return p;
+      if (mode != kConst<static_cast<std::int64_t>(f.mode)>) return p;
     }
     constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
     p = put_piece(p, t.text, from, kConst<t.text_len>);
@@ -756,7 +756,7 @@ inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bo
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.kind == dbw::FieldKind::kFlag) {
     if constexpr (f.mode != dbw::kAnyMode) {
-      if (mode != kConst<std::int64_t{f.mode}>) return p;
+      if (mode != kConst<static_cast<std::int64_t>(f.mode)>) return p;
     }
     if (dbw::detail::raw_at<S, I>(payload) == 0) return p;
     constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
@@ -785,7 +785,7 @@ template <const dbw::MessageSpec& S, std::size_t I>
 inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.mode != dbw::kAnyMode) {
-    if (mode != kConst<std::int64_t{f.mode}>) return p;
+    if (mode != kConst<static_cast<std::int64_t>(f.mode)>) return p;
   }
   constexpr const FieldText& t = kTexts[kIndexOf<S>].fields[I];
   p = put_piece(p, t.json, from, kConst<t.json_len>);

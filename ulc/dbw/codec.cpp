@@ -266,9 +266,8 @@ inline void read_in_mode(Msg& m, std::uint64_t p, std::int64_t mode, std::index_
   constexpr const auto& b = kMember<Msg, I>;
   constexpr const FieldSet& set = kFieldsOf<Msg, I>;
   // The field of the frame's mode; none (the member keeps its default) when the mode has none.
-  (void)((mode == kConst<std::int64_t{Binding<Msg>::kSpec.fields[set.index[K]].mode}>
-              ? (read_field<Msg, set.index[K], b.role>(m.*(b.member), p), true)
-              : false) ||
+  (void)(((mode == kConst<static_cast<std::int64_t>(Binding<Msg>::kSpec.fields[set.index[K]].mode)>) &&
+          (read_field<Msg, set.index[K], b.role>(m.*(b.member), p), true)) ||
          ...);
 }
 
@@ -453,8 +452,8 @@ inline void write_field(const Msg& m, Writer& w) {
 template <class Msg, std::size_t I, std::size_t... K>
 inline void write_in_mode(const Msg& m, Writer& w, std::int64_t mode, std::index_sequence<K...>) {
   constexpr const FieldSet& set = kFieldsOf<Msg, I>;
-  (void)((mode == kConst<std::int64_t{Binding<Msg>::kSpec.fields[set.index[K]].mode}> ? (write_field<Msg, set.index[K], I>(m, w), true)
-                                                                 : false) ||
+  (void)(((mode == kConst<static_cast<std::int64_t>(Binding<Msg>::kSpec.fields[set.index[K]].mode)>) &&
+          (write_field<Msg, set.index[K], I>(m, w), true)) ||
          ...);
 }
 

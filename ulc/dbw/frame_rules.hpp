@@ -65,7 +65,7 @@ inline std::int64_t raw_at(std::uint64_t payload) {
   if constexpr (f.sign == Sign::kUnsigned) {
     return static_cast<std::int64_t>(u);
   } else {
-    return static_cast<std::int64_t>(u ^ kConst<std::uint64_t{1} << (f.len - 1)>) - kConst<std::int64_t{1} << (f.len - 1)>;
+    return static_cast<std::int64_t>(u ^ kConst<static_cast<std::uint64_t>(1) << (f.len - 1)>) - kConst<static_cast<std::int64_t>(1) << (f.len - 1)>;
   }
 }
 
@@ -111,17 +111,20 @@ inline constexpr auto kNamesByRaw = names_by_raw<S, I, name_slots<S, I>()>();
 template <const MessageSpec& S, std::size_t I>
 inline const char* value_name_at(std::int64_t v) {
   static_assert(name_slots<S, I>() > 0, "an enum names raw values 0..255");
-  return v >= 0 && v < kConst<static_cast<std::int64_t>(name_slots<S, I>())> ? kNamesByRaw<S, I>[static_cast<std::size_t>(v)]
-                                                                              : nullptr;
+  if (v < 0 || v >= kConst<static_cast<std::int64_t>(name_slots<S, I>())>) {
+    return nullptr;
+  }
+  const auto& names = kNamesByRaw<S, I>;
+  return names[static_cast<std::size_t>(v)];
 }
 
 /// The index of the first closed field of S whose raw value is not defined, or S.field_count.
 template <const MessageSpec& S, std::size_t... K>
 inline std::size_t first_undefined(std::uint64_t p, std::index_sequence<K...>) {
-  std::size_t bad = kConst<std::size_t{S.field_count}>;
+  std::size_t bad = kConst<static_cast<std::size_t>(S.field_count)>;
   (void)((defined_at<S, S.closed_fields[K]>(raw_at<S, S.closed_fields[K]>(p))
               ? false
-              : (bad = kConst<std::size_t{S.closed_fields[K]}>, true)) ||
+              : (bad = kConst<static_cast<std::size_t>(S.closed_fields[K])>, true)) ||
          ...);
   return bad;
 }
@@ -130,7 +133,7 @@ inline std::size_t first_undefined(std::uint64_t p, std::index_sequence<K...>) {
 template <const MessageSpec& S, std::size_t... K>
 inline std::uint64_t used_bits([[maybe_unused]] std::int64_t mode, std::index_sequence<K...>) {
   std::uint64_t used = kConst<S.mode_field < 0 ? S.always_used : S.any_used>;
-  (void)((mode == kConst<std::int64_t{S.modes[K].mode}> ? (used = kConst<S.modes[K].used>, true) : false) || ...);
+  (void)(((mode == kConst<static_cast<std::int64_t>(S.modes[K].mode)>) && (used = kConst<S.modes[K].used>, true)) || ...);
   return used;
 }
 
@@ -162,7 +165,7 @@ inline DecodeStatus open_frame(const CanFrame& f, std::uint64_t& payload, std::i
   s.reserved_bits = p & ~used_bits<S>(m, std::make_index_sequence<S.mode_count>{});
   if constexpr (S.closed_count > 0) {
     const std::size_t bad = first_undefined<S>(p, std::make_index_sequence<S.closed_count>{});
-    if (bad != kConst<std::size_t{S.field_count}>) {
+    if (bad != kConst<static_cast<std::size_t>(S.field_count)>) {
       const bool page = kConst<S.mode_is_page> && bad == kConst<static_cast<std::size_t>(S.mode_field)>;
       s.error = page ? DecodeError::kUnknownMux : DecodeError::kUndefinedValue;
       s.field = S.fields[bad].name;

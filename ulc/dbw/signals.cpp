@@ -51,7 +51,7 @@ inline void list_field(std::uint64_t p, std::int64_t mode, FrameSignals& out) {
   // not split its paths on them.
   constexpr const FieldSpec& f = S.fields[I];
   if constexpr (f.mode != kAnyMode) {
-    if (mode != detail::kConst<std::int64_t{f.mode}>) return;
+    if (mode != detail::kConst<static_cast<std::int64_t>(f.mode)>) return;
   }
   const std::int64_t raw = detail::raw_at<S, I>(p);
   Signal& s = out.signals[out.count++];
