@@ -134,6 +134,14 @@ TEST(YamlSection, RejectUnknownPassesWhenEveryFieldWasAskedForEvenOnesThatFailed
   EXPECT_EQ(error_of([&] { s.reject_unknown(); }), "no error");
 }
 
+// Found by fuzz_load_scenario: a map as a key threw yaml-cpp's bad conversion out of the loader.
+TEST(YamlSection, RejectUnknownNamesAKeyThatIsAMapOrAListInsteadOfThrowingYamlCppsError) {
+  Section map_key = section_of("s: {{a: 1}: 2}");
+  EXPECT_EQ(error_of([&] { map_key.reject_unknown(); }), "f.yaml: s has a key that is not a name (a map)");
+  Section list_key = section_of("s: {[1, 2]: 2}");
+  EXPECT_EQ(error_of([&] { list_key.reject_unknown(); }), "f.yaml: s has a key that is not a name (a list)");
+}
+
 TEST(YamlSection, NodeReturnsTheRawFieldForListsTheCallerChecks) {
   Section s = section_of("s: {table: [[0, 1], [2, 3]]}");
   const YAML::Node t = s.node("table");

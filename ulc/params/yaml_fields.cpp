@@ -98,7 +98,11 @@ YAML::Node Section::node(const std::string& key) { return required(key); }
 
 void Section::reject_unknown() const {
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {  // a map or a list as a key: no field is named so
+      throw ParamError(file_ + ": " + path_ + " has a key that is not a name (a " +
+                       (kv.first.IsMap() ? "map" : kv.first.IsSequence() ? "list" : "null") + ")");
+    }
+    const std::string key = kv.first.Scalar();
     if (asked_.count(key) == 0) {
       throw ParamError(where(key) + " is not a known field (misspelt?)");
     }
