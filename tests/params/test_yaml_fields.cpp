@@ -140,6 +140,8 @@ TEST(YamlSection, RejectUnknownNamesAKeyThatIsAMapOrAListInsteadOfThrowingYamlCp
   EXPECT_EQ(error_of([&] { map_key.reject_unknown(); }), "f.yaml: s has a key that is not a name (a map)");
   Section list_key = section_of("s: {[1, 2]: 2}");
   EXPECT_EQ(error_of([&] { list_key.reject_unknown(); }), "f.yaml: s has a key that is not a name (a list)");
+  Section null_key = section_of("s: {~: 2}");
+  EXPECT_EQ(error_of([&] { null_key.reject_unknown(); }), "f.yaml: s has a key that is not a name (a null)");
 }
 
 TEST(YamlSection, NodeReturnsTheRawFieldForListsTheCallerChecks) {
