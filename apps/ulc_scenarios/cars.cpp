@@ -7,12 +7,13 @@
 namespace ulc::runner {
 namespace {
 
-// Copies every field of `change` onto `base`, descending into mappings present in both.
-void merge(YAML::Node base, const YAML::Node& change) {
+// Copies every field of `change` (at `where`, "file: path") onto `base`, descending into
+// mappings present in both.
+void merge(YAML::Node base, const YAML::Node& change, const std::string& where) {
   for (const auto& kv : change) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = params::key_name(kv.first, where);
     if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      merge(base[key], kv.second);
+      merge(base[key], kv.second, where + "." + key);
     } else {
       base[key] = YAML::Clone(kv.second);
     }
@@ -48,7 +49,7 @@ std::vector<Car> load_cars(const std::string& cars_file, const std::string& vehi
     if (c.has("sim")) {
       const YAML::Node change = c.node("sim");
       if (!change.IsMap()) throw params::ParamError(c.where("sim") + " must be a mapping");
-      merge(merged["sim"], change);
+      merge(merged["sim"], change, c.where("sim"));
     }
     c.reject_unknown();
     std::string where = cars_file;

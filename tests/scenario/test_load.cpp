@@ -252,6 +252,11 @@ TEST(LoadScenarioErrors, MovingStartInParkIsRejected) {
             "t.yaml: scenario.initial.speed_mps is not 0, so initial.gear must be drive, low or reverse");
 }
 
+TEST(LoadScenarioErrors, ACheckKeyThatIsAMapIsNamedNotThrownAsYamlCppsError) {
+  EXPECT_EQ(error_of("scenario: {duration_s: 9, checks: {{a: 1}: {min: 1}}}"),
+            "t.yaml: scenario.checks has a key that is not a name (a map)");
+}
+
 TEST(LoadScenarioErrors, CheckOnAMetricTheRunnerDoesNotComputeIsRejected) {
   const std::string e = error_of("scenario: {duration_s: 9, checks: {happiness: {min: 1}}}");
   EXPECT_EQ(e.rfind("t.yaml: scenario.checks.happiness is not a metric the runner computes (known: "

@@ -30,6 +30,16 @@ Section::Section(const YAML::Node& parent, const std::string& key, std::string f
 
 std::string Section::where(const std::string& key) const { return file_ + ": " + path_ + "." + key; }
 
+std::string Section::key_name(const YAML::Node& key) const { return params::key_name(key, file_ + ": " + path_); }
+
+std::string key_name(const YAML::Node& key, const std::string& where) {
+  if (!key.IsScalar()) {
+    throw ParamError(where + " has a key that is not a name (a " +
+                     (key.IsMap() ? "map" : key.IsSequence() ? "list" : "null") + ")");
+  }
+  return key.Scalar();
+}
+
 bool Section::has(const std::string& key) const { return static_cast<bool>(node_[key]); }
 
 YAML::Node Section::required(const std::string& key) {
@@ -98,11 +108,7 @@ YAML::Node Section::node(const std::string& key) { return required(key); }
 
 void Section::reject_unknown() const {
   for (const auto& kv : node_) {
-    if (!kv.first.IsScalar()) {  // a map or a list as a key: no field is named so
-      throw ParamError(file_ + ": " + path_ + " has a key that is not a name (a " +
-                       (kv.first.IsMap() ? "map" : kv.first.IsSequence() ? "list" : "null") + ")");
-    }
-    const std::string key = kv.first.Scalar();
+    const std::string key = key_name(kv.first);
     if (asked_.count(key) == 0) {
       throw ParamError(where(key) + " is not a known field (misspelt?)");
     }

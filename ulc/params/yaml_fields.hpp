@@ -17,6 +17,10 @@ class ParamError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The name of a key of the mapping at `where` ("file: path"); a map, a list or a null as a key
+/// names no field, so it throws ParamError: "WHERE has a key that is not a name (a map)".
+std::string key_name(const YAML::Node& key, const std::string& where);
+
 /// Parses a YAML file, turning syntax errors into ParamError with the file name and line.
 YAML::Node load_yaml_file(const std::string& path);
 
@@ -42,6 +46,8 @@ class Section {
   YAML::Node node(const std::string& key);
 
   bool has(const std::string& key) const;
+  /// key_name(key, "file: path") for a key of this mapping.
+  std::string key_name(const YAML::Node& key) const;
   /// Throws if the mapping holds a key that no call above asked for (catches typos).
   void reject_unknown() const;
 

@@ -264,7 +264,7 @@ void read_events(Section& root, Scenario& sc) {
 void read_checks(Section& root, Scenario& sc) {
   Section checks = root.section("checks");
   for (const auto& kv : root.node("checks")) {
-    const std::string metric = kv.first.as<std::string>();
+    const std::string metric = checks.key_name(kv.first);
     const std::vector<std::string>& known = metric_names();
     if (std::find(known.begin(), known.end(), metric) == known.end()) {
       std::string list;
