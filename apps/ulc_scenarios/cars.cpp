@@ -13,7 +13,10 @@ void merge(YAML::Node base, const YAML::Node& change, const std::string& where) 
   for (const auto& kv : change) {
     const std::string key = params::key_name(kv.first, where);
     if (kv.second.IsMap() && base[key] && base[key].IsMap()) {
-      merge(base[key], kv.second, where + "." + key);
+      std::string inner = where;
+      inner += '.';
+      inner += key;
+      merge(base[key], kv.second, inner);
     } else {
       base[key] = YAML::Clone(kv.second);
     }
