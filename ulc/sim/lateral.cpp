@@ -19,7 +19,8 @@ LateralModel::LateralModel(const params::VehicleParams& vehicle,
       stiffness_inertia_(a_m_ * a_m_ * p.cornering_stiffness_front_npr +
                          b_m_ * b_m_ * p.cornering_stiffness_rear_npr),
       dt_b0_(dt_s * (p.cornering_stiffness_front_npr / mass_kg)),
-      dt_b1_(dt_s * (a_m_ * p.cornering_stiffness_front_npr / p.yaw_inertia_kgm2)) {}
+      dt_b1_(dt_s * (a_m_ * p.cornering_stiffness_front_npr / p.yaw_inertia_kgm2)),
+      blend_span_mps_(p.dynamic_above_mps - p.kinematic_below_mps) {}
 
 void LateralModel::reset(double x_m, double y_m, double yaw_rad) {
   pose_ << x_m, y_m, yaw_rad;
@@ -37,7 +38,7 @@ double LateralModel::understeer_gradient() const {
 void LateralModel::step(double u, double delta) {
   // Rounding is monotonic, so u >= u_d gives (u - u_k) / span >= 1 and u <= u_k gives <= 0:
   // the clamp's ends without the division (a NaN u still takes the division).
-  const double span = p_.dynamic_above_mps - p_.kinematic_below_mps;
+  const double span = blend_span_mps_;
   if (!(span > 0.0)) {
     weight_ = u >= p_.dynamic_above_mps ? 1.0 : 0.0;
   } else if (u >= p_.dynamic_above_mps) {

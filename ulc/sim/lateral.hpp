@@ -107,6 +107,7 @@ class LateralModel {
   double stiffness_inertia_;  ///< a^2 C_f + b^2 C_r
   double dt_b0_;              ///< dt B(0) = dt C_f / m
   double dt_b1_;              ///< dt B(1) = dt a C_f / I_z
+  double blend_span_mps_;     ///< u_d - u_k
 
   Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();     ///< [X, Y, psi]
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();    ///< blended [v_y, r]

@@ -19,6 +19,7 @@ LongitudinalModel::LongitudinalModel(const params::VehicleParams& vehicle,
       dt_s_(dt_s),
       power_alpha_(lag_alpha(p.powertrain_lag_s, dt_s)),
       brake_alpha_(lag_alpha(p.brake_lag_s, dt_s)),
+      drag_coef_(0.5 * p.air_density_kgpm3 * p.drag_area_m2),
       grade_(p.road_grade) {
   set_grade(p.road_grade);
 }
@@ -28,6 +29,8 @@ void LongitudinalModel::set_grade(double grade) {
   const double theta = std::atan(grade_);
   sin_theta_ = std::sin(theta);
   cos_theta_ = std::cos(theta);
+  gravity_force_n_ = p_.mass_kg * kGravity * sin_theta_;
+  rolling_force_n_ = p_.rolling_resistance * p_.mass_kg * kGravity * cos_theta_;
 }
 
 void LongitudinalModel::reset(double speed_mps) {
@@ -47,8 +50,8 @@ void LongitudinalModel::step(const LongitudinalInput& in) {
   brake_dem_nm_ = std::clamp(in.brake_torque_nm, 0.0, vehicle_.max_brake_torque_nm);
   brake_nm_ += brake_alpha_ * (brake_dem_nm_ - brake_nm_);
 
-  const double f_ext = gear_direction(in.gear) * axle_nm_ / r - m * kGravity * sin_theta_;
-  const double f_res = brake_nm_ / r + p_.rolling_resistance * m * kGravity * cos_theta_;
+  const double f_ext = gear_direction(in.gear) * axle_nm_ / r - gravity_force_n_;
+  const double f_res = brake_nm_ / r + rolling_force_n_;
   const bool park = in.gear == dbw::Gear::kPark;
 
   const double v_old = v_;
@@ -61,7 +64,7 @@ void LongitudinalModel::step(const LongitudinalInput& in) {
       stopped_ = false;
     }
   } else {
-    const double f_drag = 0.5 * p_.air_density_kgpm3 * p_.drag_area_m2 * v_ * std::abs(v_);
+    const double f_drag = drag_coef_ * v_ * std::abs(v_);
     const double v_new = v_ + (f_ext - sign(v_) * f_res - f_drag) / m * dt_s_;
     if (sign(v_new) != sign(v_)) {
       v_ = 0.0;  // friction brought the car to rest within this step

@@ -82,10 +82,15 @@ class LongitudinalModel {
   double dt_s_;
   double power_alpha_;
   double brake_alpha_;
+  double drag_coef_;  ///< rho/2 CdA
 
   double grade_;
   double sin_theta_ = 0.0;  ///< sin(atan(grade_)), computed when the grade is set
   double cos_theta_ = 1.0;  ///< cos(atan(grade_))
+  // The forces that change only with the grade, computed when it is set (the same products
+  // in the same order as written out in step(), so the same bits).
+  double gravity_force_n_ = 0.0;  ///< m g sin(theta)
+  double rolling_force_n_ = 0.0;  ///< C_rr m g cos(theta)
   double v_ = 0.0;
   double a_ = 0.0;
   double distance_m_ = 0.0;

@@ -7,6 +7,7 @@ namespace ulc::sim {
 // ---------------------------------------------------------------------------------------------
 void CommandGate::command(std::int64_t t_ns, const GateCommand& c, bool blocked) {
   have_cmd_ = true;
+  settled_ = false;
   last_cmd_ns_ = t_ns;
   fresh_ = true;
   timed_out_ = false;

@@ -81,6 +81,10 @@ class CommandGate {
   bool override_ = false;
   bool timed_out_ = false;
   bool enabled_ = false;
+  // The inputs of the last update, and no command since it (see update()).
+  bool settled_ = false;
+  bool settled_driver_active_ = false;
+  bool settled_blocked_ = false;
 };
 
 class CounterCheck {
@@ -153,7 +157,17 @@ class Watchdog {
 // Inline: called for every axis in every 1 ms step of the simulator.
 inline GateEvents CommandGate::update(std::int64_t t_ns, bool driver_active, bool blocked) {
   GateEvents ev;
-  if (have_cmd_ && t_ns - last_cmd_ns_ > kCommandTimeoutNs) {
+  const bool timeout = have_cmd_ && t_ns - last_cmd_ns_ > kCommandTimeoutNs;
+  // An update is idempotent: with the inputs of the last one, no command since and no timeout
+  // it would change nothing and report nothing (the common step between two commands).
+  if (!timeout && settled_ && driver_active == settled_driver_active_ &&
+      blocked == settled_blocked_) {
+    return ev;
+  }
+  settled_ = true;
+  settled_driver_active_ = driver_active;
+  settled_blocked_ = blocked;
+  if (timeout) {
     have_cmd_ = false;
     fresh_ = false;
     en_ = false;

@@ -14,6 +14,7 @@ SteeringActuator::SteeringActuator(const params::VehicleParams& vehicle,
       manual_gain_(p.manual_rate_degps_per_nm),
       lag_alpha_(p.lag_s > 0.0 ? 1.0 - std::exp(-dt_s / p.lag_s) : 1.0),
       dt_s_(dt_s),
+      max_step_deg_(max_rate_degps_ * dt_s),
       delay_steps_(static_cast<std::size_t>(std::lround(p.delay_s / dt_s))) {
   if (delay_steps_ > kMaxDelaySteps) {
     throw std::invalid_argument("steering delay of " + std::to_string(delay_steps_) +
@@ -40,7 +41,7 @@ void SteeringActuator::step(const SteeringInput& in) {
   line_[head_] = Sample{target, in.mode == SteerMode::kTorque ? in.torque_cmd_nm : 0.0};
   const Sample& delayed = line_[(head_ + line_.size() - delay_steps_) % line_.size()];
 
-  const double max_step = max_rate_degps_ * dt_s_;
+  const double max_step = max_step_deg_;
   double next = angle_deg_;
   if (in.mode == SteerMode::kAngle) {
     const double rate = std::min(std::max(in.rate_limit_degps, 0.0), max_rate_degps_);

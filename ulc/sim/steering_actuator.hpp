@@ -64,6 +64,7 @@ class SteeringActuator {
   double manual_gain_;
   double lag_alpha_;  ///< 1 - exp(-dt/tau_s), 1 when tau_s = 0
   double dt_s_;
+  double max_step_deg_;  ///< max_rate_degps_ dt_s_: the most the wheel turns in a step
   std::size_t delay_steps_;
 
   std::array<Sample, kMaxDelaySteps + 1> line_{};

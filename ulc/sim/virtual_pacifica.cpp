@@ -94,6 +94,8 @@ void VirtualPacifica::power_cycle() {
   have_brake_cmd_ = false;
   throttle_cmd_ = dbw::ThrottleCmd{};
   have_throttle_cmd_ = false;
+  brake_cmd_nm_ = brake_command_torque_nm();
+  throttle_cmd_fraction_ = throttle_command();
   turn_ = dbw::TurnSignal::kNone;
   chime_until_ns_ = 0;
   license_page_ = 0;
@@ -170,6 +172,7 @@ void VirtualPacifica::on_brake(const dbw::BrakeCmd& cmd, std::int64_t t_ns) {
   if (accept_command(Axis::kBrake, GateCommand{cmd.en, cmd.clear, cmd.ignore}, cmd.count, t_ns)) {
     brake_cmd_ = cmd;
     have_brake_cmd_ = true;
+    brake_cmd_nm_ = brake_command_torque_nm();
   }
 }
 
@@ -177,6 +180,7 @@ void VirtualPacifica::on_throttle(const dbw::ThrottleCmd& cmd, std::int64_t t_ns
   if (accept_command(Axis::kThrottle, GateCommand{cmd.en, cmd.clear, cmd.ignore}, cmd.count, t_ns)) {
     throttle_cmd_ = cmd;
     have_throttle_cmd_ = true;
+    throttle_cmd_fraction_ = throttle_command();
   }
 }
 
@@ -218,11 +222,13 @@ void VirtualPacifica::step(FrameSink& out) {
   }
 
   // 2. Frames due, seen by modules with the faults they have now.
-  sample_faults(t);
+  if (!faults_.empty() || !module_faults_clear_) {
+    sample_faults(t);
+  }
   inbox_.release_until(t, [&](const TimedFrame& f) { dispatch(f.frame, t); });
 
   // A silent firmware ULC steers from inside the module, after the frames of the bus.
-  if (faults_.firmware_ulc_steering(t)) {
+  if (!faults_.empty() && faults_.firmware_ulc_steering(t)) {
     const Axis axis = Axis::kSteering;
     const bool blocked = watchdog_.blocks(axis);
     gates_[index(axis)].command(t, GateCommand{true, false, false}, blocked);
@@ -238,6 +244,9 @@ void VirtualPacifica::step(FrameSink& out) {
   update_modules(t, driver_now_);
   step_plant(driver_now_);
   now_ns_ += kStepNs;
+  if (++report_slot_ == kReportCycleSteps) {
+    report_slot_ = 0;
+  }
   truth_stale_ = true;
   emit_reports(now_ns_, out);
 }
@@ -250,8 +259,10 @@ void VirtualPacifica::sample_faults(std::int64_t t_ns) {
   if (faults_.empty()) {  // the common case: no rule, no fault, no queries
     module_faults_ = {};
     gear_fltbus_ = misc_fltbus_ = false;
+    module_faults_clear_ = true;
     return;
   }
+  module_faults_clear_ = false;
   const Module modules[3] = {Module::kSteering, Module::kBrake, Module::kThrottle};
   for (std::size_t i = 0; i < 3; ++i) {
     FaultFlags& f = module_faults_[i];
@@ -273,6 +284,31 @@ ShiftConditions VirtualPacifica::shift_conditions() const {
   return ShiftConditions{lon_.speed_mps(), lon_.brake_torque_nm()};
 }
 
+template <Axis axis>
+inline void VirtualPacifica::update_axis(std::int64_t t, bool driver_active, bool armed) {
+  constexpr std::size_t i = static_cast<std::size_t>(axis);
+  if (armed && t - last_report_tx_ns_[i] > kReportTimeoutNs) {
+    raise(axis, WatchdogCondition::kReport, t);
+  }
+  const bool blocked = (!module_faults_clear_ && module_faults_[i].any()) || watchdog_.blocks(axis);
+  const GateEvents ev = gates_[i].update(t, driver_active, blocked);
+  if (ev.timed_out) {
+    counters_wdc_[i].restart();
+    if (counters_wdc_[i].armed()) {
+      raise(axis, WatchdogCondition::kCommand, t);
+    }
+  }
+  if (ev.unintended) {
+    const bool quiet = steer_.have && steer_.cmd.quiet && gates_[index(Axis::kSteering)].fresh();
+    if (!quiet) {
+      chime_until_ns_ = t + kAlertNs;
+    }
+    if (!ev.timed_out && counters_wdc_[i].armed() && sim_.modules.watchdog_fault_on_disengage) {
+      raise(axis, WatchdogCondition::kDisabled, t);
+    }
+  }
+}
+
 void VirtualPacifica::update_modules(std::int64_t t, const DriverInputs& d) {
   const auto& m = sim_.modules;
   const std::array<bool, 3> driver_active{
@@ -282,31 +318,11 @@ void VirtualPacifica::update_modules(std::int64_t t, const DriverInputs& d) {
     watchdog_.driver_on_pedals();  // spec 7.2: the fault braking lasts until the driver acts
   }
 
-  const bool armed = std::any_of(counters_wdc_.begin(), counters_wdc_.end(),
-                                 [](const CounterCheck& c) { return c.armed(); });
-  for (const Axis axis : {Axis::kSteering, Axis::kBrake, Axis::kThrottle}) {
-    const std::size_t i = index(axis);
-    if (armed && t - last_report_tx_ns_[i] > kReportTimeoutNs) {
-      raise(axis, WatchdogCondition::kReport, t);
-    }
-    const bool blocked = module_faults_[i].any() || watchdog_.blocks(axis);
-    const GateEvents ev = gates_[i].update(t, driver_active[i], blocked);
-    if (ev.timed_out) {
-      counters_wdc_[i].restart();
-      if (counters_wdc_[i].armed()) {
-        raise(axis, WatchdogCondition::kCommand, t);
-      }
-    }
-    if (ev.unintended) {
-      const bool quiet = steer_.have && steer_.cmd.quiet && gates_[index(Axis::kSteering)].fresh();
-      if (!quiet) {
-        chime_until_ns_ = t + kAlertNs;
-      }
-      if (!ev.timed_out && counters_wdc_[i].armed() && m.watchdog_fault_on_disengage) {
-        raise(axis, WatchdogCondition::kDisabled, t);
-      }
-    }
-  }
+  const bool armed = counters_wdc_[0].armed() || counters_wdc_[1].armed() || counters_wdc_[2].armed();
+  // In axis order: a fault raised for one axis blocks the axes after it in the same step.
+  update_axis<Axis::kSteering>(t, driver_active[0], armed);
+  update_axis<Axis::kBrake>(t, driver_active[1], armed);
+  update_axis<Axis::kThrottle>(t, driver_active[2], armed);
 
   gear_.update(t);
   if (t - turn_last_ns_ > kTurnSignalTimeoutNs) {
@@ -356,8 +372,8 @@ void VirtualPacifica::step_plant(const DriverInputs& d) {
                                 d.steering_torque_nm));
 
   // Pedals: an enabled module replaces the driver's throttle; brakes add up (the larger wins).
-  accelerator_ = gates_[index(Axis::kThrottle)].enabled() ? throttle_command() : d.throttle_pedal;
-  const double cmd_nm = gates_[index(Axis::kBrake)].enabled() ? brake_command_torque_nm() : 0.0;
+  accelerator_ = gates_[index(Axis::kThrottle)].enabled() ? throttle_cmd_fraction_ : d.throttle_pedal;
+  const double cmd_nm = gates_[index(Axis::kBrake)].enabled() ? brake_cmd_nm_ : 0.0;
   const double driver_nm = d.brake_pedal * vehicle_.max_brake_torque_nm;
   const double watchdog_nm = watchdog_.braking() ? sim_.modules.watchdog_brake_torque_nm : 0.0;
   brake_demand_nm_ = std::max({cmd_nm, driver_nm, watchdog_nm});

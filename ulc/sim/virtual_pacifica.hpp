@@ -134,6 +134,8 @@ class VirtualPacifica {
  public:
   static constexpr std::int64_t kStepNs = 1'000'000;
   static constexpr std::size_t kQueueCapacity = 512;
+  /// The report schedule repeats every kReportCycleSteps steps (one second).
+  static constexpr std::size_t kReportCycleSteps = 1000;
 
   /// Throws std::invalid_argument for parameters the models cannot run with.
   VirtualPacifica(const params::VehicleParams& vehicle, const params::SimParams& sim,
@@ -196,6 +198,9 @@ class VirtualPacifica {
   void on_gear(const dbw::GearCmd& cmd, std::int64_t t_ns);
   void on_turn_signal(const dbw::TurnSignalCmd& cmd, std::int64_t t_ns);
   void update_modules(std::int64_t t_ns, const DriverInputs& d);
+  /// One commanded module's report timeout, gate and its events, within update_modules().
+  template <Axis axis>
+  void update_axis(std::int64_t t_ns, bool driver_active, bool armed);
   void step_plant(const DriverInputs& d);
   /// Fills truth_ from the state after the last step (and driver_now_, its driver inputs).
   void update_truth() const;
@@ -226,6 +231,7 @@ class VirtualPacifica {
   std::array<CounterCheck, 3> counters_wdc_{};
   std::array<std::int64_t, 3> last_report_tx_ns_{};  ///< 0x065, 0x061, 0x063 by Axis
   std::array<FaultFlags, 3> module_faults_{};         ///< by Axis
+  bool module_faults_clear_ = true;  ///< module_faults_ and the fltbus flags all false
   bool gear_fltbus_ = false;
   bool misc_fltbus_ = false;
   Watchdog watchdog_;
@@ -235,6 +241,9 @@ class VirtualPacifica {
   bool have_brake_cmd_ = false;
   dbw::ThrottleCmd throttle_cmd_;
   bool have_throttle_cmd_ = false;
+  // What the last accepted commands ask for, computed when they arrive (not in every step).
+  double brake_cmd_nm_ = 0.0;          ///< brake_command_torque_nm()
+  double throttle_cmd_fraction_ = 0.0;  ///< throttle_command()
   dbw::TurnSignal turn_ = dbw::TurnSignal::kNone;
   std::int64_t turn_last_ns_ = 0;
   std::int64_t chime_until_ns_ = 0;
@@ -252,6 +261,7 @@ class VirtualPacifica {
   TimedQueue<kQueueCapacity> outbox_;  ///< delayed reports
 
   std::int64_t now_ns_ = 0;
+  std::size_t report_slot_ = 0;  ///< (now_ns_ / kStepNs) mod kReportCycleSteps
   mutable Truth truth_;
   mutable bool truth_stale_ = false;  ///< a step ran since truth_ was filled
   SimCounters counters_;

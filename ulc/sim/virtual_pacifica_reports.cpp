@@ -42,7 +42,7 @@ constexpr std::array<Report, 11> kReports{{{dbw::id::kSteeringReport, 20, 1},
 
 /// Every period divides kScheduleMs, so the reports due at t_ms are those due at
 /// t_ms mod kScheduleMs: bit i of kSchedule[t_ms mod kScheduleMs] is kReports[i].
-constexpr std::int64_t kScheduleMs = 1000;
+constexpr std::int64_t kScheduleMs = VirtualPacifica::kReportCycleSteps;
 using Schedule = std::array<std::uint16_t, kScheduleMs>;
 constexpr Schedule make_schedule() {
   Schedule s{};
@@ -64,6 +64,7 @@ constexpr bool schedule_repeats() {
   return kReports.size() <= 16;
 }
 static_assert(schedule_repeats(), "each period divides kScheduleMs, each phase in [1, period)");
+static_assert(kScheduleMs % 20 == 0, "the firmware ULC's 20 ms period divides kScheduleMs");
 
 /// Wraps a count to the int16 the wheel position report carries.
 std::int16_t wrap_counts(double revolutions) {
@@ -80,15 +81,12 @@ void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
     ++counters_.frames_sent;
   });
 
-  const std::int64_t t_ms = t_ns / kStepNs;
-  std::uint32_t due = kSchedule[static_cast<std::size_t>(t_ms % kScheduleMs)];
-  for (std::size_t i = 0; due != 0; ++i, due >>= 1U) {
-    if ((due & 1U) != 0) {
-      transmit(kReports[i].id, t_ns, out);
-    }
+  // Lowest bit first: transmit order.
+  for (unsigned due = kSchedule[report_slot_]; due != 0; due &= due - 1U) {
+    transmit(kReports[static_cast<std::size_t>(__builtin_ctz(due))].id, t_ns, out);
   }
   // A module's firmware ULC, when the fault runs it, reports in 0x078 every 20 ms.
-  if (t_ms % 20 == 0 && faults_.firmware_ulc_active(t_ns)) {
+  if (!faults_.empty() && report_slot_ % 20 == 0 && faults_.firmware_ulc_active(t_ns)) {
     dbw::UlcReport report;
     report.speed_meas_mps = std::clamp(lon_.speed_mps(), -81.9, 81.9);
     TimedFrame f;
@@ -103,7 +101,7 @@ void VirtualPacifica::emit_reports(std::int64_t t_ns, FrameSink& out) {
 }
 
 void VirtualPacifica::transmit(std::uint32_t id, std::int64_t t_ns, FrameSink& out) {
-  if (faults_.stalled(id, t_ns)) {
+  if (!faults_.empty() && faults_.stalled(id, t_ns)) {
     faults_.count_stall();
     if (id == dbw::id::kLicense) {
       license_page_ = (license_page_ + 1) % kLicensePages.size();
@@ -125,6 +123,11 @@ void VirtualPacifica::transmit(std::uint32_t id, std::int64_t t_ns, FrameSink& o
 }
 
 void VirtualPacifica::send(const TimedFrame& frame, FrameSink& out) {
+  if (faults_.empty()) {  // the common case: no link fault, sent as it is
+    out.push(frame);
+    ++counters_.frames_sent;
+    return;
+  }
   TimedFrame f = frame;
   if (!faults_.pass(f, Link::kFromCar)) {
     return;
@@ -172,7 +175,7 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
       dbw::BrakeReport r;
       r.btype = 0;  // pedal fractions of the maximum brake torque
       r.pi = d.brake_pedal;
-      r.pc = brake_command_torque_nm() / t_max;
+      r.pc = brake_cmd_nm_ / t_max;
       r.po = brake_demand_nm_ / t_max;
       r.wdcbrk = watchdog_.braking();
       r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
@@ -184,7 +187,7 @@ bool VirtualPacifica::build(std::uint32_t id, CanFrame& frame) {
     case dbw::id::kThrottleReport: {
       dbw::ThrottleReport r;
       r.pi = throttle_position(d.throttle_pedal);
-      r.pc = have_throttle_cmd_ ? throttle_position(throttle_command()) : 0.0;
+      r.pc = have_throttle_cmd_ ? throttle_position(throttle_cmd_fraction_) : 0.0;
       r.po = throttle_position(accelerator_);
       r.wdcsrc = static_cast<std::uint8_t>(watchdog_.source());
       r.enabled = gates_[index(Axis::kThrottle)].enabled();
