@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <stdexcept>
 
 #include "harness.hpp"
+#include "ulc/sim/modules.hpp"
 
 namespace ulc::sim {
 namespace {
@@ -548,6 +550,39 @@ TEST(VirtualPacificaSetUp, AnIdentityOfTheWrongLengthAndAMovingStartInParkAreRef
   moving.speed_mps = 3.0;
   moving.gear = dbw::Gear::kPark;
   EXPECT_THROW(b.car.reset(moving), std::invalid_argument);
+}
+
+// --- CommandGate, directly ---------------------------------------------------------------------
+
+// update() skips its work when its inputs are the last update's and nothing came between: a
+// command, a change of the driver or the fault, or the timeout in between must each still act.
+TEST(CommandGate, EveryChangeBetweenTwoUpdatesWithTheSameInputsStillActs) {
+  constexpr std::int64_t ms = 1'000'000;
+  CommandGate g;
+  g.command(0, GateCommand{true, false, false}, false);
+  EXPECT_FALSE(g.update(0, false, false).unintended);
+  EXPECT_TRUE(g.enabled());
+  EXPECT_FALSE(g.update(1 * ms, false, false).unintended);
+  EXPECT_TRUE(g.enabled());
+  EXPECT_TRUE(g.update(2 * ms, true, false).unintended);  // the driver overrides
+  EXPECT_TRUE(g.override_latched());
+  g.update(3 * ms, false, false);  // and lets go: the override stays latched
+  EXPECT_TRUE(g.override_latched());
+  EXPECT_FALSE(g.enabled());
+  g.command(4 * ms, GateCommand{true, true, false}, false);  // CLEAR, the same inputs as at 3 ms
+  EXPECT_FALSE(g.update(4 * ms, false, false).unintended);
+  EXPECT_FALSE(g.override_latched());
+  EXPECT_TRUE(g.enabled());
+  EXPECT_TRUE(g.update(5 * ms, false, true).unintended);  // a fault blocks
+  EXPECT_FALSE(g.enabled());
+  EXPECT_FALSE(g.update(6 * ms, false, false).unintended);  // and goes
+  EXPECT_TRUE(g.enabled());
+  EXPECT_FALSE(g.update(104 * ms, false, false).timed_out);  // 100 ms since the command: fresh
+  const GateEvents ev = g.update(105 * ms, false, false);   // more than 100 ms: timed out
+  EXPECT_TRUE(ev.timed_out);
+  EXPECT_TRUE(ev.unintended);
+  EXPECT_TRUE(g.timed_out());
+  EXPECT_FALSE(g.enabled());
 }
 
 }  // namespace

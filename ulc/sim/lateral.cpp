@@ -26,7 +26,8 @@ void LateralModel::reset(double x_m, double y_m, double yaw_rad) {
   pose_ << x_m, y_m, yaw_rad;
   state_.setZero();
   dynamic_.setZero();
-  lat_accel_mps2_ = 0.0;
+  u_last_ = 0.0;
+  vy_prev_ = 0.0;
   weight_ = 0.0;
 }
 
@@ -87,9 +88,9 @@ void LateralModel::step(double u, double delta) {
     if (!(weight_ > 0.0)) dynamic_ = kinematic;
     next = (1.0 - weight_) * kinematic + weight_ * dynamic_;
   }
-  const double vy_dot = (next(0) - state_(0)) / dt_s_;
+  vy_prev_ = state_(0);
+  u_last_ = u;
   state_ = next;
-  lat_accel_mps2_ = u * state_(1) + vy_dot;
 
   const double vy = state_(0);
   const double psi_mid = pose_(2) + 0.5 * state_(1) * dt_s_;

@@ -92,7 +92,8 @@ class LateralModel {
   double yaw_rad() const { return pose_(2); }
   double lateral_velocity_mps() const { return state_(0); }
   double yaw_rate_radps() const { return state_(1); }
-  double lateral_accel_mps2() const { return lat_accel_mps2_; }
+  /// a_y over the last step (computed when asked: the step itself does not need it).
+  double lateral_accel_mps2() const { return u_last_ * state_(1) + (state_(0) - vy_prev_) / dt_s_; }
   double blend_weight() const { return weight_; }
 
  private:
@@ -112,7 +113,8 @@ class LateralModel {
   Eigen::Vector3d pose_ = Eigen::Vector3d::Zero();     ///< [X, Y, psi]
   Eigen::Vector2d state_ = Eigen::Vector2d::Zero();    ///< blended [v_y, r]
   Eigen::Vector2d dynamic_ = Eigen::Vector2d::Zero();  ///< dynamic model's own [v_y, r]
-  double lat_accel_mps2_ = 0.0;
+  double u_last_ = 0.0;   ///< u of the last step
+  double vy_prev_ = 0.0;  ///< v_y before the last step
   double weight_ = 0.0;
   SinCosTracker heading_;  ///< cos and sin of the midpoint heading of the pose update
   double tan_angle_rad_ = 0.0;  ///< the last road-wheel angle of the kinematic model

@@ -35,7 +35,7 @@ void LongitudinalModel::set_grade(double grade) {
 
 void LongitudinalModel::reset(double speed_mps) {
   v_ = speed_mps;
-  a_ = 0.0;
+  v_prev_ = speed_mps;
   stopped_ = speed_mps == 0.0;
   axle_nm_ = axle_dem_nm_ = 0.0;
   brake_nm_ = brake_dem_nm_ = 0.0;
@@ -73,7 +73,7 @@ void LongitudinalModel::step(const LongitudinalInput& in) {
       v_ = v_new;
     }
   }
-  a_ = (v_ - v_old) / dt_s_;
+  v_prev_ = v_old;
   distance_m_ += 0.5 * (std::abs(v_) + std::abs(v_old)) * dt_s_;
 }
 

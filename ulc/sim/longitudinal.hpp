@@ -67,7 +67,8 @@ class LongitudinalModel {
   double drive_torque_demand(double throttle, double speed_mps, dbw::Gear gear) const;
 
   double speed_mps() const { return v_; }
-  double accel_mps2() const { return a_; }
+  /// Over the last step (computed when asked: the step itself does not need it).
+  double accel_mps2() const { return (v_ - v_prev_) / dt_s_; }
   double distance_m() const { return distance_m_; }  ///< path length travelled, |v| dt summed
   double axle_torque_nm() const { return axle_nm_; }  ///< actual, magnitude
   double axle_torque_demand_nm() const { return axle_dem_nm_; }
@@ -92,7 +93,7 @@ class LongitudinalModel {
   double gravity_force_n_ = 0.0;  ///< m g sin(theta)
   double rolling_force_n_ = 0.0;  ///< C_rr m g cos(theta)
   double v_ = 0.0;
-  double a_ = 0.0;
+  double v_prev_ = 0.0;  ///< v_ before the last step
   double distance_m_ = 0.0;
   double axle_nm_ = 0.0;
   double axle_dem_nm_ = 0.0;

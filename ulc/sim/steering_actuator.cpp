@@ -27,7 +27,7 @@ SteeringActuator::SteeringActuator(const params::VehicleParams& vehicle,
 void SteeringActuator::reset(double angle_deg) {
   angle_deg_ = std::clamp(angle_deg, -max_angle_deg_, max_angle_deg_);
   setpoint_deg_ = angle_deg_;
-  rate_degps_ = 0.0;
+  prev_angle_deg_ = angle_deg_;
   line_.fill(Sample{angle_deg_, 0.0});
   head_ = 0;
 }
@@ -53,7 +53,7 @@ void SteeringActuator::step(const SteeringInput& in) {
     next += std::clamp(manual_gain_ * torque * dt_s_, -max_step, max_step);
   }
   next = std::clamp(next, -max_angle_deg_, max_angle_deg_);
-  rate_degps_ = (next - angle_deg_) / dt_s_;
+  prev_angle_deg_ = angle_deg_;
   angle_deg_ = next;
   if (in.mode != SteerMode::kAngle) {
     setpoint_deg_ = angle_deg_;

@@ -50,7 +50,8 @@ class SteeringActuator {
   void reset(double angle_deg);
 
   double angle_deg() const { return angle_deg_; }
-  double rate_degps() const { return rate_degps_; }
+  /// Over the last step (computed when asked: the step itself does not need it).
+  double rate_degps() const { return (angle_deg_ - prev_angle_deg_) / dt_s_; }
   double max_angle_deg() const { return max_angle_deg_; }
 
  private:
@@ -72,7 +73,7 @@ class SteeringActuator {
 
   double angle_deg_ = 0.0;
   double setpoint_deg_ = 0.0;
-  double rate_degps_ = 0.0;
+  double prev_angle_deg_ = 0.0;  ///< angle_deg_ before the last step
 };
 
 }  // namespace ulc::sim
