@@ -186,10 +186,11 @@ gbench can_io bench_can_io --benchmark_min_time="$MIN_TIME"
 
 # --- ulc_node: one cycle, load runs ---------------------------------------------------------
 gbench node_cycle bench_node "${AGG[@]}" --benchmark_filter=BM_NodeCycle
-# BM_SleepFloor (a bare clock_nanosleep loop, same grid, same length) runs with the load runs,
-# under the same scheduling: the floor they are read against.
-load_filter="BM_SleepFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/"
-if [ "$quick" = 1 ]; then load_filter="BM_SleepFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/bus:2"; fi
+# BM_SleepFloor (a bare clock_nanosleep loop, same grid, same length) and BM_IoFloor (the same
+# loop plus the node's receive and send on bus 2, nothing decoded or stepped) run with the load
+# runs, under the same scheduling: the floors they are read against.
+load_filter="BM_SleepFloor/s:$LOAD_S/|BM_IoFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/"
+if [ "$quick" = 1 ]; then load_filter="BM_SleepFloor/s:$LOAD_S/|BM_IoFloor/s:$LOAD_S/|BM_LoadRun/s:$LOAD_S/bus:2"; fi
 gbench node_load bench_node --benchmark_filter="$load_filter"
 # System calls of the node thread per cycle: the 2 s load run on the socketpair with the kernel
 # filter under strace -ff (one file per thread; the node loop runs on the main thread, whose file
@@ -201,6 +202,15 @@ mkdir -p "$W/node_strace"
 strace -ff -o "$W/node_strace/t" "$BUILD/bench/node/bench_node" --benchmark_filter=BM_LoadRun/s:2/bus:2 \
   --benchmark_out="$W/node_strace.json" --benchmark_out_format=json > "$W/node_strace.console" 2>&1 \
   || { cat "$W/node_strace.console" >&2; exit 1; }
+# Instructions of the node's own work per cycle (callgrind, inside UlcNode::drain and
+# UlcNode::cycle only): the same 2 s load run, which a loaded machine does not blur.
+node_cg_cmd=(valgrind --tool=callgrind "--toggle-collect=ulc::node::UlcNode::drain*"
+  "--toggle-collect=ulc::node::UlcNode::cycle*" --callgrind-out-file="$W/callgrind_node.callgrind"
+  "$BUILD/bench/node/bench_node" --benchmark_filter=BM_LoadRun/s:2/bus:2)
+note_cmd callgrind_node "valgrind --tool=callgrind --toggle-collect='ulc::node::UlcNode::drain*' --toggle-collect='ulc::node::UlcNode::cycle*' $BUILD/bench/node/bench_node --benchmark_filter=BM_LoadRun/s:2/bus:2"
+echo "bench.sh: callgrind_node" >&2
+"${node_cg_cmd[@]}" > /dev/null 2>&1
+callgrind_annotate --inclusive=yes --tree=caller "$W/callgrind_node.callgrind" > "$W/callgrind_node.txt" 2>/dev/null
 # The same under SCHED_FIFO with memory locked, where permitted (root, CAP_SYS_NICE and
 # CAP_IPC_LOCK); the report says "not run" otherwise.
 if chrt -f 80 true 2>/dev/null; then

@@ -286,6 +286,7 @@ sp_normal = load_row(nload, 2)
 sp_fifo = load_row(nfifo, 2)
 
 floor_normal = first_run(nload, "BM_SleepFloor")  # bench_node's bare clock_nanosleep loop, in the same run
+io_floor = first_run(nload, "BM_IoFloor")  # the same loop plus the node's receive and send, in the same run
 floor_fifo_sleep = first_run(nfloor_fifo, "BM_SleepFloor") or first_run(nfifo, "BM_SleepFloor")
 floor_fifo = cyclictest_floor("floor_fifo")
 
@@ -299,6 +300,9 @@ if sp_normal:
     measured = "%s %%, %d dropped" % (num(sp_normal["cpu_share_pct"]), sp_normal["dropped"])
     if floor_normal:
         measured += "; a bare 50 Hz sleep (`BM_SleepFloor`) costs %s %%" % num(floor_normal["cpu_share_pct"])
+    if io_floor:
+        measured += ", the sleep plus the node's receive and send alone (`BM_IoFloor`) %s %%" % num(
+            io_floor["cpu_share_pct"])
     rows.append(["node CPU at 4,505 frames/s, 0 dropped", "<= 0.5 % of a core, 0", measured,
                  met(sp_normal["cpu_share_pct"] <= 0.5 and sp_normal["dropped"] == 0)])
 if sp_fifo:
@@ -501,6 +505,12 @@ for label, fl, ct, runs in [("normal", floor_normal, None, nload),
                      "%s / %s / %s" % (num(fl["lateness_p50_us"]), num(fl["lateness_p99_us"]), num(fl["lateness_max_us"])),
                      "- / %s / %s" % (num(fl["jitter_p99_us"]), num(fl["jitter_max_us"])),
                      num(fl["cpu_per_cycle_us"]), num(fl["cpu_share_pct"])])
+    io = io_floor if runs is nload else None
+    if io:
+        rows.append([label, "`BM_IoFloor`: that loop plus the node's receive (socketpair + kernel filter,"
+                     " %s frames/s read) and its %s frames sent per cycle" % (num(io["node_read_per_s"]),
+                                                                          num(io["tx_per_cycle"])),
+                     "%d" % io["cycles"], "-", "-", num(io["cpu_per_cycle_us"]), num(io["cpu_share_pct"])])
     r = load_row(runs, 2)
     if r and "lateness_p99_us" in r:
         rows.append([label, "the node, socketpair (SocketCAN) + kernel filter", "%d" % r["cycles"],
@@ -519,7 +529,12 @@ if rows:
       " wake-ups changes from one minute to the next by more than any difference between two bare"
       " loops). Its wake-up"
       " lateness (cyclictest's latency: wake-up minus deadline) is the floor under the node's, and"
-      " its CPU the cost of one wake-up per cycle, which no node can go below. Period jitter is the"
+      " its CPU the cost of one wake-up per cycle, which no node can go below. `BM_IoFloor` adds to"
+      " that loop, at every deadline, what the node asks of the kernel on the bus of the load run"
+      " with the kernel filter (fed by the same thread): its receive until the socket is drained"
+      " (`recvmmsg`, the timestamp and overflow control messages) and the 4 frames it sends while"
+      " engaged (one `sendmmsg`), nothing decoded, stepped or encoded; the node's row minus it is"
+      " the node's own work, cold caches included. Period jitter is the"
       " difference of two consecutive latenesses, so it can reach twice the worst lateness. The"
       " node's rows repeat the load runs above.\n")
     w(table(["scheduling", "what", "wake-ups", "lateness p50/p99/max us", "period jitter p50/p99/max us",
@@ -537,6 +552,15 @@ if calls and strace_run:
       " (%d cycles), counted by strace (counts only: strace slows every call, so its other figures"
       " are not used).\n" % n_cycles)
     w(table(["system call", "calls", "per cycle"], rows))
+drain_ir = callgrind_per_call("callgrind_node", "ulc::node::UlcNode::drain")
+cycle_ir = callgrind_per_call("callgrind_node", "ulc::node::UlcNode::cycle")
+if drain_ir and cycle_ir:
+    w(header("callgrind_node"))
+    w("Instructions of the node's own work per cycle in the 2 s load run on the socketpair with the"
+      " kernel filter, under callgrind (inside `UlcNode::drain` and `UlcNode::cycle` only; slowed"
+      " down, the loop may find a frame more per drain than at full speed): %s, of which the drain"
+      " (the receive, its control messages and the decode of what passed the kernel filter) %s and"
+      " the cycle (the step, the encode and the send) %s.\n" % (num(drain_ir + cycle_ir), num(drain_ir), num(cycle_ir)))
 
 # --- decoding -------------------------------------------------------------------------------
 w("## ulc_decode and its peers\n")

@@ -6,6 +6,9 @@
 //                 controller, encode and send. Manual time: the node's work only.
 //   BM_SleepFloor the platform's floor: a bare clock_nanosleep loop on the same 20 ms grid
 //                 (CPU per wake-up, wake-up lateness), to read BM_LoadRun against.
+//   BM_IoFloor    the node's I/O alone on BM_LoadRun's bus 2: the same loop, then at every
+//                 deadline the node's receive (recvmmsg until drained) and its 4 frames in one
+//                 sendmmsg, nothing decoded or stepped: the wake-up plus the kernel's work.
 //   BM_LoadRun    the node loop (run_loop, real time, CLOCK_MONOTONIC) for N s while another
 //                 thread feeds the same traffic at 4,505 frames/s (a full 500 kbit/s bus of
 //                 8-byte frames) in 1 ms batches: CPU share and voluntary context switches
@@ -42,6 +45,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -314,6 +318,77 @@ class SocketpairFeed final : public FeedEnd {
   std::uint64_t refused_ = 0;
 };
 
+/// The socketpair stand-in for the node's CAN socket (bench_node's buses 1 and 2): the node's end
+/// as a SocketCanTransport (receive buffer, SO_TIMESTAMPNS, SO_RXQ_OVFL as on a CAN socket, the
+/// node's id filter in user space), with the kernel filter a raw CAN socket has when
+/// kernel_filter, and the feeder's end.
+struct SocketpairBus {
+  std::unique_ptr<can_io::Transport> node;
+  std::unique_ptr<FeedEnd> feed;
+};
+
+SocketpairBus socketpair_bus(bool kernel_filter) {
+  int fds[2];
+  if (::socketpair(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0, fds) != 0) std::abort();
+  can_io::enable_receive_metadata(fds[0], "pair", can_io::kReceiveBufferBytes);
+  // The feeder's datagrams are charged to its send buffer: as large as the node's receive
+  // buffer, the pair holds what a CAN socket would before it drops.
+  const int sndbuf = can_io::kReceiveBufferBytes / 2;  // the kernel doubles it
+  if (::setsockopt(fds[1], SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf) != 0) std::abort();
+  if (kernel_filter) attach_can_raw_filter(fds[0], controller_id_filter().kernel_filters());
+  can_io::SocketCanOptions opt;
+  opt.filter = controller_id_filter();  // the kernel's filter on a real socket
+  return {std::make_unique<can_io::SocketCanTransport>(fds[0], "pair", opt),
+          std::make_unique<SocketpairFeed>(fds[1])};
+}
+
+/// The feeder thread of the load runs: traffic_20ms() in 1 ms batches plus one more frame every
+/// 200 ms (4,505 frames/s) to `end` until `stop`; what the node sent is discarded after each
+/// batch. `fed` counts the frames sent, `priority` gets lower_feeder_priority()'s.
+class Feeder {
+ public:
+  explicit Feeder(FeedEnd& end) : end_(end), thread_([this] { run(); }) {}
+  ~Feeder() {
+    stop_ = true;
+    thread_.join();
+  }
+  Feeder(const Feeder&) = delete;
+  Feeder& operator=(const Feeder&) = delete;
+  std::uint64_t fed() const { return fed_.load(); }
+  int priority() const { return priority_.load(); }
+
+ private:
+  void run() {
+    priority_ = lower_feeder_priority();
+    const auto traffic = traffic_20ms();
+    CanFrame extra;  // the 4,505th frame of each second, one per 200 ms
+    extra.id = 0x7F0;
+    extra.len = 8;
+    std::int64_t t = monotonic_now_ns();
+    std::size_t k = 0;
+    while (!stop_.load(std::memory_order_relaxed)) {
+      t += kMs;
+      wait_until(t, nullptr, 0);
+      const auto& batch = traffic[k % traffic.size()];
+      for (const CanFrame& f : batch) end_.send(f);
+      std::uint64_t n = batch.size();
+      if (k % 200 == 0) {
+        end_.send(extra);
+        ++n;
+      }
+      fed_.fetch_add(n, std::memory_order_relaxed);
+      ++k;
+      end_.discard_received();
+    }
+  }
+
+  FeedEnd& end_;
+  std::atomic<bool> stop_{false};
+  std::atomic<std::uint64_t> fed_{0};
+  std::atomic<int> priority_{0};
+  std::thread thread_;  // last: started once the members it uses exist
+};
+
 void BM_LoadRun(benchmark::State& state) {
   const double seconds = static_cast<double>(state.range(0));
   const std::int64_t bus_kind = state.range(1);  // 0 virtual, 1 socketpair, 2 socketpair + filter
@@ -321,57 +396,23 @@ void BM_LoadRun(benchmark::State& state) {
   for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
     core::Controller controller(p.vehicle, p.controller);
     can_io::VirtualBus bus(monotonic_now_ns);
-    std::unique_ptr<can_io::Transport> pair_transport;
-    std::unique_ptr<FeedEnd> feed_end;
+    SocketpairBus pair;
     can_io::Transport* node_bus = nullptr;
+    std::unique_ptr<FeedEnd> virtual_feed;
+    FeedEnd* feed_end = nullptr;
     if (bus_kind != 0) {
-      int fds[2];
-      if (::socketpair(AF_UNIX, SOCK_DGRAM | SOCK_CLOEXEC, 0, fds) != 0) std::abort();
-      can_io::enable_receive_metadata(fds[0], "pair", can_io::kReceiveBufferBytes);
-      // The feeder's datagrams are charged to its send buffer: as large as the node's receive
-      // buffer, the pair holds what a CAN socket would before it drops.
-      const int sndbuf = can_io::kReceiveBufferBytes / 2;  // the kernel doubles it
-      if (::setsockopt(fds[1], SOL_SOCKET, SO_SNDBUF, &sndbuf, sizeof sndbuf) != 0) std::abort();
-      if (bus_kind == 2) attach_can_raw_filter(fds[0], controller_id_filter().kernel_filters());
-      can_io::SocketCanOptions opt;
-      opt.filter = controller_id_filter();  // the kernel's filter on a real socket
-      pair_transport = std::make_unique<can_io::SocketCanTransport>(fds[0], "pair", opt);
-      node_bus = pair_transport.get();
-      feed_end = std::make_unique<SocketpairFeed>(fds[1]);
+      pair = socketpair_bus(bus_kind == 2);
+      node_bus = pair.node.get();
+      feed_end = pair.feed.get();
     } else {
       auto& feeder = bus.attach("car");
       node_bus = &bus.attach("vcan0", can_io::VirtualEndpointOptions{1024, controller_id_filter()});
-      feed_end = std::make_unique<VirtualFeed>(feeder);
+      virtual_feed = std::make_unique<VirtualFeed>(feeder);
+      feed_end = virtual_feed.get();
     }
     UlcNode node(*node_bus, controller, nullptr, nullptr);
     ShutdownSignals signals;
-
-    const auto traffic = traffic_20ms();
-    CanFrame extra;  // the 4,505th frame of each second, one per 200 ms
-    extra.id = 0x7F0;
-    extra.len = 8;
-    std::atomic<bool> stop{false};
-    std::atomic<std::uint64_t> fed{0};
-    std::atomic<int> feeder_priority{0};
-    std::thread feed([&] {
-      feeder_priority = lower_feeder_priority();
-      std::int64_t t = monotonic_now_ns();
-      std::size_t k = 0;
-      while (!stop.load(std::memory_order_relaxed)) {
-        t += kMs;
-        wait_until(t, nullptr, 0);
-        const auto& batch = traffic[k % traffic.size()];
-        for (const CanFrame& f : batch) feed_end->send(f);
-        std::uint64_t n = batch.size();
-        if (k % 200 == 0) {
-          feed_end->send(extra);
-          ++n;
-        }
-        fed.fetch_add(n, std::memory_order_relaxed);
-        ++k;
-        feed_end->discard_received();
-      }
-    });
+    auto feed = std::make_unique<Feeder>(*feed_end);
 
     LoopOptions options;
     options.first_deadline_ns = monotonic_now_ns() + kCyclePeriodNs;
@@ -381,12 +422,12 @@ void BM_LoadRun(benchmark::State& state) {
     latency.latency_ns.reserve(static_cast<std::size_t>(seconds * 60));
     latency.deadline_ns.reserve(static_cast<std::size_t>(seconds * 60));
     const ThreadUsage u0 = thread_usage();
-    const std::uint64_t fed0 = fed.load();
+    const std::uint64_t fed0 = feed->fed();
     const LoopOutcome out = run_loop(node, signals, nullptr, nullptr, &latency, options);
     const ThreadUsage u1 = thread_usage();
-    const std::uint64_t fed1 = fed.load();
-    stop = true;
-    feed.join();
+    const std::uint64_t fed1 = feed->fed();
+    const int feeder_priority = feed->priority();
+    feed.reset();  // stops the feeder
 
     const BusCounts b = node.bus_counts();
     const can_io::TransportCounters& tc = node_bus->counters();
@@ -400,7 +441,7 @@ void BM_LoadRun(benchmark::State& state) {
         out.timing.cycles > 0 ? cpu_s * 1e6 / static_cast<double>(out.timing.cycles) : 0.0;
     state.counters["tx_per_cycle"] =
         out.timing.cycles > 0 ? static_cast<double>(b.frames_sent) / static_cast<double>(out.timing.cycles) : 0.0;
-    state.counters["feeder_priority"] = static_cast<double>(feeder_priority.load());
+    state.counters["feeder_priority"] = static_cast<double>(feeder_priority);
     state.counters["wakeups_per_s"] =
         static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / out.wall_s;
     state.counters["preempted_per_s"] =
@@ -461,6 +502,52 @@ void BM_SleepFloor(benchmark::State& state) {
     state.counters["jitter_max_us"] = static_cast<double>(t.period_jitter.max_ns) / 1e3;
   }
 }
+// The node's input and output alone, over the bus of BM_LoadRun/bus:2 (the socketpair with the
+// kernel filter, fed by the same thread at 4,505 frames/s): the bare loop of BM_SleepFloor plus,
+// at every deadline, the node's receive (SocketCanTransport::receive until the socket is
+// drained: recvmmsg, SO_TIMESTAMPNS and SO_RXQ_OVFL control messages, the user-space id filter)
+// and the 4 frames it sends while engaged in one send_batch (sendmmsg), with no decode, step or
+// encode. Read against BM_SleepFloor and BM_LoadRun/bus:2, it splits the node's CPU into the
+// wake-up, the kernel's work on its frames, and the node's own work. Arg: seconds.
+void BM_IoFloor(benchmark::State& state) {
+  const auto seconds = state.range(0);
+  for (auto _ : state) {  // NOLINT(clang-analyzer-deadcode.DeadStores): the benchmark loop
+    SocketpairBus pair = socketpair_bus(true);
+    auto feed = std::make_unique<Feeder>(*pair.feed);
+    std::array<TimedFrame, UlcNode::kRxBatch> rx{};
+    std::array<CanFrame, 4> tx{};
+    const std::array<std::uint32_t, 4> tx_ids{0x060, 0x062, 0x064, 0x078};
+    for (std::size_t i = 0; i < tx.size(); ++i) {
+      tx[i].id = tx_ids[i];
+      tx[i].len = 8;
+    }
+    std::array<can_io::SendResult, 4> results{};
+    const std::int64_t first = monotonic_now_ns() + kCyclePeriodNs;
+    const std::int64_t cycles = seconds * 1'000'000'000 / kCyclePeriodNs;
+    const ThreadUsage u0 = thread_usage();
+    for (std::int64_t k = 0; k < cycles; ++k) {
+      wait_until(first + k * kCyclePeriodNs, nullptr, 0);
+      while (pair.node->receive(rx.data(), rx.size()) == rx.size()) {
+      }
+      pair.node->send_batch(tx.data(), tx.size(), results.data());
+    }
+    const ThreadUsage u1 = thread_usage();
+    feed.reset();
+    const can_io::TransportCounters& tc = pair.node->counters();
+    const double wall_s = static_cast<double>(cycles) * static_cast<double>(kCyclePeriodNs) * 1e-9;
+    const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
+    state.counters["cycles"] = static_cast<double>(cycles);
+    state.counters["cpu_share_pct"] = 100.0 * cpu_s / wall_s;
+    state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
+    state.counters["wakeups_per_s"] =
+        static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
+    state.counters["node_read_per_s"] = static_cast<double>(tc.rx_frames + tc.rx_filtered) / wall_s;
+    state.counters["tx_per_cycle"] = static_cast<double>(tc.tx_frames) / static_cast<double>(cycles);
+    state.counters["dropped"] = static_cast<double>(tc.rx_dropped + pair.feed->refused());
+  }
+}
+BENCHMARK(BM_IoFloor)->Arg(60)->Arg(2)->ArgName("s")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+
 BENCHMARK(BM_SleepFloor)->Arg(60)->Arg(2)->ArgName("s")->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 // Args: seconds, bus (above). 60 s for the numbers, 2 s for scripts/bench.sh --quick.

@@ -186,6 +186,17 @@ TEST(SocketCanControl, ReadsMicrosecondTimestampAndSkipsForeignMessages) {
   EXPECT_FALSE(rc.has_drop_count);
 }
 
+TEST(SocketCanControl, MessageRunningPastTheControlLengthIsNotRead) {
+  ControlBuilder b;
+  b.add(SOL_SOCKET, SO_RXQ_OVFL, std::uint32_t{42});
+  b.add(SOL_SOCKET, SO_TIMESTAMPNS, timespec{5, 6});
+  b.msg.msg_controllen -= 8;  // the kernel truncated the timestamp (MSG_CTRUNC)
+  const RxControl rc = parse_rx_control(b.msg);
+  EXPECT_TRUE(rc.has_drop_count);
+  EXPECT_EQ(rc.drop_count, 42u);
+  EXPECT_FALSE(rc.has_time);
+}
+
 TEST(SocketCanControl, NoControlMessagesMeansNothingKnown) {
   msghdr m{};
   const RxControl rc = parse_rx_control(m);
