@@ -11,8 +11,9 @@
 #                  release, which its release step has built already)
 #   --out FILE     where the report goes (default docs/performance.md)
 #   --keep DIR     keep the raw results (benchmark JSON, time -v output) in DIR
-# A full run takes about 11 minutes on an idle 2-core machine (686 s on 2026-12-17, 60 s less
-# since the SCHED_FIFO BM_SleepFloor runs beside cyclictest), most of it the six 60 s load runs of
+# A full run takes about 12 minutes on an idle 2-core machine (686 s on 2026-12-17, 60 s less
+# since the SCHED_FIFO BM_SleepFloor runs beside cyclictest, 60 s more for BM_IoFloor plus the
+# node's callgrind run since), most of it the six 60 s load runs of
 # ulc_node (three buses, normal and SCHED_FIFO), the platform's wake-up floor and the hour-long
 # drive; run it on a quiet machine, with nothing else building. The
 # SCHED_FIFO runs (chrt -f 80, mlockall) need root or CAP_SYS_NICE and CAP_IPC_LOCK; without them
