@@ -149,6 +149,48 @@ TEST(AccelLimiter, OnTheLightestCarTheCutKeepsItsShareAndTheCarItsLimit) {
   EXPECT_NEAR(l.update(forward(3.0, 1.0), kDt).scale_up, 0.85, 1e-3);
 }
 
+TEST(AccelLimiter, ACarHeavierThanTheModelRaisesTheCutPastTheModelsForceToLinAccel) {
+  // A full car (gain 0.78): at the model's force for LIN_ACCEL it shows 0.78; s+ goes on
+  // rising past 1 until the car itself is at LIN_ACCEL (s+ = 1 / 0.78).
+  AccelLimiter l;
+  EXPECT_NEAR(drive_at_cut(l, 0.78, 1000), 1.0, 1e-3);
+  EXPECT_NEAR(l.update(forward(3.0, 1.0), kDt).scale_up, 1.0 / 0.78, 2e-3);
+}
+
+TEST(AccelLimiter, TheCutPastTheModelsForceIsBoundedAtSMax) {
+  AccelLimiter l;
+  EXPECT_NEAR(drive_at_cut(l, 0.6, 1000), 0.6 * AccelLimiter::kScaleMax, 1e-3);
+  EXPECT_DOUBLE_EQ(l.update(forward(3.0, 0.5), kDt).scale_up, AccelLimiter::kScaleMax);
+}
+
+TEST(AccelLimiter, TheRaisePastTheModelsForceWaitsLongerThanTheActuatorsLag) {
+  // A car slower than the model is below the limit for a while after reaching the cut: that
+  // lag must not read as mass, so s+ stays at 1 until t_h at the cut.
+  AccelLimiter l;
+  drive_at_cut(l, 0.78, static_cast<int>(AccelLimiter::kHeavyDelay_s / kDt) - 2);
+  AccelLimitInput in = forward(3.0, 0.5);
+  in.light_scale = 0.85;
+  EXPECT_LE(l.update(in, kDt).scale_up, 1.0);
+}
+
+TEST(AccelLimiter, AnExcessAtTheCutTakesTheHeavyShareBackToTheModelsForceNotBelow) {
+  // s+ learnt on a heavy car, then the car shows more than LIN_ACCEL (lighter load, a slope
+  // now helping): s+ falls while the excess lasts, never below 1; with the trim it holds the
+  // car at LIN_ACCEL.
+  AccelLimiter l;
+  drive_at_cut(l, 0.78, 1000);
+  const double heavy = l.update(forward(3.0, 1.0), kDt).scale_up;
+  const double a_car = drive_at_cut(l, 1.2, 1000);
+  const AccelLimitOutput o = l.update(forward(3.0, a_car), kDt);
+  EXPECT_LT(o.scale_up, heavy - 0.1);
+  EXPECT_GE(o.scale_up, 1.0);
+  EXPECT_NEAR(a_car, 1.0, 1e-2);
+  EXPECT_GT(o.trim_up_mps2, 0.0);
+  // Far lighter still: s+ reaches 1 and stays there, the trim takes back the rest.
+  drive_at_cut(l, 2.0, 1000);
+  EXPECT_DOUBLE_EQ(l.update(forward(3.0, 1.0), kDt).scale_up, 1.0);
+}
+
 // ACCEL_MEAS alternating +-amp around `mean` for n steps, the command below the cut.
 AccelLimitOutput noisy_cruise(AccelLimiter& l, double mean, double amp, int n) {
   AccelLimitOutput o;

@@ -39,8 +39,14 @@ AccelLimitOutput AccelLimiter::update(const AccelLimitInput& in, double dt) noex
   out.acted = a != want;
   if (dt > 0.0) {
     at_cut_s_ = want >= up_cut ? at_cut_s_ + dt : 0.0;
-    if (in.meas_valid && at_cut_s_ >= kRaiseDelay_s && x_up < 0.0 && up > 0.0) {
-      scale_up_ = std::min(1.0, scale_up_ - kRaise_per_s * x_up / up * dt);
+    if (in.meas_valid && at_cut_s_ >= kRaiseDelay_s && up > 0.0) {
+      if (scale_up_ < 1.0) {
+        if (x_up < 0.0) scale_up_ = std::min(1.0, scale_up_ - kRaise_per_s * x_up / up * dt);
+      } else if (x_up > band) {
+        scale_up_ = std::max(1.0, scale_up_ - kHeavyFall_per_s * (x_up - band) / up * dt);
+      } else if (x_up < -band && at_cut_s_ >= kHeavyDelay_s) {
+        scale_up_ = std::min(kScaleMax, scale_up_ - kHeavyRaise_per_s * (x_up + band) / up * dt);
+      }
     }
     const auto trim = [dt](double& t, bool at_cut, double excess) {
       t = excess > 0.0 || at_cut ? t + kIntegral_per_s * excess * dt : t - kLeak_mps3 * dt;

@@ -39,10 +39,18 @@
 // s+ = s_min = m_light / m (speed_control.light_mass_ratio) that the lightest car it may drive
 // turns into exactly A+, and s+ rises only on evidence that the car is heavier: after t_s at
 // the cut (the actuators and the filter settled), while the car stays below A+,
-//   s+ += k_s (-x+ / A+) dt,   s_min <= s+ <= 1
-// (s+ never passes 1: a learnt heavier car never raises the force past the cut of a car that
-// matches the model). On a car lighter than m, s+ stays at s_min and T+ takes back the rest.
-// s+ rises with the evidence and never falls; like the trims it resets with the axis.
+//   s+ += k_s (-x+ / A+) dt,   s_min <= s+ <= 1                       (s+ < 1)
+// On a car lighter than m, s+ stays at s_min and T+ takes back the rest; below 1 s+ never
+// falls. A car heavier than m still shows less than A+ at s+ = 1 (only the grade estimate,
+// which reads the missing force as a slope over about 1.5 s of each launch, would raise its
+// force), so past 1 s+ follows the car's measured acceleration both ways, outside the noise
+// band b, the rise only after t_h at the cut (longer than a slow actuator's lag, which must
+// not read as mass):
+//   s+ -= k_f ((x+ - b) / A+) dt   while x+ > b,                 s+ >= 1   (s+ >= 1)
+//   s+ += k_h (-(x+ + b) / A+) dt  while x+ < -b after t_h,      s+ <= s_max
+// Once the grade estimate catches up, s+ > 1 and the estimate together push the car past A+,
+// and that excess brings s+ back to 1. Like the trims s+ resets with the axis.
+//   k_h = 3 /s, k_f = 10 /s, t_h = 1.0 s, s_max = 1.3 (a car 30 % heavier than m)
 // The correction acts on whatever force the command implies, so a model error or a grade
 // estimate that makes the car faster than asked is taken back, and the trims hold the car at
 // the limit (the integral of the excess) whatever force that needs. They reset with the axis.
@@ -88,6 +96,10 @@ class AccelLimiter {
   AccelLimitOutput update(const AccelLimitInput& in, double dt) noexcept;
   static constexpr double kRaise_per_s = 3.0;
   static constexpr double kRaiseDelay_s = 0.4;
+  static constexpr double kScaleMax = 1.3;            ///< s_max
+  static constexpr double kHeavyDelay_s = 1.0;        ///< t_h
+  static constexpr double kHeavyRaise_per_s = 3.0;    ///< k_h
+  static constexpr double kHeavyFall_per_s = 10.0;    ///< k_f
 
   void reset() noexcept { *this = AccelLimiter{}; }
 
