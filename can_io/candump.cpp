@@ -537,8 +537,10 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
 }
 
 /// scan_canonical into a record, written only when the line is one (a malformed line leaves
-/// the caller's record as it was).
-__attribute__((always_inline)) inline const char* scan_canonical(const char* p, CandumpRecord& out, CandumpLineCache& cache) noexcept {
+/// the caller's record as it was). The record's views point into the line at `origin`, of
+/// which the scanned bytes at p are a copy (or p itself).
+__attribute__((always_inline)) inline const char* scan_canonical(const char* p, const char* origin, CandumpRecord& out,
+                                                                 CandumpLineCache& cache) noexcept {
   CanFrame f;
   std::int64_t t_ns = 0;
   std::string_view iface;
@@ -546,13 +548,15 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
   if (nl == nullptr) return nullptr;
   out.frame.frame = f;
   out.frame.t_ns = t_ns;
-  out.iface = iface;
+  const auto iface_at = static_cast<std::size_t>(iface.data() - p);
+  out.iface = std::string_view(origin + iface_at, iface.size());
   out.direction = Direction::unspecified;
+  out.time_text = std::string_view(origin + 1, iface_at - 3);  // "S.UUUUUU" between '(' and ") "
   return nl;
 }
 
 /// scan_canonical on a line given alone (without or with its '\n'): copied into a padded
-/// buffer so the scan never reads past it; out.iface then points back into `line`.
+/// buffer so the scan never reads past it; the record's views point into `line`.
 inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept {
   if (!line.empty() && line.back() == '\n') line.remove_suffix(1);
   if (line.size() >= kCanonicalScan - 1) return false;
@@ -560,9 +564,7 @@ inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept 
   std::memcpy(buf, line.data(), line.size());
   buf[line.size()] = '\n';
   CandumpLineCache cache;
-  if (scan_canonical(buf, out, cache) != buf + line.size()) return false;
-  out.iface = std::string_view(line.data() + (out.iface.data() - buf), out.iface.size());
-  return true;
+  return scan_canonical(buf, line.data(), out, cache) == buf + line.size();
 }
 
 LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseError& why) noexcept {
@@ -583,6 +585,7 @@ LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseErro
 
   std::uint64_t sec = 0;
   std::uint64_t usec = 0;
+  std::string_view time_text;
   if (line[i] == '(') {
     ++i;
     // (SECONDS.MICROSECONDS)
@@ -602,6 +605,7 @@ LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseErro
     }
     if (i == n || line[i] != ')') return fail(ParseFault::bad_timestamp, i);
     if (i - frac_begin != 6) return fail(ParseFault::timestamp_fraction_digits, frac_begin);
+    time_text = line.substr(sec_begin, i - sec_begin);
     ++i;
     if (i == n) return fail(ParseFault::missing_interface, i);
     if (!is_blank(line[i])) return fail(ParseFault::bad_timestamp, i);
@@ -662,6 +666,7 @@ LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseErro
   out.frame.frame = frame;
   out.iface = iface;
   out.direction = dir;
+  out.time_text = time_text;
   why = ParseError{};
   return LineKind::frame;
 }
@@ -842,7 +847,7 @@ CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
   // other line (or the last bytes of a chunk) takes the general path below.
   if (end_ - begin_ >= kCanonicalScan) {
     const char* const base = buf_.data();
-    if (const char* const nl = scan_canonical(base + begin_, out, cache_); nl != nullptr) {
+    if (const char* const nl = scan_canonical(base + begin_, base + begin_, out, cache_); nl != nullptr) {
       begin_ = static_cast<std::size_t>(nl + 1 - base);
       ++line_no_;
       ++frames_;

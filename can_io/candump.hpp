@@ -61,6 +61,10 @@ struct CandumpRecord {
   TimedFrame frame;        ///< t_ns = the log timestamp (seconds since the epoch, usually) in ns
   std::string_view iface;  ///< interface name; points into the parsed text
   Direction direction = Direction::unspecified;
+  /// The timestamp as the line wrote it between its parentheses, "1699999999.123456" (the
+  /// seconds' digits as written, leading zeros kept); empty for a line without one. Points
+  /// into the parsed text, as iface does.
+  std::string_view time_text;
 };
 
 /// Why a line was rejected.

@@ -312,6 +312,24 @@ char* ShortestMemo::put(char* p, double v) {
   return p + e.len;
 }
 
+General6Memo::General6Memo() : entries_(std::make_unique<Entry[]>(kEntries)) {}
+
+char* General6Memo::put(char* p, std::int64_t n, std::int64_t den) {
+  const auto key = static_cast<std::uint64_t>(n) ^ (static_cast<std::uint64_t>(den) << 20);
+  Entry& e = entries_[(key * 0x9E3779B97F4A7C15U) >> (64 - kEntryBits)];
+  if (e.n != n || e.den != den || e.len == kEmpty) {
+    e.n = n;
+    e.den = den;
+    char text[16] = {};
+    const char* const end = put_general6(text, n, den);
+    e.len = end == nullptr ? kGaveUp : static_cast<std::uint8_t>(end - text);
+    std::memcpy(e.text.data(), text, e.text.size());
+  }
+  if (e.len == kGaveUp) return nullptr;
+  std::memcpy(p, e.text.data(), 16);  // the text and its length byte: the room has 16
+  return p + e.len;
+}
+
 namespace {
 
 /// The shortest round-trip form of a signal's value (what std::to_chars(double) writes),
@@ -638,7 +656,7 @@ inline char* put_decimal_k(char* p, std::int64_t scaled) {
 
 /// put_number for field I of S holding `raw` (`special`: the field's special raw value).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
+inline char* put_field_number(char* p, std::int64_t raw, bool special, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.special == dbw::Special::kNoLimit) {
     if (special) return std::to_chars(p, p + 32, f.special_value).ptr;
@@ -652,13 +670,13 @@ inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestM
   } else if constexpr (f.decimal_digits >= 0) {
     return put_decimal_k<f.decimal_digits>(p, raw * kConst<f.decimal_mult>);
   } else {
-    return memo.put(p, f.scale.value(raw));
+    return memo.shortest.put(p, f.scale.value(raw));
   }
 }
 
 /// put_readable for field I of S holding `raw`.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_readable(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
+inline char* put_field_readable(char* p, std::int64_t raw, bool special, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   constexpr bool kValue = kConst<f.kind == dbw::FieldKind::kValue>;
   if (!kValue || kConst<(f.decimal_digits >= 0)> || special) {
@@ -666,7 +684,7 @@ inline char* put_field_readable(char* p, std::int64_t raw, bool special, Shortes
     if (end - p <= 10) return end;
   }
   if (!special) {
-    if (char* const end = put_general6(p, kValue ? raw * kConst<f.scale.num> : raw, kValue ? kConst<f.scale.den> : 1)) return end;
+    if (char* const end = memo.general6.put(p, kValue ? raw * kConst<f.scale.num> : raw, kValue ? kConst<f.scale.den> : 1)) return end;
   }
   const double value = special && kConst<f.special == dbw::Special::kNoLimit> ? f.special_value
                        : kValue                                       ? f.scale.value(raw)
@@ -709,7 +727,7 @@ static_assert(enum_values_in_range(), "every enum value of the tables is a raw v
 
 /// put_value_text for field I of S: its label, its note alone, or the number, unit and note.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
+inline char* put_field_text(char* p, std::int64_t raw, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.kind == dbw::FieldKind::kEnum) {
     if (const Label& l = kLabels<S, I>[static_cast<std::size_t>(raw)]; l.name != nullptr) return put(p, l.name, l.len);
@@ -734,7 +752,7 @@ inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
 
 /// Field I of S in the text form's values ("  NAME=value unit"; `from` 1 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
+inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   static_assert(f.kind != dbw::FieldKind::kChar, "character runs are listed, not formatted here");
   if constexpr (f.kind == dbw::FieldKind::kFlag) {
@@ -767,7 +785,7 @@ inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bo
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
+char* put_text_fields(char* p, const OpenedFrame& o, NumberMemos& memo, std::index_sequence<I...>) {
   std::size_t from = 1;
   ((p = put_text_value<S, I>(p, o.payload, o.mode, from, memo)), ...);
   bool listed = false;
@@ -782,7 +800,7 @@ char* put_text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::in
 
 /// Field I of S in the JSON form (", \"NAME\": number"; `from` 2 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
+inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.mode != dbw::kAnyMode) {
     if (mode != kConst<static_cast<std::int64_t>(f.mode)>) return p;
@@ -795,21 +813,21 @@ inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, s
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
+char* put_json_fields(char* p, const OpenedFrame& o, NumberMemos& memo, std::index_sequence<I...>) {
   std::size_t from = 2;
   ((p = put_json_field<S, I>(p, o.payload, o.mode, from, memo)), ...);
   return p;
 }
 
 /// The signals of a frame of S that decodes: after the header, up to the end of the line.
-using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame, ShortestMemo& memo);
+using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame, NumberMemos& memo);
 
 template <const dbw::MessageSpec& S>
-char* text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+char* text_fields(char* p, const OpenedFrame& o, NumberMemos& memo) {
   return put_text_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 template <const dbw::MessageSpec& S>
-char* json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+char* json_fields(char* p, const OpenedFrame& o, NumberMemos& memo) {
   return put_json_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 
@@ -905,6 +923,14 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   return p + 7;
 }
 
+char* LineFormatter::put_time(char* p, const can_io::CandumpRecord& record) {
+  const std::string_view t = record.time_text;
+  if (t.size() < 16 || t.size() > 32 || t[0] == '0') return put_time(p, record.frame.t_ns);
+  std::memcpy(p, t.data(), 16);  // 16..32 characters as two overlapping 16-byte copies
+  std::memcpy(p + t.size() - 16, t.data() + t.size() - 16, 16);
+  return p + t.size();
+}
+
 char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
   if (!iface_known_ || iface.size() != iface_len_ || !same_bytes(iface.data(), iface_.data(), iface_len_)) {
     iface_known_ = true;
@@ -918,7 +944,7 @@ char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
 }
 
 std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
-  char* p = put_time(buf, record.frame.t_ns);
+  char* p = put_time(buf, record);
   *p++ = ' ';
   p = put_text_header(p, record, s);
   if (!s.status.ok()) {
@@ -969,7 +995,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   char* p = buf;
   const CanFrame& f = record.frame.frame;
   p = put_lit(p, "{\"t\": ");
-  p = put_time(p, record.frame.t_ns);
+  p = put_time(p, record);
   p = put_lit(p, ", \"iface\": ");
   p = put_iface_json(p, record.iface.substr(0, 15));
   if (s.descriptor != nullptr) {
@@ -1008,7 +1034,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
 std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]) {
   const FieldsWriter fields = kLines[frame.message].text;
   if (fields == nullptr || !frame.status.ok()) return 0;
-  char* p = put_time(buf, record.frame.t_ns);
+  char* p = put_time(buf, record);
   *p++ = ' ';
   p = put(p, record.iface.substr(0, 15));
   *p++ = ' ';
@@ -1022,7 +1048,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const Opene
   const FieldsWriter fields = kLines[frame.message].json;
   if (fields == nullptr || !frame.status.ok()) return 0;
   char* p = put_lit(buf, "{\"t\": ");
-  p = put_time(p, record.frame.t_ns);
+  p = put_time(p, record);
   p = put_lit(p, ", \"iface\": ");
   p = put_iface_json(p, record.iface.substr(0, 15));
   const MessageText& m = kTexts[frame.message];

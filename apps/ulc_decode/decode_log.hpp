@@ -107,6 +107,37 @@ class ShortestMemo {
   std::unique_ptr<Entry[]> entries_;
 };
 
+/// put_general6(p, n, den) remembered by (n, den): a pedal fraction's text costs about 175
+/// instructions to make (two 64-bit divisions and the rounding check) and about 15 to copy.
+/// Direct-mapped, 1024 entries of 32 bytes (32 KiB, allocated once); a pair that meets another
+/// in its entry replaces it.
+class General6Memo {
+ public:
+  General6Memo();
+  /// What put_general6(p, n, den) writes and returns (nullptr, nothing written, when it gives
+  /// up); up to 16 bytes of room used.
+  char* put(char* p, std::int64_t n, std::int64_t den);
+
+ private:
+  static constexpr int kEntryBits = 10;
+  static constexpr std::size_t kEntries = std::size_t{1} << kEntryBits;
+  static constexpr std::uint8_t kEmpty = 0;      ///< len: nothing remembered
+  static constexpr std::uint8_t kGaveUp = 0xFF;  ///< len: put_general6 returned nullptr
+  struct Entry {
+    std::int64_t n = 0;
+    std::int64_t den = 0;
+    std::array<char, 15> text{};  ///< put_general6's text (at most 13 characters)
+    std::uint8_t len = kEmpty;
+  };
+  std::unique_ptr<Entry[]> entries_;
+};
+
+/// The remembered number texts the per-message formatters copy.
+struct NumberMemos {
+  ShortestMemo shortest;  ///< std::to_chars(double) by value
+  General6Memo general6;  ///< put_general6 by (n, den)
+};
+
 /// Formats decoded (or rejected) frames as ulc_decode prints them, one line each without the
 /// trailing newline: text() and json() return the length written into buf (at most
 /// kMaxLine - 1; NUL-terminated). A log has thousands of lines a second: the text of the last
@@ -126,6 +157,9 @@ class LineFormatter {
  private:
   /// "1700000000.000400": the record's time in seconds, microseconds as candump writes them.
   char* put_time(char* p, std::int64_t t_ns);
+  /// The same for a record: its time_text copied when it is that text (no leading zero; the
+  /// 9- and 10-digit seconds of candump -L), else put_time(p, record.frame.t_ns).
+  char* put_time(char* p, const can_io::CandumpRecord& record);
 
   /// "\"can0\"": the interface name (at most 15 characters) as a JSON string.
   char* put_iface_json(char* p, std::string_view iface);
@@ -140,7 +174,7 @@ class LineFormatter {
   std::size_t iface_len_ = 0;
   std::array<char, 96> iface_json_{};    ///< it quoted and escaped: at most 2 + 6 * 15 characters
   std::size_t iface_json_len_ = 0;
-  std::unique_ptr<ShortestMemo> memo_ = std::make_unique<ShortestMemo>();  ///< for the per-message formatters
+  std::unique_ptr<NumberMemos> memo_ = std::make_unique<NumberMemos>();  ///< for the per-message formatters
 };
 
 /// Writes n / den as std::to_chars(double(n) / double(den), std::chars_format::general, 6)

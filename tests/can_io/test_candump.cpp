@@ -142,6 +142,22 @@ TEST(CandumpParse, AcceptsOddButValidSpellings) {
   }
 }
 
+TEST(CandumpParse, KeepsTheTimestampAsTheLineWroteIt) {
+  EXPECT_EQ(parse_ok("(1699999999.123456) can0 065#0011").time_text, "1699999999.123456");   // the one-pass form
+  EXPECT_EQ(parse_ok("(0000000001.000000) can0 065#00").time_text, "0000000001.000000");     // zeros kept
+  EXPECT_EQ(parse_ok("(1699999999.123456) can0 065#00 T").time_text, "1699999999.123456");   // the general parser
+  EXPECT_EQ(parse_ok("\t(1.000000)\tcan0\t7AB#DEADBEEF\t").time_text, "1.000000");
+  EXPECT_EQ(parse_ok("  can0  065   [1]  00").time_text, "");                                  // no timestamp
+  // Read from a stream: the one pass straight from the reader's buffer, then its last line.
+  std::istringstream in("(1699999999.123456) can0 065#0011223344556677\n(1699999999.223456) can0 065#00\n");
+  CandumpReader reader(in);
+  CandumpRecord r;
+  ASSERT_EQ(reader.next(r), CandumpReader::Status::frame);
+  EXPECT_EQ(r.time_text, "1699999999.123456");
+  ASSERT_EQ(reader.next(r), CandumpReader::Status::frame);
+  EXPECT_EQ(r.time_text, "1699999999.223456");
+}
+
 TEST(CandumpParse, ReadsTheDirectionFlagOfCandumpX) {
   EXPECT_EQ(parse_ok("(1.000000) can0 065#00 R").direction, Direction::rx);
   EXPECT_EQ(parse_ok("(1.000000) can0 065#00 T").direction, Direction::tx);

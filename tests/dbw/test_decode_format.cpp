@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "apps/ulc_decode/decode_log.hpp"
 #include "can_io/candump.hpp"
@@ -143,6 +144,28 @@ TEST(DecodeFormat, EveryMessageFormatterPrintsWhatTheListingPrints) {
   }
 }
 
+TEST(DecodeFormat, TheTimeIsPrintedFromTheNanosecondsWhateverTheLineWrote) {
+  LineFormatter formatter;
+  char buf[kMaxLine];
+  const auto time_of = [&](const char* line, bool json) {
+    can_io::CandumpRecord rec;
+    can_io::ParseError why;
+    EXPECT_EQ(can_io::parse_candump_line(line, rec, why), can_io::LineKind::frame) << line;
+    OpenedFrame o;
+    EXPECT_TRUE(open_frame(rec.frame.frame, o));
+    const std::string text(buf, json ? formatter.json(rec, o, buf) : formatter.text(rec, o, buf));
+    const std::size_t at = json ? text.find(' ') + 1 : 0;  // after "{\"t\": "
+    return text.substr(at, text.find_first_of(" ,", at) - at);
+  };
+  for (const bool json : {false, true}) {
+    EXPECT_EQ(time_of("(1700000000.000400) can0 077#283C283200000000", json), "1700000000.000400");  // copied as written
+    EXPECT_EQ(time_of("(0999999999.500000) can0 077#283C283200000000", json), "999999999.500000");   // zero-padded
+    EXPECT_EQ(time_of("(0000000001.000001) can0 077#283C283200000000", json), "1.000001");
+    EXPECT_EQ(time_of("(12.000000) can0 077#283C283200000000", json), "12.000000");
+    EXPECT_EQ(time_of("(999999999.999999) can0 077#283C283200000000 R", json), "999999999.999999");  // the general parser
+  }
+}
+
 TEST(DecodeFormat, AFrameNoMessageHasIsNotOpened) {
   OpenedFrame o;
   CanFrame f = dbw::test::frame_of(0x06B, 8, 0);
@@ -173,6 +196,28 @@ TEST(DecodeFormat, TheRememberedShortestTextIsToCharsTextWhateverTheEntriesHeld)
         char got[64];
         const std::string expected(want, std::to_chars(want, want + sizeof want, v).ptr);
         ASSERT_EQ(std::string(got, memo.put(got, v)), expected) << raw;
+      }
+    }
+  }
+}
+
+TEST(DecodeFormat, TheRememberedGeneral6TextIsPutGeneral6sWhateverTheEntriesHeld) {
+  General6Memo memo;
+  std::mt19937_64 rng(5);
+  for (int round = 0; round < 3; ++round) {  // rounds 2 and 3 meet what rounds 1 and 2 left
+    for (std::int64_t raw = 0; raw <= 65535; raw += 1 + static_cast<std::int64_t>(rng() % 3)) {
+      // the pedal fractions, their negatives, other denominators, and pairs put_general6 gives up on
+      const std::pair<std::int64_t, std::int64_t> pairs[] = {{raw, 65535}, {-raw, 65535}, {raw * 7, 4},
+                                                              {raw, 0},     {321949, 4},  {1000005, 1000000}};
+      for (const auto& [n, den] : pairs) {
+        char want[32] = {};
+        char got[32] = {};
+        const char* const want_end = put_general6(want, n, den);
+        const char* const got_end = memo.put(got, n, den);
+        ASSERT_EQ(got_end == nullptr, want_end == nullptr) << n << " / " << den;
+        if (want_end != nullptr) {
+          ASSERT_EQ(std::string(static_cast<const char*>(got), got_end), std::string(static_cast<const char*>(want), want_end)) << n << " / " << den;
+        }
       }
     }
   }
