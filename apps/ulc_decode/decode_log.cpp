@@ -200,7 +200,40 @@ inline char* put_cstr(char* p, const char* s, std::size_t room = kPieceRoom) {
   return put(p, s, std::min(std::strlen(s), room));
 }
 
+inline void put_pair(char* d, std::uint64_t two) { std::memcpy(d, &kDigitPairs[2 * two], 2); }
+
+/// v < 10^4 in decimal, by its magnitude: one division by a constant at most, no loop.
+inline char* put_below_10k(char* p, std::uint64_t v) {
+  if (v < 10) {
+    *p = static_cast<char>('0' + v);
+    return p + 1;
+  }
+  if (v < 100) {
+    put_pair(p, v);
+    return p + 2;
+  }
+  const std::uint64_t hi = v / 100;
+  if (v < 1000) {
+    *p = static_cast<char>('0' + hi);
+    put_pair(p + 1, v % 100);
+    return p + 3;
+  }
+  put_pair(p, hi);
+  put_pair(p + 2, v % 100);
+  return p + 4;
+}
+
+/// v in decimal: below 10^8 (every value of the protocol's integer fields but the widest) as
+/// one or two groups of four digits at most, no length computed; above by put_digits.
 inline char* put_uint(char* p, std::uint64_t v) {
+  if (v < 10'000) return put_below_10k(p, v);
+  if (v < 100'000'000) {
+    const std::uint64_t lo = v % 10'000;
+    char* const q = put_below_10k(p, v / 10'000);
+    put_pair(q, lo / 100);
+    put_pair(q + 2, lo % 100);
+    return q + 4;
+  }
   const int n = decimal_length(v);
   put_digits(v, p, n);
   return p + n;
@@ -487,7 +520,11 @@ constexpr auto kTexts = message_texts(std::make_index_sequence<std::size(dbw::pa
 
 /// Copies a piece whole; returns the end of its `len` characters.
 inline char* put_piece(char* p, const Piece& piece, std::size_t from, std::size_t len) {
-  std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2
+  if (len <= 16) {  // most pieces (a constant in the per-message formatters): one 16-byte move
+    std::memcpy(p, piece.data() + from, 16);
+  } else {
+    std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2
+  }
   return p + (len - from);
 }
 
