@@ -203,7 +203,7 @@ inline char* put_cstr(char* p, const char* s, std::size_t room = kPieceRoom) {
 inline void put_pair(char* d, std::uint64_t two) { std::memcpy(d, &kDigitPairs[2 * two], 2); }
 
 /// v < 10^4 in decimal, by its magnitude: one division by a constant at most, no loop.
-inline char* put_below_10k(char* p, std::uint64_t v) {
+[[gnu::always_inline]] inline char* put_below_10k(char* p, std::uint64_t v) {
   if (v < 10) {
     *p = static_cast<char>('0' + v);
     return p + 1;
@@ -225,7 +225,7 @@ inline char* put_below_10k(char* p, std::uint64_t v) {
 
 /// v in decimal: below 10^8 (every value of the protocol's integer fields but the widest) as
 /// one or two groups of four digits at most, no length computed; above by put_digits.
-inline char* put_uint(char* p, std::uint64_t v) {
+[[gnu::always_inline]] inline char* put_uint(char* p, std::uint64_t v) {
   if (v < 10'000) return put_below_10k(p, v);
   if (v < 100'000'000) {
     const std::uint64_t lo = v % 10'000;
@@ -664,7 +664,7 @@ inline void put_padded(char* p, std::uint64_t v) {
 /// put_decimal(p, scaled, K) with K a constant: the fixed form as the integer part, then the
 /// K fraction digits zero-padded less their trailing zeros; any other form by put_decimal.
 template <int K>
-inline char* put_decimal_k(char* p, std::int64_t scaled) {
+[[gnu::always_inline]] inline char* put_decimal_k(char* p, std::int64_t scaled) {
   if constexpr (K >= 17) {
     return put_decimal(p, scaled, K);
   } else {
@@ -960,7 +960,7 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   return p + 7;
 }
 
-char* LineFormatter::put_time(char* p, const can_io::CandumpRecord& record) {
+[[gnu::always_inline]] inline char* LineFormatter::put_time(char* p, const can_io::CandumpRecord& record) {
   const std::string_view t = record.time_text;
   if (t.size() < 16 || t.size() > 32 || t[0] == '0') return put_time(p, record.frame.t_ns);
   std::memcpy(p, t.data(), 16);  // 16..32 characters as two overlapping 16-byte copies
@@ -968,7 +968,7 @@ char* LineFormatter::put_time(char* p, const can_io::CandumpRecord& record) {
   return p + t.size();
 }
 
-char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
+[[gnu::always_inline]] inline char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
   if (!iface_known_ || iface.size() != iface_len_ || !same_bytes(iface.data(), iface_.data(), iface_len_)) {
     iface_known_ = true;
     iface_len_ = iface.size();
