@@ -639,12 +639,15 @@ void expect_one_pass_agrees(const std::string& before, const std::string& line) 
     EXPECT_EQ(got.frame.frame, want.frame.frame) << before << line;
     EXPECT_EQ(got.iface, want.iface) << before << line;
     EXPECT_EQ(got.direction, want.direction) << before << line;
+    EXPECT_EQ(got.time_text, want.time_text) << before << line;
     CandumpRecord alone;
     ASSERT_EQ(parse_candump_line(line, alone, why), LineKind::frame) << line;
     EXPECT_EQ(alone.frame.t_ns, want.frame.t_ns) << line;
     EXPECT_EQ(alone.frame.frame, want.frame.frame) << line;
     EXPECT_EQ(alone.iface, want.iface) << line;
     EXPECT_EQ(alone.iface.data(), line.data() + (want.iface.data() - general.data())) << line;
+    EXPECT_EQ(alone.time_text, want.time_text) << line;
+    EXPECT_EQ(alone.time_text.data(), line.data() + (want.time_text.data() - general.data())) << line;
   } else {
     ASSERT_EQ(st, CandumpReader::Status::malformed) << before << line;
     EXPECT_EQ(reader.error().fault, why.fault) << before << line;
