@@ -200,7 +200,40 @@ inline char* put_cstr(char* p, const char* s, std::size_t room = kPieceRoom) {
   return put(p, s, std::min(std::strlen(s), room));
 }
 
-inline char* put_uint(char* p, std::uint64_t v) {
+inline void put_pair(char* d, std::uint64_t two) { std::memcpy(d, &kDigitPairs[2 * two], 2); }
+
+/// v < 10^4 in decimal, by its magnitude: one division by a constant at most, no loop.
+[[gnu::always_inline]] inline char* put_below_10k(char* p, std::uint64_t v) {
+  if (v < 10) {
+    *p = static_cast<char>('0' + v);
+    return p + 1;
+  }
+  if (v < 100) {
+    put_pair(p, v);
+    return p + 2;
+  }
+  const std::uint64_t hi = v / 100;
+  if (v < 1000) {
+    *p = static_cast<char>('0' + hi);
+    put_pair(p + 1, v % 100);
+    return p + 3;
+  }
+  put_pair(p, hi);
+  put_pair(p + 2, v % 100);
+  return p + 4;
+}
+
+/// v in decimal: below 10^8 (every value of the protocol's integer fields but the widest) as
+/// one or two groups of four digits at most, no length computed; above by put_digits.
+[[gnu::always_inline]] inline char* put_uint(char* p, std::uint64_t v) {
+  if (v < 10'000) return put_below_10k(p, v);
+  if (v < 100'000'000) {
+    const std::uint64_t lo = v % 10'000;
+    char* const q = put_below_10k(p, v / 10'000);
+    put_pair(q, lo / 100);
+    put_pair(q + 2, lo % 100);
+    return q + 4;
+  }
   const int n = decimal_length(v);
   put_digits(v, p, n);
   return p + n;
@@ -309,6 +342,24 @@ char* ShortestMemo::put(char* p, double v) {
     e.len = static_cast<std::uint8_t>(std::to_chars(e.text.data(), e.text.data() + e.text.size(), v).ptr - e.text.data());
   }
   std::memcpy(p, e.text.data(), e.text.size());
+  return p + e.len;
+}
+
+General6Memo::General6Memo() : entries_(std::make_unique<Entry[]>(kEntries)) {}
+
+char* General6Memo::put(char* p, std::int64_t n, std::int64_t den) {
+  const auto key = static_cast<std::uint64_t>(n) ^ (static_cast<std::uint64_t>(den) << 20);
+  Entry& e = entries_[(key * 0x9E3779B97F4A7C15U) >> (64 - kEntryBits)];
+  if (e.n != n || e.den != den || e.len == kEmpty) {
+    e.n = n;
+    e.den = den;
+    char text[16] = {};
+    const char* const end = put_general6(text, n, den);
+    e.len = end == nullptr ? kGaveUp : static_cast<std::uint8_t>(end - text);
+    std::memcpy(e.text.data(), text, e.text.size());
+  }
+  if (e.len == kGaveUp) return nullptr;
+  std::memcpy(p, e.text.data(), 16);  // the text and its length byte: the room has 16
   return p + e.len;
 }
 
@@ -469,7 +520,11 @@ constexpr auto kTexts = message_texts(std::make_index_sequence<std::size(dbw::pa
 
 /// Copies a piece whole; returns the end of its `len` characters.
 inline char* put_piece(char* p, const Piece& piece, std::size_t from, std::size_t len) {
-  std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2
+  if (len <= 16) {  // most pieces (a constant in the per-message formatters): one 16-byte move
+    std::memcpy(p, piece.data() + from, 16);
+  } else {
+    std::memcpy(p, piece.data() + from, kPieceCopy);  // from <= 2
+  }
   return p + (len - from);
 }
 
@@ -609,7 +664,7 @@ inline void put_padded(char* p, std::uint64_t v) {
 /// put_decimal(p, scaled, K) with K a constant: the fixed form as the integer part, then the
 /// K fraction digits zero-padded less their trailing zeros; any other form by put_decimal.
 template <int K>
-inline char* put_decimal_k(char* p, std::int64_t scaled) {
+[[gnu::always_inline]] inline char* put_decimal_k(char* p, std::int64_t scaled) {
   if constexpr (K >= 17) {
     return put_decimal(p, scaled, K);
   } else {
@@ -638,7 +693,7 @@ inline char* put_decimal_k(char* p, std::int64_t scaled) {
 
 /// put_number for field I of S holding `raw` (`special`: the field's special raw value).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
+inline char* put_field_number(char* p, std::int64_t raw, bool special, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.special == dbw::Special::kNoLimit) {
     if (special) return std::to_chars(p, p + 32, f.special_value).ptr;
@@ -652,13 +707,13 @@ inline char* put_field_number(char* p, std::int64_t raw, bool special, ShortestM
   } else if constexpr (f.decimal_digits >= 0) {
     return put_decimal_k<f.decimal_digits>(p, raw * kConst<f.decimal_mult>);
   } else {
-    return memo.put(p, f.scale.value(raw));
+    return memo.shortest.put(p, f.scale.value(raw));
   }
 }
 
 /// put_readable for field I of S holding `raw`.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_readable(char* p, std::int64_t raw, bool special, ShortestMemo& memo) {
+inline char* put_field_readable(char* p, std::int64_t raw, bool special, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   constexpr bool kValue = kConst<f.kind == dbw::FieldKind::kValue>;
   if (!kValue || kConst<(f.decimal_digits >= 0)> || special) {
@@ -666,7 +721,7 @@ inline char* put_field_readable(char* p, std::int64_t raw, bool special, Shortes
     if (end - p <= 10) return end;
   }
   if (!special) {
-    if (char* const end = put_general6(p, kValue ? raw * kConst<f.scale.num> : raw, kValue ? kConst<f.scale.den> : 1)) return end;
+    if (char* const end = memo.general6.put(p, kValue ? raw * kConst<f.scale.num> : raw, kValue ? kConst<f.scale.den> : 1)) return end;
   }
   const double value = special && kConst<f.special == dbw::Special::kNoLimit> ? f.special_value
                        : kValue                                       ? f.scale.value(raw)
@@ -709,7 +764,7 @@ static_assert(enum_values_in_range(), "every enum value of the tables is a raw v
 
 /// put_value_text for field I of S: its label, its note alone, or the number, unit and note.
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
+inline char* put_field_text(char* p, std::int64_t raw, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.kind == dbw::FieldKind::kEnum) {
     if (const Label& l = kLabels<S, I>[static_cast<std::size_t>(raw)]; l.name != nullptr) return put(p, l.name, l.len);
@@ -734,7 +789,7 @@ inline char* put_field_text(char* p, std::int64_t raw, ShortestMemo& memo) {
 
 /// Field I of S in the text form's values ("  NAME=value unit"; `from` 1 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
+inline char* put_text_value(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   static_assert(f.kind != dbw::FieldKind::kChar, "character runs are listed, not formatted here");
   if constexpr (f.kind == dbw::FieldKind::kFlag) {
@@ -767,7 +822,7 @@ inline char* put_text_flag(char* p, std::uint64_t payload, std::int64_t mode, bo
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
+char* put_text_fields(char* p, const OpenedFrame& o, NumberMemos& memo, std::index_sequence<I...>) {
   std::size_t from = 1;
   ((p = put_text_value<S, I>(p, o.payload, o.mode, from, memo)), ...);
   bool listed = false;
@@ -782,7 +837,7 @@ char* put_text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::in
 
 /// Field I of S in the JSON form (", \"NAME\": number"; `from` 2 for the first).
 template <const dbw::MessageSpec& S, std::size_t I>
-inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, ShortestMemo& memo) {
+inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, std::size_t& from, NumberMemos& memo) {
   constexpr const dbw::FieldSpec& f = S.fields[I];
   if constexpr (f.mode != dbw::kAnyMode) {
     if (mode != kConst<static_cast<std::int64_t>(f.mode)>) return p;
@@ -795,21 +850,21 @@ inline char* put_json_field(char* p, std::uint64_t payload, std::int64_t mode, s
 }
 
 template <const dbw::MessageSpec& S, std::size_t... I>
-char* put_json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo, std::index_sequence<I...>) {
+char* put_json_fields(char* p, const OpenedFrame& o, NumberMemos& memo, std::index_sequence<I...>) {
   std::size_t from = 2;
   ((p = put_json_field<S, I>(p, o.payload, o.mode, from, memo)), ...);
   return p;
 }
 
 /// The signals of a frame of S that decodes: after the header, up to the end of the line.
-using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame, ShortestMemo& memo);
+using FieldsWriter = char* (*)(char* p, const OpenedFrame& frame, NumberMemos& memo);
 
 template <const dbw::MessageSpec& S>
-char* text_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+char* text_fields(char* p, const OpenedFrame& o, NumberMemos& memo) {
   return put_text_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 template <const dbw::MessageSpec& S>
-char* json_fields(char* p, const OpenedFrame& o, ShortestMemo& memo) {
+char* json_fields(char* p, const OpenedFrame& o, NumberMemos& memo) {
   return put_json_fields<S>(p, o, memo, std::make_index_sequence<S.field_count>{});
 }
 
@@ -905,7 +960,15 @@ char* LineFormatter::put_time(char* p, std::int64_t t_ns) {
   return p + 7;
 }
 
-char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
+[[gnu::always_inline]] inline char* LineFormatter::put_time(char* p, const can_io::CandumpRecord& record) {
+  const std::string_view t = record.time_text;
+  if (t.size() < 16 || t.size() > 32 || t[0] == '0') return put_time(p, record.frame.t_ns);
+  std::memcpy(p, t.data(), 16);  // 16..32 characters as two overlapping 16-byte copies
+  std::memcpy(p + t.size() - 16, t.data() + t.size() - 16, 16);
+  return p + t.size();
+}
+
+[[gnu::always_inline]] inline char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
   if (!iface_known_ || iface.size() != iface_len_ || !same_bytes(iface.data(), iface_.data(), iface_len_)) {
     iface_known_ = true;
     iface_len_ = iface.size();
@@ -918,7 +981,7 @@ char* LineFormatter::put_iface_json(char* p, std::string_view iface) {
 }
 
 std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const dbw::FrameSignals& s, char (&buf)[kMaxLine]) {
-  char* p = put_time(buf, record.frame.t_ns);
+  char* p = put_time(buf, record);
   *p++ = ' ';
   p = put_text_header(p, record, s);
   if (!s.status.ok()) {
@@ -969,7 +1032,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
   char* p = buf;
   const CanFrame& f = record.frame.frame;
   p = put_lit(p, "{\"t\": ");
-  p = put_time(p, record.frame.t_ns);
+  p = put_time(p, record);
   p = put_lit(p, ", \"iface\": ");
   p = put_iface_json(p, record.iface.substr(0, 15));
   if (s.descriptor != nullptr) {
@@ -1008,7 +1071,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const dbw::
 std::size_t LineFormatter::text(const can_io::CandumpRecord& record, const OpenedFrame& frame, char (&buf)[kMaxLine]) {
   const FieldsWriter fields = kLines[frame.message].text;
   if (fields == nullptr || !frame.status.ok()) return 0;
-  char* p = put_time(buf, record.frame.t_ns);
+  char* p = put_time(buf, record);
   *p++ = ' ';
   p = put(p, record.iface.substr(0, 15));
   *p++ = ' ';
@@ -1022,7 +1085,7 @@ std::size_t LineFormatter::json(const can_io::CandumpRecord& record, const Opene
   const FieldsWriter fields = kLines[frame.message].json;
   if (fields == nullptr || !frame.status.ok()) return 0;
   char* p = put_lit(buf, "{\"t\": ");
-  p = put_time(p, record.frame.t_ns);
+  p = put_time(p, record);
   p = put_lit(p, ", \"iface\": ");
   p = put_iface_json(p, record.iface.substr(0, 15));
   const MessageText& m = kTexts[frame.message];

@@ -142,6 +142,22 @@ TEST(CandumpParse, AcceptsOddButValidSpellings) {
   }
 }
 
+TEST(CandumpParse, KeepsTheTimestampAsTheLineWroteIt) {
+  EXPECT_EQ(parse_ok("(1699999999.123456) can0 065#0011").time_text, "1699999999.123456");   // the one-pass form
+  EXPECT_EQ(parse_ok("(0000000001.000000) can0 065#00").time_text, "0000000001.000000");     // zeros kept
+  EXPECT_EQ(parse_ok("(1699999999.123456) can0 065#00 T").time_text, "1699999999.123456");   // the general parser
+  EXPECT_EQ(parse_ok("\t(1.000000)\tcan0\t7AB#DEADBEEF\t").time_text, "1.000000");
+  EXPECT_EQ(parse_ok("  can0  065   [1]  00").time_text, "");                                  // no timestamp
+  // Read from a stream: the one pass straight from the reader's buffer, then its last line.
+  std::istringstream in("(1699999999.123456) can0 065#0011223344556677\n(1699999999.223456) can0 065#00\n");
+  CandumpReader reader(in);
+  CandumpRecord r;
+  ASSERT_EQ(reader.next(r), CandumpReader::Status::frame);
+  EXPECT_EQ(r.time_text, "1699999999.123456");
+  ASSERT_EQ(reader.next(r), CandumpReader::Status::frame);
+  EXPECT_EQ(r.time_text, "1699999999.223456");
+}
+
 TEST(CandumpParse, ReadsTheDirectionFlagOfCandumpX) {
   EXPECT_EQ(parse_ok("(1.000000) can0 065#00 R").direction, Direction::rx);
   EXPECT_EQ(parse_ok("(1.000000) can0 065#00 T").direction, Direction::tx);
@@ -623,12 +639,15 @@ void expect_one_pass_agrees(const std::string& before, const std::string& line) 
     EXPECT_EQ(got.frame.frame, want.frame.frame) << before << line;
     EXPECT_EQ(got.iface, want.iface) << before << line;
     EXPECT_EQ(got.direction, want.direction) << before << line;
+    EXPECT_EQ(got.time_text, want.time_text) << before << line;
     CandumpRecord alone;
     ASSERT_EQ(parse_candump_line(line, alone, why), LineKind::frame) << line;
     EXPECT_EQ(alone.frame.t_ns, want.frame.t_ns) << line;
     EXPECT_EQ(alone.frame.frame, want.frame.frame) << line;
     EXPECT_EQ(alone.iface, want.iface) << line;
     EXPECT_EQ(alone.iface.data(), line.data() + (want.iface.data() - general.data())) << line;
+    EXPECT_EQ(alone.time_text, want.time_text) << line;
+    EXPECT_EQ(alone.time_text.data(), line.data() + (want.time_text.data() - general.data())) << line;
   } else {
     ASSERT_EQ(st, CandumpReader::Status::malformed) << before << line;
     EXPECT_EQ(reader.error().fault, why.fault) << before << line;
