@@ -232,7 +232,9 @@ void bind_core(py::module_& m) {
            py::arg("controller_file") = py::none(), py::arg("overrides") = py::none(),
            "Parameters from the files (default: the params directory's pacifica.yaml and "
            "controller.yaml) with overrides {'vehicle.<field>' | 'controller.<field>': value}.")
+      // A copy: the C++ step returns the controller's own Outputs, rewritten by the next step.
       .def("step", &LatLonController::step, py::arg("inputs"), py::arg("now_ns"),
+           py::return_value_policy::copy,
            "One 20 ms control cycle at now_ns (monotonic nanoseconds, any epoch).")
       .def("reset", &LatLonController::reset)
       .def_property_readonly("name", &LatLonController::name);

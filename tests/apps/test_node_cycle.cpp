@@ -21,7 +21,7 @@ constexpr std::int64_t kMs = 1'000'000;
 // Test double: remembers the Inputs of each step and answers with prepared Outputs.
 class ScriptedController final : public core::LatLonController {
  public:
-  core::Outputs step(const core::Inputs& in, std::int64_t now_ns) noexcept override {
+  const core::Outputs& step(const core::Inputs& in, std::int64_t now_ns) noexcept override {
     seen.push_back(in);
     times.push_back(now_ns);
     return answer;

@@ -27,12 +27,13 @@ constexpr std::int64_t kMs = 1'000'000;
 
 class RecordingController final : public core::LatLonController {
  public:
-  core::Outputs step(const core::Inputs& in, std::int64_t) noexcept override {
+  const core::Outputs& step(const core::Inputs& in, std::int64_t) noexcept override {
     seen.push_back(in);
-    return {};
+    return none;
   }
   void reset() noexcept override {}
   const char* name() const noexcept override { return "recording"; }
+  core::Outputs none;
   std::vector<core::Inputs> seen;
 };
 

@@ -45,6 +45,7 @@ void TwistController::reset() noexcept {
   gear_requested_ = false;
   steering_count_ = brake_count_ = throttle_count_ = 0;
   counters_ = core::Counters{};
+  out_ = core::Outputs{};
 }
 
 double TwistController::steering_wheel_angle_rad(const dbw::UlcCmd& cmd, double v_mps) const noexcept {
@@ -62,8 +63,9 @@ double TwistController::steering_wheel_angle_rad(const dbw::UlcCmd& cmd, double 
   return std::clamp(angle, -p_.steering_wheel_angle_max_rad, p_.steering_wheel_angle_max_rad);
 }
 
-core::Outputs TwistController::step(const core::Inputs& in, std::int64_t now_ns) noexcept {
-  core::Outputs out;
+const core::Outputs& TwistController::step(const core::Inputs& in, std::int64_t now_ns) noexcept {
+  out_ = core::Outputs{};
+  core::Outputs& out = out_;
   core::Diagnostics& d = out.diag;
   ++counters_.steps;
 

@@ -83,7 +83,7 @@ class TwistController final : public core::LatLonController {
   /// params::ParamError when a TwistParams field is not positive where it must be.
   explicit TwistController(const params::VehicleParams& vehicle, const TwistParams& params = {});
 
-  core::Outputs step(const core::Inputs& in, std::int64_t now_ns) noexcept override;
+  const core::Outputs& step(const core::Inputs& in, std::int64_t now_ns) noexcept override;
   void reset() noexcept override;
   /// "baseline", or "baseline_limits" when limit-matched (TwistParams::limits_from_config).
   const char* name() const noexcept override {
@@ -100,6 +100,7 @@ class TwistController final : public core::LatLonController {
   double filter_alpha_ = 0.0;
 
   // State.
+  core::Outputs out_{};  // what step() returns
   bool first_step_ = true;
   double v_prev_mps_ = 0.0;
   double accel_filtered_mps2_ = 0.0;

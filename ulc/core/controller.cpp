@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <cstring>
+#include <new>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "ulc/core/bicycle_model.hpp"
 #include "ulc/core/command_intake.hpp"
@@ -138,6 +140,16 @@ const params::VehicleParams& validated(const params::VehicleParams& v,
   return v;  // NOLINT(bugprone-return-const-ref-from-parameter): the line above says why
 }
 
+// Builds make()'s result in slot itself: the returned prvalue initializes the object (C++17),
+// where `slot = make()` would build a temporary and copy it (~100 instructions a step over
+// the stages' results). For the step's result structs: plain data, nothing to destroy.
+template <class T, class Make>
+void build(T& slot, const Make& make) noexcept {
+  static_assert(std::is_trivially_copyable_v<T> && std::is_trivially_destructible_v<T>,
+                "a result struct is plain data");
+  ::new (static_cast<void*>(&slot)) T(make());
+}
+
 bool is_stale(AxisReason r) noexcept {
   return r >= AxisReason::kStaleSteeringReport && r <= AxisReason::kStaleGearReport;
 }
@@ -198,33 +210,38 @@ void Controller::reset() noexcept {
   brake_channel_ = CommandChannel{params_.supervisor.watchdog_counter};
   throttle_channel_ = CommandChannel{params_.supervisor.watchdog_counter};
   s_ = State{};
+  out_ = Outputs{};
 }
 
-Outputs Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
-  Outputs out;
+const Outputs& Controller::step(const Inputs& in, std::int64_t now_ns) noexcept {
+  Outputs& out = out_;
   Diagnostics& d = out.diag;
   LimitFlags& lim = d.limits;
-  d.time = advance_time(now_ns);
+  lim = LimitFlags{};
+  build(d.time, [&] { return advance_time(now_ns); });
   const double dt = d.time.dt_s;
-  d.supervisor = supervisor_.update(in, now_ns, dt);
+  build(d.supervisor, [&] { return supervisor_.update(in, now_ns, dt); });
   const SupervisorResult& sup = d.supervisor;
-  d.measurements = measure(in, sup, dt);
+  build(d.measurements, [&] { return measure(in, sup, dt); });
   const Engagement engaged = engagement(sup, d.time);
-  d.intake = take_in(in, sup, lim);
-  d.gear = select_gear(in, sup, d.intake, d.measurements, dt, lim);
-  d.grade = estimate_grade(in, sup, d.measurements, d.gear, dt, lim);
-  d.load = estimate_load(in, sup, d.measurements, d.grade, dt);
-  d.reference = track_and_reference(sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
-  d.speed = control_speed(in, sup, engaged, d.measurements, d.intake, d.gear, d.grade, d.load,
-                          d.reference, dt, lim);
-  d.steering = control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim);
+  build(d.intake, [&] { return take_in(in, sup, lim); });
+  build(d.gear, [&] { return select_gear(in, sup, d.intake, d.measurements, dt, lim); });
+  build(d.grade, [&] { return estimate_grade(in, sup, d.measurements, d.gear, dt, lim); });
+  build(d.load, [&] { return estimate_load(in, sup, d.measurements, d.grade, dt); });
+  build(d.reference,
+        [&] { return track_and_reference(sup, engaged, d.measurements, d.intake, d.gear, dt, lim); });
+  build(d.speed, [&] {
+    return control_speed(in, sup, engaged, d.measurements, d.intake, d.gear, d.grade, d.load,
+                         d.reference, dt, lim);
+  });
+  build(d.steering,
+        [&] { return control_steering(in, sup, engaged, d.measurements, d.intake, d.gear, dt, lim); });
   make_frames(in, d, out);
-  d.guard = guard(d.speed, out, lim);
+  build(d.guard, [&] { return guard(d.speed, out, lim); });
   supervisor_.sent(out.send_steering && out.steering.en, out.send_brake && out.brake.en,
                    out.send_throttle && out.throttle.en, now_ns);
-  out.report = make_report(in, d);
-  count(d, out);
-  d.counters = s_.counters;
+  build(out.report, [&] { return make_report(in, d); });
+  count(out);
   return out;
 }
 
@@ -407,8 +424,8 @@ SteeringOutput Controller::control_steering(const Inputs& in, const SupervisorRe
                                             LimitFlags& lim) noexcept {
   const double v = meas.speed.speed_mps;
   const EffectiveConfig& cfg = intake.config;
-  SteeringOutput so;
-  if (sup.steering.active) {
+  // Each branch's result is built where so lives (no temporary to copy).
+  const auto steer = [&] {
     if (engaged.steering) steering_.engage(in.steering.msg.angle_deg, v);
     SteeringInput si;
     si.yaw_cmd = in.command.msg.yaw_cmd;
@@ -419,18 +436,23 @@ SteeringOutput Controller::control_steering(const Inputs& in, const SupervisorRe
     si.yaw_rate_valid = meas.speed.from_wheels;
     si.lat_accel_mps2 = cfg.lat_accel_mps2;
     si.ang_accel_radps2 = cfg.ang_accel_radps2;
-    so = steering_.update(si, dt);
-    lim.set(Limit::kCurvatureLatAccel, so.lat_limited);
-    lim.set(Limit::kCurvatureAngAccel, so.ang_limited);
-    lim.set(Limit::kSteeringAngleCap, so.angle_capped);
-    lim.set(Limit::kSteeringRateCap, so.rate_capped);
-    lim.set(Limit::kYawFeedbackClamp, so.feedback_clamped);
-  } else {
+    return steering_.update(si, dt);
+  };
+  const auto bounds_only = [&] {
     const SteeringBounds b = steering_.bounds(v, gear.direction, cfg.lat_accel_mps2, cfg.ang_accel_radps2);
-    so.curvature_max_1pm = b.curvature_max_1pm;
-    so.max_ang_deg = b.max_ang_deg;
-    so.max_rate_degps = b.max_rate_degps;
-  }
+    SteeringOutput off;
+    off.curvature_max_1pm = b.curvature_max_1pm;
+    off.max_ang_deg = b.max_ang_deg;
+    off.max_rate_degps = b.max_rate_degps;
+    return off;
+  };
+  const SteeringOutput so = sup.steering.active ? steer() : bounds_only();
+  // No flag is set while the axis is off.
+  lim.set(Limit::kCurvatureLatAccel, so.lat_limited);
+  lim.set(Limit::kCurvatureAngAccel, so.ang_limited);
+  lim.set(Limit::kSteeringAngleCap, so.angle_capped);
+  lim.set(Limit::kSteeringRateCap, so.rate_capped);
+  lim.set(Limit::kYawFeedbackClamp, so.feedback_clamped);
   return so;
 }
 
@@ -455,6 +477,8 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
   if (!bd.send && fresh_foreign(in.foreign.brake.age_s)) brake_channel_.follow(in.foreign.brake.msg.count);
   if (!td.send && fresh_foreign(in.foreign.throttle.age_s)) throttle_channel_.follow(in.foreign.throttle.msg.count);
 
+  out.send_steering = sd.send;
+  out.steering = dbw::SteeringCmd{};
   if (sd.send) {
     dbw::SteeringCmd& m = out.steering;
     m.cmd_type = dbw::SteerCmdType::kAngle;
@@ -463,8 +487,9 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
     m.svel_degps = d.steering.max_rate_degps;
     m.clear = clear;
     m.count = steering_channel_.next_count();
-    out.send_steering = true;
   }
+  out.send_brake = bd.send;
+  out.brake = dbw::BrakeCmd{};
   if (bd.send) {
     dbw::BrakeCmd& m = out.brake;
     m.cmd_type = dbw::BrakeCmdType::kTorque;
@@ -472,8 +497,9 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
     m.pcmd = bd.enable ? d.speed.brake_torque_nm : 0.0;
     m.clear = clear;
     m.count = brake_channel_.next_count();
-    out.send_brake = true;
   }
+  out.send_throttle = td.send;
+  out.throttle = dbw::ThrottleCmd{};
   if (td.send) {
     dbw::ThrottleCmd& m = out.throttle;
     m.cmd_type = dbw::ThrottleCmdType::kPercent;
@@ -481,12 +507,12 @@ void Controller::make_frames(const Inputs& in, const Diagnostics& d, Outputs& ou
     m.pcmd = td.enable ? d.speed.throttle_fraction : 0.0;
     m.clear = clear;
     m.count = throttle_channel_.next_count();
-    out.send_throttle = true;
   }
-  if (d.gear.send || clear) {
+  out.send_gear = d.gear.send || clear;
+  out.gear = dbw::GearCmd{};
+  if (out.send_gear) {
     out.gear.gcmd = d.gear.send ? d.gear.command : dbw::Gear::kNone;
     out.gear.clear = clear;
-    out.send_gear = true;
   }
 }
 
@@ -521,9 +547,10 @@ dbw::UlcReport Controller::make_report(const Inputs& in, const Diagnostics& d) n
 }
 
 // --- 12. Counters: events (transitions) and totals; the state the next step compares with.
-void Controller::count(const Diagnostics& d, const Outputs& out) noexcept {
+void Controller::count(Outputs& out) noexcept {
+  const Diagnostics& d = out.diag;
   const SupervisorResult& sup = d.supervisor;
-  Counters& c = s_.counters;
+  Counters& c = out.diag.counters;
   ++c.steps;
   if (sup.invalid_input) ++c.invalid_inputs;
   if (d.time.step != TimeStep::kNominal && d.time.step != TimeStep::kFirst) ++c.time_anomalies;

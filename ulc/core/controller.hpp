@@ -73,7 +73,9 @@ class Controller final : public LatLonController {
   /// Validates both parameter sets; throws params::ParamError naming a bad field.
   Controller(const params::VehicleParams& vehicle, const params::ControllerParams& params);
 
-  Outputs step(const Inputs& in, std::int64_t now_ns) noexcept override;
+  /// The Outputs are this controller's, rewritten in place: valid until the next step() or
+  /// reset() (lat_lon_controller.hpp).
+  const Outputs& step(const Inputs& in, std::int64_t now_ns) noexcept override;
   void reset() noexcept override;
   const char* name() const noexcept override { return "ulc"; }
 
@@ -151,10 +153,12 @@ class Controller final : public LatLonController {
                                   const Engagement& engaged, const Measurements& meas,
                                   const Intake& intake, const GearOutput& gear, double dt,
                                   LimitFlags& lim) noexcept;
+  /// Writes every frame and send flag of out: a frame not sent is left default.
   void make_frames(const Inputs& in, const Diagnostics& d, Outputs& out) noexcept;
   GuardResult guard(const SpeedControlOutput& speed, Outputs& out, LimitFlags& lim) const noexcept;
   static dbw::UlcReport make_report(const Inputs& in, const Diagnostics& d) noexcept;
-  void count(const Diagnostics& d, const Outputs& out) noexcept;
+  /// Adds this step's events to out.diag.counters.
+  void count(Outputs& out) noexcept;
 
   params::VehicleParams vehicle_;
   params::ControllerParams params_;
@@ -190,9 +194,11 @@ class Controller final : public LatLonController {
     bool held = false;
     double last_brake_actual_nm = 0.0;
     double grade_before_mps2 = 0.0;  // the grade estimate before this step's update
-    Counters counters;
   };
   State s_;
+  // What step() returns. Each step assigns every member, except the counters (totals, kept
+  // here) and the limit flags (cleared first).
+  Outputs out_{};
 };
 
 }  // namespace ulc::core

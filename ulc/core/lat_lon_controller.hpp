@@ -8,6 +8,7 @@
 //   - All configuration is validated at construction (which may throw); step() never fails: bad
 //     inputs make it release the affected axes, with the reason in Outputs::diag.
 //   - reset() returns to the just-constructed state (no allocation either).
+//   - step() returns a reference to Outputs the controller owns and rewrites every step.
 
 #include <cstdint>
 
@@ -19,8 +20,10 @@ class LatLonController {
  public:
   virtual ~LatLonController() = default;
 
-  /// One control cycle. now_ns is a monotonic time in nanoseconds (any epoch).
-  virtual Outputs step(const Inputs& in, std::int64_t now_ns) noexcept = 0;
+  /// One control cycle. now_ns is a monotonic time in nanoseconds (any epoch). Returns the
+  /// controller's own Outputs, which the step overwrites in place (no 1 KB result to zero and
+  /// return each cycle): valid until the next step() or reset(); copy it to keep it.
+  virtual const Outputs& step(const Inputs& in, std::int64_t now_ns) noexcept = 0;
 
   /// Forget all state, as if just constructed.
   virtual void reset() noexcept = 0;

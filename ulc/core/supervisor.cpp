@@ -109,14 +109,7 @@ bool gear_fault(const dbw::GearReport& r) noexcept {
   return r.fltbus || r.reject == dbw::GearReject::kFault;
 }
 
-// The first reason that applies, in the order of the arguments' list.
-struct ReasonChain {
-  AxisReason reason = AxisReason::kActive;
-  void check(bool condition, AxisReason r) noexcept {
-    if (reason == AxisReason::kActive && condition) reason = r;
-  }
-  AxisStatus status() const noexcept { return {reason == AxisReason::kActive, reason}; }
-};
+AxisStatus status(AxisReason reason) noexcept { return {reason == AxisReason::kActive, reason}; }
 
 }  // namespace
 
@@ -280,56 +273,63 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
     if (throttle_rep_fresh && in.throttle.msg.tmout) s_.throttle_module_timeout = true;
   }
 
-  // --- Steering axis.
-  ReasonChain st;
-  st.check(!r.command_fresh, AxisReason::kCommandTimeout);
-  st.check(!r.command_valid, AxisReason::kInvalidCommand);
-  st.check(!steer_requested, AxisReason::kNotRequested);
-  st.check(s_.override_latched, AxisReason::kOverride);
-  st.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
-  st.check(r.steering_preempted, AxisReason::kPreempted);
-  st.check(r.foreign_steering_present, AxisReason::kForeignSender);
-  st.check(!steer_rep_recent, AxisReason::kStaleSteeringReport);
-  st.check(!steer_rep_plausible, AxisReason::kInvalidVehicleReport);
+  // --- Each axis: the first reason that applies, in order (a chain of early returns: the
+  // conditions after the first that holds are not evaluated).
   const bool watchdog_from_pedals = (brake_rep_fresh && pedal_watchdog_source(in.brake.msg.wdcsrc)) ||
                                     (throttle_rep_fresh && pedal_watchdog_source(in.throttle.msg.wdcsrc));
-  st.check(steering_fault(in.steering.msg, watchdog_from_pedals), AxisReason::kSteeringFault);
-  st.check(s_.steering_module_timeout, AxisReason::kSteeringModuleTimeout);
-  r.steering = st.status();
+  const auto steering_reason = [&] {
+    if (!r.command_fresh) return AxisReason::kCommandTimeout;
+    if (!r.command_valid) return AxisReason::kInvalidCommand;
+    if (!steer_requested) return AxisReason::kNotRequested;
+    if (s_.override_latched) return AxisReason::kOverride;
+    if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    if (r.steering_preempted) return AxisReason::kPreempted;
+    if (r.foreign_steering_present) return AxisReason::kForeignSender;
+    if (!steer_rep_recent) return AxisReason::kStaleSteeringReport;
+    if (!steer_rep_plausible) return AxisReason::kInvalidVehicleReport;
+    if (steering_fault(in.steering.msg, watchdog_from_pedals)) return AxisReason::kSteeringFault;
+    if (s_.steering_module_timeout) return AxisReason::kSteeringModuleTimeout;
+    return AxisReason::kActive;
+  };
+  r.steering = status(steering_reason());
 
-  // --- Pedals axis.
-  ReasonChain p;
-  p.check(!r.command_fresh, AxisReason::kCommandTimeout);
-  p.check(!r.command_valid, AxisReason::kInvalidCommand);
-  p.check(!pedals_requested, AxisReason::kNotRequested);
-  p.check(s_.override_latched, AxisReason::kOverride);
-  p.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
-  p.check(r.pedals_preempted, AxisReason::kPreempted);
-  p.check(r.foreign_brake_present || r.foreign_throttle_present, AxisReason::kForeignSender);
-  p.check(!wheels_recent, AxisReason::kStaleWheelSpeed);
-  p.check(!brake_info_recent, AxisReason::kStaleBrakeInfo);
-  p.check(!throttle_info_recent, AxisReason::kStaleThrottleInfo);
-  p.check(!brake_rep_fresh, AxisReason::kStaleBrakeReport);
-  p.check(!throttle_rep_fresh, AxisReason::kStaleThrottleReport);
-  p.check(!wheels_plausible || !brake_info_plausible || !throttle_info_plausible,
-          AxisReason::kInvalidVehicleReport);
-  p.check(pedal_fault(in.brake.msg), AxisReason::kBrakeFault);
-  p.check(pedal_fault(in.throttle.msg), AxisReason::kThrottleFault);
-  p.check(s_.brake_module_timeout, AxisReason::kBrakeModuleTimeout);
-  p.check(s_.throttle_module_timeout, AxisReason::kThrottleModuleTimeout);
-  r.pedals = p.status();
+  const auto pedals_reason = [&] {
+    if (!r.command_fresh) return AxisReason::kCommandTimeout;
+    if (!r.command_valid) return AxisReason::kInvalidCommand;
+    if (!pedals_requested) return AxisReason::kNotRequested;
+    if (s_.override_latched) return AxisReason::kOverride;
+    if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    if (r.pedals_preempted) return AxisReason::kPreempted;
+    if (r.foreign_brake_present || r.foreign_throttle_present) return AxisReason::kForeignSender;
+    if (!wheels_recent) return AxisReason::kStaleWheelSpeed;
+    if (!brake_info_recent) return AxisReason::kStaleBrakeInfo;
+    if (!throttle_info_recent) return AxisReason::kStaleThrottleInfo;
+    if (!brake_rep_fresh) return AxisReason::kStaleBrakeReport;
+    if (!throttle_rep_fresh) return AxisReason::kStaleThrottleReport;
+    if (!wheels_plausible || !brake_info_plausible || !throttle_info_plausible) {
+      return AxisReason::kInvalidVehicleReport;
+    }
+    if (pedal_fault(in.brake.msg)) return AxisReason::kBrakeFault;
+    if (pedal_fault(in.throttle.msg)) return AxisReason::kThrottleFault;
+    if (s_.brake_module_timeout) return AxisReason::kBrakeModuleTimeout;
+    if (s_.throttle_module_timeout) return AxisReason::kThrottleModuleTimeout;
+    return AxisReason::kActive;
+  };
+  r.pedals = status(pedals_reason());
 
-  // --- Shift axis: needs the pedals to hold the car while the gear changes.
-  ReasonChain g;
-  g.check(!r.command_fresh, AxisReason::kCommandTimeout);
-  g.check(!r.command_valid, AxisReason::kInvalidCommand);
-  g.check(!(r.command_fresh && cmd.shift), AxisReason::kNotRequested);
-  g.check(s_.override_latched, AxisReason::kOverride);
-  g.check(r.foreign_ulc_present, AxisReason::kForeignUlc);
-  g.check(!r.pedals.active, AxisReason::kPedalsInactive);
-  g.check(!r.gear_report_fresh, AxisReason::kStaleGearReport);
-  g.check(gear_fault(in.gear.msg), AxisReason::kGearFault);
-  r.shift = g.status();
+  // Shifting needs the pedals to hold the car while the gear changes.
+  const auto shift_reason = [&] {
+    if (!r.command_fresh) return AxisReason::kCommandTimeout;
+    if (!r.command_valid) return AxisReason::kInvalidCommand;
+    if (!(r.command_fresh && cmd.shift)) return AxisReason::kNotRequested;
+    if (s_.override_latched) return AxisReason::kOverride;
+    if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    if (!r.pedals.active) return AxisReason::kPedalsInactive;
+    if (!r.gear_report_fresh) return AxisReason::kStaleGearReport;
+    if (gear_fault(in.gear.msg)) return AxisReason::kGearFault;
+    return AxisReason::kActive;
+  };
+  r.shift = status(shift_reason());
 
   s_.steering_active_s = r.steering.active ? s_.steering_active_s + dt : 0.0;
   s_.pedals_active_s = r.pedals.active ? s_.pedals_active_s + dt : 0.0;
