@@ -214,7 +214,7 @@ const ulc_lcm::telemetry_t& TelemetryBuilder::build(std::int64_t now_ns, std::in
   d.dt_s = dg.time.dt_s;
   d.time_step = core::to_string(dg.time.step);
   for (std::size_t i = 0; i < core::kLimitCount; ++i) {
-    d.limit_acted[i] = lcm_bool(dg.limits.acted[i]);
+    d.limit_acted[i] = lcm_bool(dg.limits[static_cast<core::Limit>(i)]);
     d.limit_cycles[i] = static_cast<std::int64_t>(k.limits[i]);
   }
   d.command_timeouts = k.command_timeouts;

@@ -211,7 +211,7 @@ void bind_core(py::module_& m) {
       .def_property_readonly("limits", [](const Diagnostics& d) {
         std::vector<std::string> acted;
         for (std::size_t i = 0; i < kLimitCount; ++i) {
-          if (d.limits.acted[i]) acted.emplace_back(to_string(static_cast<Limit>(i)));
+          if (d.limits[static_cast<Limit>(i)]) acted.emplace_back(to_string(static_cast<Limit>(i)));
         }
         return acted;
       }, "the names of the limits that acted this step")

@@ -1,7 +1,6 @@
 #include "ulc/core/controller.hpp"
 
 #include <cmath>
-#include <cstring>
 #include <new>
 #include <sstream>
 #include <string>
@@ -579,20 +578,10 @@ void Controller::count(Outputs& out) noexcept {
   count_reason(sup.steering.reason, s_.steering_reason);
   count_reason(sup.pedals.reason, s_.pedals_reason);
   count_reason(sup.shift.reason, s_.shift_reason);
-  // Only the limits that acted: their flags as one bit each (eight flags per 8-byte load, the
-  // multiply gathers the low bit of each byte into the top byte), then one increment per set
-  // bit; a loop over every flag costs five times as much.
-  static_assert(sizeof(bool) == 1 && kLimitCount <= 64, "eight flags per load, one word of bits");
-  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "flag k is byte k of the load");
-  std::uint64_t acted = 0;
-  std::size_t i = 0;
-  for (; i + 8 <= kLimitCount; i += 8) {
-    std::uint64_t bytes = 0;
-    std::memcpy(&bytes, &d.limits.acted[i], sizeof bytes);
-    acted |= ((bytes * 0x0102040810204080ULL) >> 56) << i;
+  // Only the limits that acted: one increment per set bit.
+  for (std::uint64_t acted = d.limits.bits; acted != 0; acted &= acted - 1) {
+    ++c.limits[static_cast<std::size_t>(__builtin_ctzll(acted))];
   }
-  for (; i < kLimitCount; ++i) acted |= static_cast<std::uint64_t>(d.limits.acted[i]) << i;
-  for (; acted != 0; acted &= acted - 1) ++c.limits[static_cast<std::size_t>(__builtin_ctzll(acted))];
   s_.mode = d.reference.mode;
   s_.command_fresh = sup.command_fresh;
   s_.config_fresh = sup.config_fresh;

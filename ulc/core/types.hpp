@@ -5,7 +5,6 @@
 //
 // Plain data only. Nothing here knows about bytes, sockets or clocks.
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -274,13 +273,15 @@ constexpr const char* to_string(Limit l) noexcept {
   return "unknown";
 }
 
-/// This step's limit flags, indexed by Limit.
+/// This step's limit flags, indexed by Limit: bit k of `bits` is Limit k (one word: cleared,
+/// tested and counted without a loop over the flags).
 struct LimitFlags {
-  std::array<bool, kLimitCount> acted{};
+  static_assert(kLimitCount <= 64, "one bit per Limit in a 64-bit word");
+  std::uint64_t bits = 0;
 
-  bool operator[](Limit l) const noexcept { return acted[static_cast<std::size_t>(l)]; }
-  void set(Limit l, bool a = true) noexcept { acted[static_cast<std::size_t>(l)] |= a; }
-  bool any() const noexcept { return std::any_of(acted.begin(), acted.end(), [](bool a) { return a; }); }
+  bool operator[](Limit l) const noexcept { return ((bits >> static_cast<unsigned>(l)) & 1U) != 0; }
+  void set(Limit l, bool a = true) noexcept { bits |= static_cast<std::uint64_t>(a) << static_cast<unsigned>(l); }
+  bool any() const noexcept { return bits != 0; }
 };
 
 /// State of one axis this step.
