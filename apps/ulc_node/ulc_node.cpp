@@ -64,12 +64,12 @@ void UlcNode::cycle(std::int64_t now_ns, LoopTiming& timing, bool letting_go) no
     c.steer = c.pedals = c.shift = c.park = c.clear = false;
   }
   const std::int64_t step_start = monotonic_now_ns();
-  outputs_ = controller_.step(inputs_, now_ns);
+  outputs_ = &controller_.step(inputs_, now_ns);
   timing.step_took(monotonic_now_ns() - step_start);
 
-  send(encoder_.encode(outputs_), now_ns);
+  send(encoder_.encode(*outputs_), now_ns);
   if (telemetry_ != nullptr) {
-    telemetry_->publish(telemetry_builder_.build(now_ns, cycles_, inputs_, outputs_,
+    telemetry_->publish(telemetry_builder_.build(now_ns, cycles_, inputs_, *outputs_,
                                                  timing.current(), bus_counts(),
                                                  command_counts()));
   }

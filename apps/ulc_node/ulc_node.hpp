@@ -78,7 +78,7 @@ class UlcNode {
   void release(std::int64_t now_ns) noexcept;
 
   const core::Inputs& inputs() const noexcept { return inputs_; }
-  const core::Outputs& outputs() const noexcept { return outputs_; }
+  const core::Outputs& outputs() const noexcept { return *outputs_; }
   std::int64_t cycles() const noexcept { return cycles_; }
   BusCounts bus_counts() const noexcept;
   CommandCounts command_counts() const noexcept;
@@ -105,7 +105,10 @@ class UlcNode {
   TelemetryBuilder telemetry_builder_;
   std::array<TimedFrame, kRxBatch> rx_{};
   core::Inputs inputs_{};
-  core::Outputs outputs_{};
+  // The controller's own Outputs after the first cycle (LatLonController::step's reference, valid
+  // until its next step); all-default ones before it.
+  inline static const core::Outputs kNoOutputs{};
+  const core::Outputs* outputs_ = &kNoOutputs;
   std::int64_t cycles_ = 0;
 };
 
