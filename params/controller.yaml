@@ -67,7 +67,7 @@ controller:
     stop_speed_mps: 0.15
     hold_brake_torque_nm: 1600.0  # 2x the 799 N-m that holds 2242 kg on a 10 % grade
     hold_apply_rate_nmps: 4000.0
-    launch_release_s: 0.3
+    launch_release_s: 0.0         # slope unknown: released at once, through the brake's lag, against the launch drive
     rollback_speed_mps: 0.05
 
   shift:

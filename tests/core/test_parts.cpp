@@ -445,6 +445,30 @@ TEST(SpeedControl, LaunchReleasesTheHoldAsDriveBuilds) {
   EXPECT_LE(steps * kDt, p.standstill.launch_release_s + 2 * kDt);
 }
 
+TEST(SpeedControl, LaunchDrivePushesAgainstHalfTheMeasuredBrakeWhileTheCarStands) {
+  // Launching, the same step with BRKTRQA 1000 N-m instead of 0: the drive wanted is larger by
+  // k_b x 1000 = 500 N-m while the car stands (|v| < 0.15 m/s); once it moves, by nothing.
+  const params::VehicleParams v = test::pacifica();
+  const params::ControllerParams p = test::shipped();
+  for (const double speed : {0.0, 0.2}) {
+    double wanted[2] = {0.0, 0.0};
+    for (int i = 0; i < 2; ++i) {
+      SpeedController c(v, p);
+      SpeedControlInput in = driving(0.0);
+      c.update(in, kDt);  // holding
+      in.target_mps = 5.0;
+      in.speed_ref_mps = 0.5;
+      in.accel_ref_mps2 = 0.5;
+      in.speed_mps = speed;
+      in.brake_actual_nm = i == 0 ? 0.0 : 1000.0;
+      const SpeedControlOutput o = c.update(in, kDt);
+      ASSERT_FALSE(o.braking);
+      wanted[i] = o.drive_torque_nm;
+    }
+    EXPECT_NEAR(wanted[1] - wanted[0], speed == 0.0 ? 500.0 : 0.0, 1e-9) << "speed " << speed;
+  }
+}
+
 TEST(SpeedControl, LaunchWithAKnownSlopeHoldsOnlyWhatTheSlopeNeeds) {
   // Held, then a launch with the grade estimate known. The hold becomes 1.2 m g sin(theta) r:
   // for g sin(theta) = 0.5, 1.2 * 0.5 * 2242 * 0.365 = 491.0 N-m, minus the modelled drive

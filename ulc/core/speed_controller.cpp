@@ -12,6 +12,7 @@ constexpr double kStandstillRefMps = 0.05;  // |v_ref| below this: direction fro
 constexpr double kHoldMargin = 1.3;         // the known-slope hold: margin on creep + slope
 constexpr double kHoldExtraNm = 100.0;      // ... plus this
 constexpr double kCatchUpDeadbandMps = 0.05;  // speed error the catch-up margin ignores
+constexpr double kLaunchBrakeShare = 0.5;     // k_b: share of BRKTRQA the launch drive pushes against
 }  // namespace
 
 SpeedController::SpeedController(const params::VehicleParams& v,
@@ -194,7 +195,10 @@ SpeedControlOutput SpeedController::update(const SpeedControlInput& in, double d
   double drive_want_nm = creep_nm;  // what the powertrain should give, throttle or not
   double brake_want_nm = 0.0;
   if (!s_.braking) {
-    const double want = in.drive_allowed ? std::max(0.0, force_d * wheel_radius_m_) : 0.0;
+    double want = in.drive_allowed ? std::max(0.0, force_d * wheel_radius_m_) : 0.0;
+    // Launch against the brake: while the car still stands and the brake lets go, the drive
+    // pushes against a share of the measured brake, so it has built when the brake is gone.
+    if (in.drive_allowed && stopped && !stop_wanted) want += kLaunchBrakeShare * std::max(0.0, in.brake_actual_nm);
     out.drive_torque_nm = want;
     out.throttle_saturated = want > t_max;
     drive_want_nm = std::max(creep_nm, std::min(want, t_max));

@@ -26,6 +26,13 @@
 // so |x| < band keeps the pedal in use and lets the car coast when x has the other sign.
 // T_max(v) = min(max_drive_torque_nm, max_drive_power_w r / |v|). No throttle unless the gear
 // is a drive gear in the direction of the reference.
+// Launch against the brake: while the car stands (|v| < stop_speed_mps) and no stop is wanted,
+//   T_drive* = max(T_c, min(max(0, F_d r) + k_b B_meas, T_max(v))),   k_b = 0.5, B_meas = BRKTRQA
+// so the drive has built by the time the brake has let go through its own lag: static friction
+// holds the car while |T - S| <= B (S the slope's torque), so a share of the measured brake
+// moves nothing, and the car breaks away when the brake has fallen to twice what the drive
+// exceeds the slope by, not to nothing. k_b = 1 broke away before the grade estimate's standing
+// band had learnt an uphill slope; 0.5 keeps that band's ratchet (grade_estimator.hpp).
 //
 // Lag compensation (LagInverse): the axle torque follows the throttle through a first-order lag
 // tau_p (powertrain_lag_s), the brake torque its command through tau_b (brake_lag_s). With x^
@@ -62,7 +69,8 @@
 //   holding  -> launching when v_target != 0
 //   launching: the hold H: with the slope known (GradeEstimator::Result::known),
 //              H = 1.2 m max(0, d g sin(theta_est)) r, what the slope needs with a 20 % margin;
-//              with it unknown, H decays to 0 over launch_release_s; either way it rises again
+//              with it unknown, H decays to 0 over launch_release_s (0 shipped: the brake's
+//              own lag is the release, and the drive above pushes against it); either way it rises again
 //              at hold_apply_rate_nmps while the car rolls against d faster than
 //              rollback_speed_mps;
 //              brake = max(0, H - x^_drive), x^_drive the modelled axle torque (at least the

@@ -98,7 +98,7 @@ struct StandstillParams {
   double stop_speed_mps = 0.15;          ///< |speed| below which the car counts as stopped
   double hold_brake_torque_nm = 1600.0;  ///< brake torque held at standstill
   double hold_apply_rate_nmps = 4000.0;  ///< how fast the brake rises to the hold torque
-  double launch_release_s = 0.3;         ///< the hold decays to 0 over this long at a launch
+  double launch_release_s = 0.0;         ///< the hold decays to 0 over this long at a launch (0: at once)
                                          ///< (slope unknown; a known one is held as it needs)
   double rollback_speed_mps = 0.05;      ///< rolling against the gear faster: the hold returns
 };
