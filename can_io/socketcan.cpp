@@ -89,7 +89,14 @@ RxControl parse_rx_control(const msghdr& msg) noexcept {
   RxControl rc;
   // CMSG_NXTHDR takes a non-const msghdr; it only reads it.
   msghdr& m = const_cast<msghdr&>(msg);
+  // CMSG_NXTHDR (glibc 2.36, Debian 12) does not check that a cmsg_len stays within msg_controllen (a
+  // message the kernel truncated, MSG_CTRUNC): one that runs past it ends the walk, unread.
+  const auto* const end = static_cast<const unsigned char*>(msg.msg_control) + msg.msg_controllen;
   for (cmsghdr* c = CMSG_FIRSTHDR(&m); c != nullptr; c = CMSG_NXTHDR(&m, c)) {
+    if (c->cmsg_len < CMSG_LEN(0) ||
+        c->cmsg_len > static_cast<std::size_t>(end - reinterpret_cast<const unsigned char*>(c))) {
+      break;
+    }
     if (c->cmsg_level != SOL_SOCKET) continue;
     const std::size_t payload = c->cmsg_len - CMSG_LEN(0);
     if (c->cmsg_type == SO_TIMESTAMPNS && payload >= sizeof(timespec)) {
