@@ -118,26 +118,38 @@ TEST_F(ClosedLoop, LateralAccelerationStaysWithinLatAccel) {
   loop.command.lin_vel_mps = 15.0;
   loop.run(20.0);
   loop.command.yaw_cmd = 0.5;  // asks for 7.5 m/s^2
+  // The feedback acts on the yaw rate the controller measures: from wheel speeds quantised to
+  // 0.01 rad/s, r_w (w_RR - w_RL) / track moves in steps of 0.365 * 0.01 / 1.73 = 0.0021 rad/s
+  // (1.6 % of this turn's 0.133 rad/s), so the measured lateral acceleration dithers between
+  // two steps and the true one may sit anywhere within a step. The law holds the measured one
+  // on average: its mean over the last second is what is checked.
+  const double half_track = loop.plant.params().track_width_m / 2.0;
+  const double r_w = loop.plant.params().wheel_radius_m;
+  auto q = [](double value) { return std::round(value / 0.01) * 0.01; };
+  auto measured_lat_accel = [&](const Loop& l) {
+    const double w_rl = q((l.plant.v - l.plant.yaw_rate * half_track) / r_w);
+    const double w_rr = q((l.plant.v + l.plant.yaw_rate * half_track) / r_w);
+    return (r_w * (w_rr - w_rl) / (2.0 * half_track)) * (r_w * (w_rl + w_rr) / 2.0);
+  };
   double a_lat_max = 0.0;
-  loop.run(5.0, [&](Loop& l) { a_lat_max = std::max(a_lat_max, std::fabs(l.plant.yaw_rate * l.plant.v)); });
+  loop.run(4.0, [&](Loop& l) { a_lat_max = std::max(a_lat_max, std::fabs(l.plant.yaw_rate * l.plant.v)); });
+  double measured_sum = 0.0;
+  double true_sum = 0.0;
+  int samples = 0;
+  loop.run(1.0, [&](Loop& l) {
+    a_lat_max = std::max(a_lat_max, std::fabs(l.plant.yaw_rate * l.plant.v));
+    measured_sum += measured_lat_accel(l);
+    true_sum += l.plant.yaw_rate * l.plant.v;
+    ++samples;
+  });
   // The bound is a steering-wheel angle from the controller's model, whose understeer is 18 %
   // above the plant's: the car first turns ~3 % tighter, until the yaw-rate feedback pulls the
   // curvature back to the bound.
   EXPECT_LT(a_lat_max, 2.0 * 1.05);
-  // The feedback settles on the yaw rate the controller measures: from wheel speeds quantised
-  // to 0.01 rad/s, r_w (w_RR - w_RL) / track moves in steps of 0.365 * 0.01 / 1.73 =
-  // 0.0021 rad/s (1.6 % of this turn's 0.133 rad/s), so the true yaw rate may sit anywhere
-  // within one step of it. The measured lateral acceleration is what the law controls.
-  const double half_track = loop.plant.params().track_width_m / 2.0;
-  const double r_w = loop.plant.params().wheel_radius_m;
-  auto q = [](double value) { return std::round(value / 0.01) * 0.01; };
-  const double w_rl = q((loop.plant.v - loop.plant.yaw_rate * half_track) / r_w);
-  const double w_rr = q((loop.plant.v + loop.plant.yaw_rate * half_track) / r_w);
-  const double yaw_meas = r_w * (w_rr - w_rl) / (2.0 * half_track);
-  const double v_meas = r_w * (w_rl + w_rr) / 2.0;
-  EXPECT_NEAR(yaw_meas * v_meas, 2.0, 2.0 * 0.01);
+  ASSERT_GT(samples, 0);
+  EXPECT_NEAR(measured_sum / samples, 2.0, 2.0 * 0.01);
   const double yaw_lsb = r_w * 0.01 / (2.0 * half_track);
-  EXPECT_NEAR(loop.plant.yaw_rate * loop.plant.v, 2.0, 2.0 * 0.01 + yaw_lsb * loop.plant.v);
+  EXPECT_NEAR(true_sum / samples, 2.0, 2.0 * 0.01 + yaw_lsb * loop.plant.v);
 }
 
 }  // namespace
