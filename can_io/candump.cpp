@@ -537,9 +537,9 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
 }
 
 /// scan_canonical into a record, written only when the line is one (a malformed line leaves
-/// the caller's record as it was). The record's views point into the line at `origin`, of
-/// which the scanned bytes at p are a copy (or p itself).
-__attribute__((always_inline)) inline const char* scan_canonical(const char* p, const char* origin, CandumpRecord& out,
+/// the caller's record as it was). The record's views point into `origin`, the line's text
+/// from its first byte, of which the scanned bytes at p are a copy (or p itself).
+__attribute__((always_inline)) inline const char* scan_canonical(const char* p, std::string_view origin, CandumpRecord& out,
                                                                  CandumpLineCache& cache) noexcept {
   CanFrame f;
   std::int64_t t_ns = 0;
@@ -549,9 +549,9 @@ __attribute__((always_inline)) inline const char* scan_canonical(const char* p, 
   out.frame.frame = f;
   out.frame.t_ns = t_ns;
   const auto iface_at = static_cast<std::size_t>(iface.data() - p);
-  out.iface = std::string_view(origin + iface_at, iface.size());
+  out.iface = std::string_view(origin.data() + iface_at, iface.size());
   out.direction = Direction::unspecified;
-  out.time_text = std::string_view(origin + 1, iface_at - 3);  // "S.UUUUUU" between '(' and ") "
+  out.time_text = std::string_view(origin.data() + 1, iface_at - 3);  // "S.UUUUUU" between '(' and ") "
   return nl;
 }
 
@@ -564,7 +564,7 @@ inline bool parse_canonical(std::string_view line, CandumpRecord& out) noexcept 
   std::memcpy(buf, line.data(), line.size());
   buf[line.size()] = '\n';
   CandumpLineCache cache;
-  return scan_canonical(buf, line.data(), out, cache) == buf + line.size();
+  return scan_canonical(buf, line, out, cache) == buf + line.size();
 }
 
 LineKind parse_candump_line(std::string_view line, CandumpRecord& out, ParseError& why) noexcept {
@@ -847,7 +847,8 @@ CandumpReader::Status CandumpReader::next(CandumpRecord& out) noexcept {
   // other line (or the last bytes of a chunk) takes the general path below.
   if (end_ - begin_ >= kCanonicalScan) {
     const char* const base = buf_.data();
-    if (const char* const nl = scan_canonical(base + begin_, base + begin_, out, cache_); nl != nullptr) {
+    if (const char* const nl = scan_canonical(base + begin_, std::string_view(base + begin_, end_ - begin_), out, cache_);
+        nl != nullptr) {
       begin_ = static_cast<std::size_t>(nl + 1 - base);
       ++line_no_;
       ++frames_;
