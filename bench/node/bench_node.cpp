@@ -222,6 +222,20 @@ ThreadUsage thread_usage() {
   return {thread_cpu_ns(), to_ns(ru.ru_utime), to_ns(ru.ru_stime), ru.ru_nvcsw, ru.ru_nivcsw};
 }
 
+/// The counters of a loop that slept to `cycles` deadlines of kCyclePeriodNs between u0 and u1:
+/// cycles, cpu_share_pct, cpu_per_cycle_us and wakeups_per_s. Returns the loop's wall time, s.
+double put_floor_usage(benchmark::State& state, std::int64_t cycles, const ThreadUsage& u0,
+                       const ThreadUsage& u1) {
+  const double wall_s = static_cast<double>(cycles) * static_cast<double>(kCyclePeriodNs) * 1e-9;
+  const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
+  state.counters["cycles"] = static_cast<double>(cycles);
+  state.counters["cpu_share_pct"] = 100.0 * cpu_s / wall_s;
+  state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
+  state.counters["wakeups_per_s"] =
+      static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
+  return wall_s;
+}
+
 /// Under SCHED_FIFO (the bench run under chrt) the feeder runs one priority below the node: the
 /// bus's frames arrive on the car by interrupt, never by a task the node's wake-up must wait for
 /// at its own priority. Returns the feeder's policy priority (0: normal scheduling).
@@ -490,13 +504,7 @@ void BM_SleepFloor(benchmark::State& state) {
     }
     const ThreadUsage u1 = thread_usage();
     const LoopTimingSummary t = timing.summary();
-    const double wall_s = static_cast<double>(cycles) * static_cast<double>(kCyclePeriodNs) * 1e-9;
-    const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
-    state.counters["cycles"] = static_cast<double>(cycles);
-    state.counters["cpu_share_pct"] = 100.0 * cpu_s / wall_s;
-    state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
-    state.counters["wakeups_per_s"] =
-        static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
+    put_floor_usage(state, cycles, u0, u1);
     put_quantiles_us(state, "lateness", t.lateness);
     state.counters["jitter_p99_us"] = static_cast<double>(t.period_jitter.p99_ns) / 1e3;
     state.counters["jitter_max_us"] = static_cast<double>(t.period_jitter.max_ns) / 1e3;
@@ -534,13 +542,7 @@ void BM_IoFloor(benchmark::State& state) {
     const ThreadUsage u1 = thread_usage();
     feed.reset();
     const can_io::TransportCounters& tc = pair.node->counters();
-    const double wall_s = static_cast<double>(cycles) * static_cast<double>(kCyclePeriodNs) * 1e-9;
-    const double cpu_s = static_cast<double>(u1.cpu_ns - u0.cpu_ns) * 1e-9;
-    state.counters["cycles"] = static_cast<double>(cycles);
-    state.counters["cpu_share_pct"] = 100.0 * cpu_s / wall_s;
-    state.counters["cpu_per_cycle_us"] = cpu_s * 1e6 / static_cast<double>(cycles);
-    state.counters["wakeups_per_s"] =
-        static_cast<double>(u1.voluntary_switches - u0.voluntary_switches) / wall_s;
+    const double wall_s = put_floor_usage(state, cycles, u0, u1);
     state.counters["node_read_per_s"] = static_cast<double>(tc.rx_frames + tc.rx_filtered) / wall_s;
     state.counters["tx_per_cycle"] = static_cast<double>(tc.tx_frames) / static_cast<double>(cycles);
     state.counters["dropped"] = static_cast<double>(tc.rx_dropped + pair.feed->refused());
