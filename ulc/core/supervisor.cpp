@@ -277,12 +277,17 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   // conditions after the first that holds are not evaluated).
   const bool watchdog_from_pedals = (brake_rep_fresh && pedal_watchdog_source(in.brake.msg.wdcsrc)) ||
                                     (throttle_rep_fresh && pedal_watchdog_source(in.throttle.msg.wdcsrc));
-  const auto steering_reason = [&] {
+  // The reasons every axis checks first, in this order; kActive: none of them holds.
+  const auto command_reason = [&](bool requested) {
     if (!r.command_fresh) return AxisReason::kCommandTimeout;
     if (!r.command_valid) return AxisReason::kInvalidCommand;
-    if (!steer_requested) return AxisReason::kNotRequested;
+    if (!requested) return AxisReason::kNotRequested;
     if (s_.override_latched) return AxisReason::kOverride;
     if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    return AxisReason::kActive;
+  };
+  const auto steering_reason = [&] {
+    if (const AxisReason c = command_reason(steer_requested); c != AxisReason::kActive) return c;
     if (r.steering_preempted) return AxisReason::kPreempted;
     if (r.foreign_steering_present) return AxisReason::kForeignSender;
     if (!steer_rep_recent) return AxisReason::kStaleSteeringReport;
@@ -294,11 +299,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
   r.steering = status(steering_reason());
 
   const auto pedals_reason = [&] {
-    if (!r.command_fresh) return AxisReason::kCommandTimeout;
-    if (!r.command_valid) return AxisReason::kInvalidCommand;
-    if (!pedals_requested) return AxisReason::kNotRequested;
-    if (s_.override_latched) return AxisReason::kOverride;
-    if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    if (const AxisReason c = command_reason(pedals_requested); c != AxisReason::kActive) return c;
     if (r.pedals_preempted) return AxisReason::kPreempted;
     if (r.foreign_brake_present || r.foreign_throttle_present) return AxisReason::kForeignSender;
     if (!wheels_recent) return AxisReason::kStaleWheelSpeed;
@@ -319,11 +320,7 @@ SupervisorResult Supervisor::update(const Inputs& in, std::int64_t now_ns, doubl
 
   // Shifting needs the pedals to hold the car while the gear changes.
   const auto shift_reason = [&] {
-    if (!r.command_fresh) return AxisReason::kCommandTimeout;
-    if (!r.command_valid) return AxisReason::kInvalidCommand;
-    if (!(r.command_fresh && cmd.shift)) return AxisReason::kNotRequested;
-    if (s_.override_latched) return AxisReason::kOverride;
-    if (r.foreign_ulc_present) return AxisReason::kForeignUlc;
+    if (const AxisReason c = command_reason(cmd.shift); c != AxisReason::kActive) return c;
     if (!r.pedals.active) return AxisReason::kPedalsInactive;
     if (!r.gear_report_fresh) return AxisReason::kStaleGearReport;
     if (gear_fault(in.gear.msg)) return AxisReason::kGearFault;
